@@ -1,0 +1,86 @@
+# SAC (stable-baselines3). Sources: RL Zoo hyperparams/sac.yml (MuJoCo, robotics with HER).
+# Goal-conditioned tasks (Fetch, Shadow hand) learn from sparse rewards with HER.
+
+inverted-pendulum:
+  n_timesteps: !!float 5e4
+  policy: MlpPolicy
+  learning_starts: 1000
+  eval_freq: 5000
+
+half-cheetah: &mujoco
+  n_timesteps: !!float 1e6
+  policy: MlpPolicy
+  learning_starts: 10000
+  eval_freq: 25000
+
+hopper: *mujoco
+walker: *mujoco
+ant: *mujoco
+
+humanoid:
+  <<: *mujoco
+  n_timesteps: !!float 2e6
+
+cartpole-swingup: &dmc
+  n_timesteps: !!float 2e5
+  policy: MlpPolicy
+  learning_starts: 5000
+  batch_size: 256
+  eval_freq: 20000
+
+walker-walk:
+  <<: *dmc
+  n_timesteps: !!float 1e6
+
+cheetah-run:
+  <<: *dmc
+  n_timesteps: !!float 1e6
+
+fetch-reach:
+  n_timesteps: !!float 2e4
+  policy: MultiInputPolicy
+  buffer_size: 1000000
+  batch_size: 256
+  gamma: 0.95
+  learning_rate: !!float 1e-3
+  learning_starts: 1000
+  tau: 0.05
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: {n_sampled_goal: 4, goal_selection_strategy: future}
+  policy_kwargs: {net_arch: [256, 256]}
+  eval_freq: 2000
+
+fetch-push: &fetch
+  n_timesteps: !!float 1e6
+  policy: MultiInputPolicy
+  buffer_size: 1000000
+  batch_size: 512
+  gamma: 0.95
+  learning_rate: !!float 1e-3
+  learning_starts: 1000
+  tau: 0.05
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: {n_sampled_goal: 4, goal_selection_strategy: future}
+  policy_kwargs: {net_arch: [256, 256, 256]}
+  eval_freq: 20000
+
+fetch-slide: *fetch
+fetch-pick-place: *fetch
+
+hand-reach:
+  <<: *fetch
+  n_timesteps: !!float 3e5
+
+hand-manipulate: *fetch
+
+adroit-door: &adroit
+  n_timesteps: !!float 1e6
+  policy: MlpPolicy
+  learning_starts: 10000
+  batch_size: 256
+  policy_kwargs: {net_arch: [256, 256]}
+  eval_freq: 25000
+
+adroit-hammer: *adroit
+adroit-pen: *adroit
+adroit-relocate: *adroit

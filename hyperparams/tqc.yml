@@ -1,0 +1,47 @@
+# TQC (sb3-contrib). Sources: RL Zoo hyperparams/tqc.yml (MuJoCo, Fetch and Shadow hand with HER).
+# hand-manipulate is sized for a 2-core CPU: RL Zoo's 3x512 nets and 2048 batches run about
+# 4x slower per step here; 3x256 and 512 keep the same recipe at a rate a CPU can sustain.
+
+hand-manipulate: &her
+  n_timesteps: !!float 1e6
+  policy: MultiInputPolicy
+  buffer_size: 1000000
+  batch_size: 512
+  gamma: 0.95
+  learning_rate: !!float 1e-3
+  learning_starts: 1000
+  tau: 0.05
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: {n_sampled_goal: 4, goal_selection_strategy: future}
+  policy_kwargs: {net_arch: [256, 256, 256], n_critics: 2}
+  eval_freq: 20000
+  checkpoint_freq: 50000
+
+hand-reach: *her
+fetch-reach:
+  <<: *her
+  n_timesteps: !!float 2e4
+  eval_freq: 2000
+fetch-push: *her
+fetch-slide: *her
+fetch-pick-place: *her
+
+half-cheetah: &mujoco
+  n_timesteps: !!float 1e6
+  policy: MlpPolicy
+  learning_starts: 10000
+  eval_freq: 25000
+
+hopper: *mujoco
+walker: *mujoco
+ant: *mujoco
+humanoid:
+  <<: *mujoco
+  n_timesteps: !!float 2e6
+
+adroit-door: &adroit
+  <<: *mujoco
+  batch_size: 256
+adroit-hammer: *adroit
+adroit-pen: *adroit
+adroit-relocate: *adroit

@@ -1,0 +1,35 @@
+"""DeepMind Control Suite tasks through the maintained Gymnasium bridge (shimmy).
+
+Observations are dicts of arrays in dm_control; they are flattened to one float32 vector so that
+MLP policies apply directly.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from tasks import _gym
+from tasks.registry import Task, register
+
+
+def _build(env_id: str, render_mode: str | None = None, **kwargs: Any) -> gym.Env:
+    render_kwargs = {"render_kwargs": {"width": 240, "height": 240}} if render_mode else {}
+    env = _gym.make(env_id, render_mode=render_mode, **render_kwargs, **kwargs)
+    env = gym.wrappers.FlattenObservation(env)
+    return gym.wrappers.DtypeObservation(env, np.float32)
+
+
+for name, domain_task, family, what in [
+    ("cartpole-swingup", "cartpole-swingup", "cart-pole", "swing a pole up from hanging, then balance"),
+    ("walker-walk", "walker-walk", "locomotion", "planar walker, walk at 1 m/s"),
+    ("cheetah-run", "cheetah-run", "locomotion", "planar cheetah, run as fast as possible"),
+]:
+    env_id = f"dm_control/{domain_task}-v0"
+    register(Task(
+        name=name, family=family, env_id=env_id, default_algo="sac",
+        builder=lambda render_mode=None, _id=env_id: _build(_id, render_mode),
+        description=f"dm_control: {what}, 1000 steps",
+    ))

@@ -1,0 +1,70 @@
+"""Dexterous hands: the Shadow hand (Gymnasium-Robotics) and the Adroit hand (D4RL tasks, v1)."""
+
+from __future__ import annotations
+
+from functools import partial
+
+import gymnasium as gym
+
+from tasks import _gym
+from tasks.registry import Task, TaskError, register
+
+_OBJECTS = {"block": "Block", "egg": "Egg", "pen": "Pen"}
+# target option -> env-id fragment; "full" is position and rotation, which the ids spell as nothing.
+_TARGETS = {"rotate-z": "RotateZ", "rotate-parallel": "RotateParallel", "rotate-xyz": "RotateXYZ",
+            "full": ""}
+_ROTATE_ONLY = {"egg": {"rotate-xyz": "Rotate", "full": ""}, "pen": {"rotate-xyz": "Rotate", "full": ""}}
+_TOUCH = {"none": "", "boolean": "_BooleanTouchSensors", "continuous": "_ContinuousTouchSensors"}
+
+
+def manipulate_env_id(obj: str, target: str, dense: bool, touch_sensors: str) -> str:
+    """The Gymnasium-Robotics id for a Shadow-hand manipulation variant, or a TaskError."""
+    if obj not in _OBJECTS:
+        raise TaskError(f"hand-manipulate object must be one of {', '.join(_OBJECTS)}, got {obj!r}")
+    targets = _ROTATE_ONLY.get(obj, _TARGETS)
+    if target not in targets:
+        raise TaskError(f"hand-manipulate target for the {obj} must be one of {', '.join(targets)}, "
+                        f"got {target!r}")
+    if touch_sensors not in _TOUCH:
+        raise TaskError(f"hand-manipulate touch_sensors must be one of {', '.join(_TOUCH)}, "
+                        f"got {touch_sensors!r}")
+    return f"HandManipulate{_OBJECTS[obj]}{targets[target]}{_TOUCH[touch_sensors]}{'Dense' if dense else ''}-v1"
+
+
+def _manipulate(render_mode: str | None = None, object: str = "block", target: str = "rotate-z",
+                dense: bool = False, touch_sensors: str = "none") -> gym.Env:
+    return _gym.make(manipulate_env_id(object, target, dense, touch_sensors), render_mode=render_mode)
+
+
+def _reach(render_mode: str | None = None, dense: bool = False) -> gym.Env:
+    return _gym.make(f"HandReach{'Dense' if dense else ''}-v3", render_mode=render_mode)
+
+
+def _adroit(base: str, render_mode: str | None = None, dense: bool = True) -> gym.Env:
+    env = _gym.make(f"{base}{'' if dense else 'Sparse'}-v1", render_mode=render_mode)
+    return _gym.SuccessInfo(env, "success")
+
+
+register(Task(
+    name="hand-reach", family="dexterous", env_id="HandReach-v3", default_algo="sac",
+    builder=_reach, options={"dense": False}, success=True, goal_conditioned=True,
+    description="Shadow hand: bring each fingertip to its target",
+))
+register(Task(
+    name="hand-manipulate", family="dexterous", env_id="HandManipulateBlockRotateZ-v1",
+    default_algo="tqc", builder=_manipulate,
+    options={"object": "block", "target": "rotate-z", "dense": False, "touch_sensors": "none"},
+    success=True, goal_conditioned=True,
+    description="Shadow hand: rotate an object (block/egg/pen) in hand to a target pose",
+))
+for name, base, what in [
+    ("adroit-door", "AdroitHandDoor", "unlatch and swing a door open"),
+    ("adroit-hammer", "AdroitHandHammer", "hammer a nail into a board"),
+    ("adroit-pen", "AdroitHandPen", "reorient a pen to a target orientation"),
+    ("adroit-relocate", "AdroitHandRelocate", "pick a ball up and move it to a target"),
+]:
+    register(Task(
+        name=name, family="dexterous", env_id=f"{base}-v1", default_algo="sac",
+        builder=partial(_adroit, base), options={"dense": True}, success=True,
+        description=f"Adroit hand: {what}",
+    ))

@@ -1,0 +1,81 @@
+"""Lookup tables from the names a config may use to the SB3 classes they mean.
+
+Configs are data: every name resolves through one of these tables, never through ``eval`` or an
+import of a dotted path taken from user input.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from gymnasium import spaces
+
+from zoo.errors import ZooError, nearest
+
+_ON_POLICY_SPACES = (spaces.Box, spaces.Discrete, spaces.MultiDiscrete, spaces.MultiBinary)
+
+
+@dataclass(frozen=True)
+class Algo:
+    """An algorithm users can name: where its class lives and which action spaces it handles."""
+
+    name: str
+    module: str
+    cls: str
+    action_spaces: tuple[type[spaces.Space], ...]
+    off_policy: bool
+
+    def load_class(self) -> type:
+        """Import the algorithm class (lazily: torch and SB3 are slow to import)."""
+        import importlib
+
+        return getattr(importlib.import_module(self.module), self.cls)
+
+    def accepts(self, action_space: spaces.Space) -> bool:
+        return isinstance(action_space, self.action_spaces)
+
+
+_CONTINUOUS = (spaces.Box,)
+_DISCRETE = (spaces.Discrete,)
+
+ALGOS: dict[str, Algo] = {a.name: a for a in [
+    Algo("ppo", "stable_baselines3", "PPO", _ON_POLICY_SPACES, off_policy=False),
+    Algo("a2c", "stable_baselines3", "A2C", _ON_POLICY_SPACES, off_policy=False),
+    Algo("trpo", "sb3_contrib", "TRPO", _ON_POLICY_SPACES, off_policy=False),
+    Algo("dqn", "stable_baselines3", "DQN", _DISCRETE, off_policy=True),
+    Algo("qrdqn", "sb3_contrib", "QRDQN", _DISCRETE, off_policy=True),
+    Algo("sac", "stable_baselines3", "SAC", _CONTINUOUS, off_policy=True),
+    Algo("td3", "stable_baselines3", "TD3", _CONTINUOUS, off_policy=True),
+    Algo("ddpg", "stable_baselines3", "DDPG", _CONTINUOUS, off_policy=True),
+    Algo("tqc", "sb3_contrib", "TQC", _CONTINUOUS, off_policy=True),
+    Algo("crossq", "sb3_contrib", "CrossQ", _CONTINUOUS, off_policy=True),
+]}
+
+
+def get_algo(name: str) -> Algo:
+    """Look an algorithm up by its lower-case name."""
+    try:
+        return ALGOS[name.lower()]
+    except KeyError:
+        raise ZooError(f"unknown algorithm {name!r}{nearest(name, ALGOS)}; "
+                       f"choose one of: {', '.join(ALGOS)}") from None
+
+
+def activation(name: str) -> type:
+    """``policy_kwargs.activation_fn`` name -> torch module class."""
+    from torch import nn
+
+    return {"tanh": nn.Tanh, "relu": nn.ReLU, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU,
+            "gelu": nn.GELU, "silu": nn.SiLU}[name]
+
+
+ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu", "gelu", "silu")
+REPLAY_BUFFERS = ("HerReplayBuffer",)
+NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
+
+
+def replay_buffer(name: str) -> type:
+    """``replay_buffer_class`` name -> SB3 buffer class."""
+    from stable_baselines3 import HerReplayBuffer
+
+    return {"HerReplayBuffer": HerReplayBuffer}[name]

@@ -1,0 +1,130 @@
+"""Training callbacks: progress bar, periodic true-return evaluation, atomic checkpoints."""
+
+from __future__ import annotations
+
+import csv
+import io
+import time
+from pathlib import Path
+
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.vec_env import VecEnv, sync_envs_normalization
+from tqdm import tqdm
+
+from zoo import runs
+from zoo.evaluate import EvalResult, evaluate
+
+EVAL_COLUMNS = ("timesteps", "mean_return", "std_return", "success_rate", "episodes", "wall_s")
+
+
+class Progress(BaseCallback):
+    """A tqdm bar over environment steps: steps done, steps/s and ETA (tqdm is maintained and
+    prints cleanly to pipes as well as terminals)."""
+
+    def __init__(self, total: int, disable: bool = False) -> None:
+        super().__init__()
+        self.total = total
+        self.disable = disable
+        self.bar: tqdm | None = None
+
+    def _on_training_start(self) -> None:
+        self.bar = tqdm(total=self.total, initial=self.num_timesteps, unit="step", unit_scale=True,
+                        dynamic_ncols=True, mininterval=1.0, disable=self.disable)
+
+    def _on_step(self) -> bool:
+        assert self.bar is not None
+        self.bar.update(min(self.num_timesteps, self.total) - self.bar.n)
+        return True
+
+    def _on_training_end(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+    def write(self, line: str) -> None:
+        """Print a line above the bar without breaking it."""
+        tqdm.write(line) if not self.disable else print(line, flush=True)
+
+
+def save_model(model, run: Path, name: str = runs.MODEL) -> None:
+    """Save the model (and normalisation statistics) atomically."""
+    with runs.atomic_path(run / name) as tmp, tmp.open("wb") as fh:
+        model.save(fh)
+    venv = model.get_vec_normalize_env()
+    if venv is not None and name == runs.MODEL:
+        with runs.atomic_path(run / runs.VECNORMALIZE) as tmp:
+            venv.save(str(tmp))
+
+
+class Evaluation(BaseCallback):
+    """Every ``every`` steps, evaluate deterministically on a separate env and record the result.
+
+    Writes ``evaluations.csv``, keeps ``best_model.zip`` (best success rate, then best return),
+    logs ``eval/*`` to TensorBoard and prints one line.
+    """
+
+    def __init__(self, eval_env: VecEnv, run: Path, every: int, episodes: int, progress: Progress) -> None:
+        super().__init__()
+        self.eval_env = eval_env
+        self.run = run
+        self.every = every
+        self.episodes = episodes
+        self.progress = progress
+        self.rows: list[dict[str, float]] = []
+        self.best: tuple[float, float] | None = None
+        self.latest: EvalResult | None = None
+        self.last_eval = 0
+        self.start = time.monotonic()
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps - self.last_eval >= self.every:
+            self.run_evaluation()
+        return True
+
+    def run_evaluation(self) -> EvalResult:
+        """Evaluate now (also called once more at the end of training)."""
+        self.last_eval = self.num_timesteps
+        if self.model.get_vec_normalize_env() is not None:
+            sync_envs_normalization(self.training_env, self.eval_env)
+        result = self.latest = evaluate(self.model, self.eval_env, self.episodes)
+        has_success = bool(result.successes)
+        self.rows.append({"timesteps": self.num_timesteps, "mean_return": result.mean,
+                          "std_return": result.std,
+                          "success_rate": result.success_rate if has_success else "",
+                          "episodes": len(result.returns),
+                          "wall_s": round(time.monotonic() - self.start, 2)})
+        self._write_csv()
+        score = (result.success_rate if has_success else 0.0, result.mean)
+        if self.best is None or score > self.best:
+            self.best = score
+            save_model(self.model, self.run, runs.BEST_MODEL)
+        self.logger.record("eval/mean_return", result.mean)
+        if has_success:
+            self.logger.record("eval/success_rate", result.success_rate)
+        self.progress.write(f"eval @ {self.num_timesteps:>9,d} steps: {result.line()}")
+        return result
+
+    def _write_csv(self) -> None:
+        buf = io.StringIO()
+        writer = csv.DictWriter(buf, fieldnames=EVAL_COLUMNS)
+        writer.writeheader()
+        writer.writerows(self.rows)
+        runs.write_text(self.run / runs.EVALUATIONS, buf.getvalue())
+
+
+class Checkpoint(BaseCallback):
+    """Every ``every`` steps, save ``checkpoints/step-<N>.zip`` and refresh ``model.zip``."""
+
+    def __init__(self, run: Path, every: int) -> None:
+        super().__init__()
+        self.dir = run / "checkpoints"
+        self.run = run
+        self.every = every
+        self.last = 0
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps - self.last >= self.every:
+            self.last = self.num_timesteps
+            self.dir.mkdir(exist_ok=True)
+            save_model(self.model, self.dir, f"step-{self.num_timesteps}.zip")
+            save_model(self.model, self.run)
+        return True

@@ -1,0 +1,285 @@
+"""YAML -> validated, typed config. The only module that reads ``hyperparams/``.
+
+Configs follow the RL Zoo layout (one file per algorithm, keyed by task name) and are validated
+with pydantic (chosen for typed fields, ``extra="forbid"`` and readable errors). Names resolve
+through the lookup tables in ``zoo.algos``; nothing is evaluated.
+"""
+
+from __future__ import annotations
+
+import inspect
+import re
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from zoo.algos import ACTIVATIONS, NOISE_TYPES, REPLAY_BUFFERS, Algo, get_algo
+from zoo.errors import ZooError, nearest
+
+HYPERPARAMS_DIR = Path(__file__).resolve().parent.parent / "hyperparams"
+
+PositiveInt = Annotated[int, Field(gt=0)]
+NonNegInt = Annotated[int, Field(ge=0)]
+UnitFloat = Annotated[float, Field(ge=0.0, le=1.0)]
+_LINEAR = re.compile(r"^lin_([0-9.]+(?:[eE][-+]?[0-9]+)?)$")
+_AUTO = re.compile(r"^auto(_[0-9.]+(?:[eE][-+]?[0-9]+)?)?$")
+
+
+def _schedule(value: Any) -> float | str:
+    """A constant, or ``lin_<start>``: linear decay from ``start`` to 0 over training (RL Zoo)."""
+    if isinstance(value, bool):
+        raise ValueError("expected a number or 'lin_<number>'")
+    if isinstance(value, (int, float)):
+        return float(value)
+    if isinstance(value, str):
+        if _LINEAR.match(value):
+            return value
+        try:
+            return float(value)
+        except ValueError:
+            pass
+    raise ValueError(f"expected a number or 'lin_<number>', got {value!r}")
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class PolicyKwargs(_Strict):
+    """The ``policy_kwargs`` an SB3 policy accepts, with names instead of classes."""
+
+    net_arch: list[PositiveInt] | dict[Literal["pi", "vf", "qf"], list[PositiveInt]] | None = None
+    activation_fn: Literal[ACTIVATIONS] | None = None  # type: ignore[valid-type]
+    log_std_init: float | None = None
+    ortho_init: bool | None = None
+    squash_output: bool | None = None
+    full_std: bool | None = None
+    use_expln: bool | None = None
+    n_critics: PositiveInt | None = None
+    n_quantiles: PositiveInt | None = None
+    share_features_extractor: bool | None = None
+    normalize_images: bool | None = None
+
+
+class HerKwargs(_Strict):
+    """``replay_buffer_kwargs`` of SB3's ``HerReplayBuffer``."""
+
+    n_sampled_goal: PositiveInt = 4
+    goal_selection_strategy: Literal["future", "final", "episode"] = "future"
+    copy_info_dict: bool | None = None
+
+
+class NormalizeKwargs(_Strict):
+    """Options of SB3's ``VecNormalize``."""
+
+    norm_obs: bool = True
+    norm_reward: bool = True
+    clip_obs: Annotated[float, Field(gt=0)] = 10.0
+    clip_reward: Annotated[float, Field(gt=0)] = 10.0
+
+
+class Hyperparams(_Strict):
+    """One task's block in ``hyperparams/<algo>.yml``.
+
+    The first group is read by the suite; every other key is passed to the algorithm's constructor
+    and must be one of its parameters.
+    """
+
+    # --- read by the suite -------------------------------------------------------------------
+    n_timesteps: PositiveInt
+    policy: str
+    n_envs: PositiveInt = 1
+    normalize: bool | NormalizeKwargs = False
+    policy_kwargs: PolicyKwargs = PolicyKwargs()
+    env_kwargs: dict[str, Any] = {}
+    noise_type: Literal[NOISE_TYPES] | None = None  # type: ignore[valid-type]
+    noise_std: Annotated[float, Field(gt=0)] = 0.1
+    vec_env: Literal["dummy", "subproc"] = "dummy"
+    eval_freq: PositiveInt = 10_000
+    eval_episodes: PositiveInt = 10
+    checkpoint_freq: PositiveInt = 100_000
+    torch_threads: PositiveInt | None = None
+    device: Literal["auto", "cpu", "cuda"] = "auto"
+    # --- passed to the algorithm -------------------------------------------------------------
+    learning_rate: float | str | None = None
+    n_steps: PositiveInt | None = None
+    batch_size: PositiveInt | None = None
+    n_epochs: PositiveInt | None = None
+    gamma: Annotated[float, Field(gt=0.0, le=1.0)] | None = None
+    gae_lambda: UnitFloat | None = None
+    clip_range: float | str | None = None
+    clip_range_vf: float | str | None = None
+    normalize_advantage: bool | None = None
+    ent_coef: float | str | None = None
+    vf_coef: Annotated[float, Field(ge=0)] | None = None
+    max_grad_norm: Annotated[float, Field(gt=0)] | None = None
+    use_sde: bool | None = None
+    sde_sample_freq: int | None = None
+    use_sde_at_warmup: bool | None = None
+    target_kl: Annotated[float, Field(gt=0)] | None = None
+    use_rms_prop: bool | None = None
+    rms_prop_eps: Annotated[float, Field(gt=0)] | None = None
+    buffer_size: PositiveInt | None = None
+    learning_starts: NonNegInt | None = None
+    tau: UnitFloat | None = None
+    train_freq: PositiveInt | tuple[PositiveInt, Literal["step", "episode"]] | None = None
+    gradient_steps: int | None = None
+    target_update_interval: PositiveInt | None = None
+    target_entropy: float | Literal["auto"] | None = None
+    exploration_fraction: UnitFloat | None = None
+    exploration_initial_eps: UnitFloat | None = None
+    exploration_final_eps: UnitFloat | None = None
+    policy_delay: PositiveInt | None = None
+    target_policy_noise: Annotated[float, Field(ge=0)] | None = None
+    target_noise_clip: Annotated[float, Field(ge=0)] | None = None
+    top_quantiles_to_drop_per_net: NonNegInt | None = None
+    optimize_memory_usage: bool | None = None
+    replay_buffer_class: Literal[REPLAY_BUFFERS] | None = None  # type: ignore[valid-type]
+    replay_buffer_kwargs: HerKwargs | None = None
+    cg_max_steps: PositiveInt | None = None
+    cg_damping: Annotated[float, Field(gt=0)] | None = None
+    line_search_shrinking_factor: Annotated[float, Field(gt=0, lt=1)] | None = None
+    line_search_max_iter: PositiveInt | None = None
+    n_critic_updates: PositiveInt | None = None
+    sub_sampling_factor: PositiveInt | None = None
+
+    _schedules = field_validator("learning_rate", "clip_range", "clip_range_vf", mode="before")(
+        lambda v: None if v is None else _schedule(v))
+
+    @field_validator("ent_coef", mode="before")
+    @classmethod
+    def _ent_coef(cls, value: Any) -> Any:
+        if value is None or (isinstance(value, str) and _AUTO.match(value)):
+            return value
+        try:
+            if not isinstance(value, bool):
+                return float(value)
+        except (TypeError, ValueError):
+            pass
+        raise ValueError(f"expected a number, 'auto' or 'auto_<initial value>', got {value!r}")
+
+
+SUITE_KEYS = frozenset({
+    "n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "noise_type",
+    "noise_std", "vec_env", "eval_freq", "eval_episodes", "checkpoint_freq", "torch_threads", "device",
+})
+_NESTED = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,
+           "normalize": NormalizeKwargs}
+
+
+def algo_kwargs(hp: Hyperparams) -> dict[str, Any]:
+    """The keys of a block that go to the algorithm's constructor, as set in the file."""
+    return {k: getattr(hp, k) for k in hp.model_fields_set if k not in SUITE_KEYS}
+
+
+def config_path(algo: str, directory: Path = HYPERPARAMS_DIR) -> Path:
+    return directory / f"{algo}.yml"
+
+
+def read_yaml(path: Path) -> Any:
+    """Read a YAML file with ``yaml.safe_load``: tags that would build Python objects are refused."""
+    try:
+        return yaml.safe_load(path.read_text())
+    except FileNotFoundError:
+        raise ZooError(f"{path}: file not found") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ZooError(f"{path}: not valid YAML{where}: {problem}") from None
+
+
+def tasks_with_config(directory: Path = HYPERPARAMS_DIR) -> dict[str, list[str]]:
+    """Task name -> algorithms that ship a config for it."""
+    found: dict[str, list[str]] = {}
+    for path in sorted(directory.glob("*.yml")):
+        for task in read_yaml(path) or {}:
+            found.setdefault(task, []).append(path.stem)
+    return found
+
+
+def _check_keys(block: dict[str, Any], where: str) -> None:
+    """Fail on the first unknown key with the nearest valid one, before pydantic's longer message."""
+    for key, value in block.items():
+        if key not in Hyperparams.model_fields:
+            raise ZooError(f"{where}: unknown key {key!r}{nearest(key, Hyperparams.model_fields)}")
+        sub = _NESTED.get(key)
+        if sub is not None and isinstance(value, str):
+            raise ZooError(f"{where}: {key} must be a YAML mapping such as {{net_arch: [64, 64]}}, "
+                           f"not the string {value!r}: configs are data and are never evaluated")
+        if sub is not None and isinstance(value, dict):
+            for inner in value:
+                if inner not in sub.model_fields:
+                    raise ZooError(f"{where}: unknown key {key}.{inner!s}"
+                                   f"{nearest(str(inner), sub.model_fields)}")
+
+
+def validate(block: Any, algo: Algo, where: str) -> Hyperparams:
+    """Validate one config block for ``algo``; ``where`` names the file and task for errors."""
+    if not isinstance(block, dict):
+        raise ZooError(f"{where}: expected a mapping of hyperparameters, got {type(block).__name__}")
+    _check_keys(block, where)
+    try:
+        hp = Hyperparams.model_validate(block)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        loc = ".".join(str(p) for p in err["loc"] if not isinstance(p, int) or len(err["loc"]) == 1)
+        raise ZooError(f"{where}: {loc}: {err['msg']} (got {err.get('input')!r})") from None
+    params = inspect.signature(algo.load_class().__init__).parameters
+    for key in algo_kwargs(hp):
+        if key not in params:
+            raise ZooError(f"{where}: {key!r} is not a parameter of {algo.cls}; remove it or "
+                           f"choose an algorithm that has it")
+    policies = algo.load_class().policy_aliases
+    if hp.policy not in policies:
+        raise ZooError(f"{where}: policy {hp.policy!r} is not one of {algo.cls}'s: "
+                       f"{', '.join(policies)}{nearest(hp.policy, policies)}")
+    if hp.replay_buffer_kwargs is not None and hp.replay_buffer_class is None:
+        raise ZooError(f"{where}: replay_buffer_kwargs needs replay_buffer_class: HerReplayBuffer")
+    return hp
+
+
+def parse_override(item: str) -> tuple[list[str], Any]:
+    """``key=value`` or ``outer.inner=value``; the value is read as YAML (``[64, 64]``, ``true``)."""
+    key, sep, raw = item.partition("=")
+    if not sep or not key:
+        raise ZooError(f"--set {item!r}: expected key=value, e.g. --set learning_rate=0.001")
+    try:
+        value = yaml.safe_load(raw) if raw else ""
+    except yaml.YAMLError:
+        raise ZooError(f"--set {item!r}: the value is not valid YAML") from None
+    return key.split("."), value
+
+
+def apply_overrides(block: dict[str, Any], items: list[str]) -> dict[str, Any]:
+    """Return ``block`` with each ``--set`` override applied; unknown keys fail with a hint."""
+    merged = {k: (dict(v) if isinstance(v, dict) else v) for k, v in block.items()}
+    for item in items:
+        path, value = parse_override(item)
+        if path[0] not in Hyperparams.model_fields:
+            raise ZooError(f"--set {item!r}: unknown key {path[0]!r}"
+                           f"{nearest(path[0], Hyperparams.model_fields)}")
+        if len(path) == 1:
+            merged[path[0]] = value
+        elif len(path) == 2:
+            inner = merged.get(path[0])
+            merged[path[0]] = {**(inner if isinstance(inner, dict) else {}), path[1]: value}
+        else:
+            raise ZooError(f"--set {item!r}: keys nest at most one level (outer.inner=value)")
+    return merged
+
+
+def load(task: str, algo_name: str, overrides: list[str] | None = None,
+         directory: Path = HYPERPARAMS_DIR) -> Hyperparams:
+    """The validated config of ``task`` for ``algo_name`` with ``--set`` overrides applied."""
+    algo = get_algo(algo_name)
+    path = config_path(algo.name, directory)
+    blocks = read_yaml(path) if path.exists() else {}
+    if not isinstance(blocks, dict) or task not in blocks:
+        have = tasks_with_config(directory).get(task, [])
+        choice = f"algorithms with a config for it: {', '.join(have)}" if have else "no algorithm has one"
+        raise ZooError(f"no {algo.name} config for task {task!r} in {path}; {choice}")
+    block = apply_overrides(blocks[task] or {}, overrides or [])
+    return validate(block, algo, f"{path.name}: {task}")

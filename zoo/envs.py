@@ -1,0 +1,52 @@
+"""Task + config -> the vectorised SB3 environment used for training and for evaluation."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import (DummyVecEnv, SubprocVecEnv, VecEnv, VecFrameStack,
+                                              VecNormalize)
+
+from tasks import Task
+from zoo.config import Hyperparams, NormalizeKwargs
+
+
+def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = None,
+                 training: bool = True, render_mode: str | None = None,
+                 stats: Path | None = None) -> VecEnv:
+    """Build ``n_envs`` copies of the task, each with a ``Monitor`` on the true reward.
+
+    Evaluation envs (``training=False``) never normalise rewards, so returns are the task's own;
+    ``stats`` is a saved ``vecnormalize.pkl`` to normalise observations with, frozen.
+    ``DummyVecEnv`` is the default: on a 2-core machine it beats ``SubprocVecEnv``.
+    """
+    n = n_envs or hp.n_envs
+    options: dict[str, Any] = dict(hp.env_kwargs)
+    task.resolve_options(options)  # fail on a bad option here, in the parent, with a clear error
+
+    def factory(rank: int):
+        def build():
+            env = task.make(render_mode=render_mode, monitor=Monitor, **options)
+            env.action_space.seed(seed + rank)
+            return env
+        return build
+
+    cls = SubprocVecEnv if hp.vec_env == "subproc" and n > 1 else DummyVecEnv
+    venv: VecEnv = cls([factory(i) for i in range(n)])
+    venv.seed(seed)
+    if task.frame_stack:
+        venv = VecFrameStack(venv, task.frame_stack)
+    if hp.normalize and stats is not None:
+        venv = VecNormalize.load(str(stats), venv)
+        venv.training = False
+        venv.norm_reward = False
+    elif hp.normalize:
+        norm = hp.normalize if isinstance(hp.normalize, NormalizeKwargs) else NormalizeKwargs()
+        gamma = hp.gamma if hp.gamma is not None else 0.99
+        venv = VecNormalize(venv, training=training, norm_obs=norm.norm_obs,
+                            norm_reward=norm.norm_reward and training, clip_obs=norm.clip_obs,
+                            clip_reward=norm.clip_reward, gamma=gamma)
+    return venv
+

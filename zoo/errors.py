@@ -1,0 +1,12 @@
+"""The one error type the CLI turns into a single line for people."""
+
+from tasks.registry import TaskError, nearest
+
+
+class ZooError(Exception):
+    """A mistake in what the user asked for; the message says what was wrong and what to do."""
+
+
+KNOWN_ERRORS = (ZooError, TaskError)
+
+__all__ = ["KNOWN_ERRORS", "TaskError", "ZooError", "nearest"]

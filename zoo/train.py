@@ -1,0 +1,99 @@
+"""train(task, algo, ...) -> run folder: the one function behind ``zoo train``."""
+
+from __future__ import annotations
+
+import os
+import signal
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from types import FrameType
+
+import torch
+
+import tasks
+from zoo import config, runs
+from zoo.algos import Algo, get_algo
+from zoo.callbacks import Checkpoint, Evaluation, Progress, save_model
+from zoo.config import Hyperparams
+from zoo.envs import make_vec_env
+from zoo.errors import ZooError
+from zoo.evaluate import EvalResult
+from zoo.model import build_model, check_compatible
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    run: Path
+    steps: int
+    final: EvalResult | None
+    interrupted: bool
+
+
+def default_threads(algo: Algo, hp: Hyperparams) -> int:
+    """Measured on 2 cores: small on-policy MLPs run fastest on one thread, SAC-style updates and
+    CNNs on two."""
+    if not algo.off_policy and hp.policy != "CnnPolicy":
+        return 1
+    return max(1, min(2, os.cpu_count() or 1))
+
+
+def resolve_device(requested: str) -> str:
+    """``auto`` uses a CUDA GPU where there is one; nothing requires it."""
+    if requested == "auto":
+        return "cuda" if torch.cuda.is_available() else "cpu"
+    if requested == "cuda" and not torch.cuda.is_available():
+        raise ZooError("device: cuda was asked for but no CUDA GPU is available; use device: auto")
+    return requested
+
+
+def _raise_interrupt(signum: int, frame: FrameType | None) -> None:
+    raise KeyboardInterrupt
+
+
+def train(task_name: str, algo_name: str | None = None, steps: int | None = None, seed: int = 0,
+          runs_dir: Path = Path("runs"), overrides: Sequence[str] = (), quiet: bool = False,
+          argv: list[str] | None = None) -> TrainResult:
+    """Train ``task_name`` with its tuned config and write a complete run folder.
+
+    Everything that can be wrong with the request is checked before the run folder is created.
+    Ctrl-C (or SIGTERM) stops training cleanly and saves the model so far.
+    """
+    task = tasks.get(task_name)
+    algo = get_algo(algo_name or task.default_algo)
+    hp = config.load(task.name, algo.name, list(overrides))
+    if steps is not None:
+        hp = hp.model_copy(update={"n_timesteps": steps})
+    torch.set_num_threads(hp.torch_threads or default_threads(algo, hp))
+    device = resolve_device(hp.device)
+
+    env = make_vec_env(task, hp, seed)
+    check_compatible(task, algo, hp, env)
+    eval_env = make_vec_env(task, hp, seed + 10_000, n_envs=1, training=False)
+    model = build_model(algo, hp, env, seed, device)
+
+    run = runs.new_run_dir(runs_dir, task.name, algo.name, seed)
+    runs.write_run_files(runs.RunSpec(run, task.name, algo.name, seed, hp), device, argv)
+    model.tensorboard_log = str(run / "tb")
+
+    progress = Progress(hp.n_timesteps, disable=quiet)
+    evaluation = Evaluation(eval_env, run, every=min(hp.eval_freq, hp.n_timesteps),
+                            episodes=hp.eval_episodes, progress=progress)
+    callbacks = [progress, evaluation, Checkpoint(run, hp.checkpoint_freq)]
+    interrupted = False
+    previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+    try:
+        model.learn(total_timesteps=hp.n_timesteps, callback=callbacks, tb_log_name=algo.cls)
+    except KeyboardInterrupt:
+        interrupted = True
+        progress._on_training_end()
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    save_model(model, run)
+    if not interrupted and evaluation.last_eval != model.num_timesteps:
+        evaluation.run_evaluation()
+    if interrupted:
+        progress.write(f"interrupted at {model.num_timesteps:,d} steps; model saved to {run / runs.MODEL}")
+    env.close()
+    eval_env.close()
+    return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest, interrupted=interrupted)
