@@ -4,6 +4,7 @@
 fetch-reach: &her
   n_timesteps: !!float 2e4
   policy: MultiInputPolicy
+  normalize: {norm_obs: true, norm_reward: false}
   buffer_size: 1000000
   batch_size: 256
   gamma: 0.95

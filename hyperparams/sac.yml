@@ -1,5 +1,6 @@
 # SAC (stable-baselines3). Sources: RL Zoo hyperparams/sac.yml (MuJoCo, robotics with HER).
-# Goal-conditioned tasks (Fetch, Shadow hand) learn from sparse rewards with HER.
+# Goal-conditioned tasks (Fetch, Shadow hand) learn from sparse rewards with HER, on observations
+# normalised by running statistics (as in Plappert et al. 2018).
 
 inverted-pendulum:
   n_timesteps: !!float 5e4
@@ -37,8 +38,9 @@ cheetah-run:
   n_timesteps: !!float 1e6
 
 fetch-reach:
-  n_timesteps: !!float 2e4
+  n_timesteps: !!float 1e4
   policy: MultiInputPolicy
+  normalize: {norm_obs: true, norm_reward: false}
   buffer_size: 1000000
   batch_size: 256
   gamma: 0.95
@@ -47,12 +49,14 @@ fetch-reach:
   tau: 0.05
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: {n_sampled_goal: 4, goal_selection_strategy: future}
-  policy_kwargs: {net_arch: [256, 256]}
-  eval_freq: 2000
+  policy_kwargs: {net_arch: [64, 64]}
+  torch_threads: 1
+  eval_freq: 1000
 
 fetch-push: &fetch
   n_timesteps: !!float 1e6
   policy: MultiInputPolicy
+  normalize: {norm_obs: true, norm_reward: false}
   buffer_size: 1000000
   batch_size: 512
   gamma: 0.95

@@ -5,6 +5,7 @@
 hand-manipulate: &her
   n_timesteps: !!float 1e6
   policy: MultiInputPolicy
+  normalize: {norm_obs: true, norm_reward: false}
   buffer_size: 1000000
   batch_size: 512
   gamma: 0.95
@@ -20,8 +21,9 @@ hand-manipulate: &her
 hand-reach: *her
 fetch-reach:
   <<: *her
-  n_timesteps: !!float 2e4
-  eval_freq: 2000
+  n_timesteps: !!float 1e4
+  policy_kwargs: {net_arch: [64, 64], n_critics: 2}
+  eval_freq: 1000
 fetch-push: *her
 fetch-slide: *her
 fetch-pick-place: *her

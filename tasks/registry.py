@@ -90,7 +90,17 @@ class Task:
         return self.preprocess(env) if self.preprocess is not None else env
 
 
+    def spaces(self) -> tuple[gym.Space, gym.Space]:
+        """(observation, action) spaces of the default variant, from the real env, built once."""
+        if self.name not in _SPACES:
+            env = self.make()
+            _SPACES[self.name] = (env.observation_space, env.action_space)
+            env.close()
+        return _SPACES[self.name]
+
+
 _REGISTRY: dict[str, Task] = {}
+_SPACES: dict[str, tuple[gym.Space, gym.Space]] = {}
 
 
 def register(task: Task) -> Task:

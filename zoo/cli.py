@@ -105,6 +105,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KNOWN_ERRORS as exc:
         print(f"zoo {args.command}: error: {exc}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:  # before training started or after it ended: nothing to save
+        print(f"zoo {args.command}: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -78,10 +78,11 @@ def evaluate_run(path: Path, episodes: int, which: str = runs.MODEL, seed: int |
     stats = path / runs.VECNORMALIZE
     if spec.hyperparams.normalize and not stats.is_file():
         raise ZooError(f"{path} normalises observations but has no {runs.VECNORMALIZE}; retrain it")
-    model = load_model(spec, which=which)
     env = make_vec_env(task, spec.hyperparams, seed=seed if seed is not None else spec.seed + 20_000,
                        n_envs=1, training=False, stats=stats if spec.hyperparams.normalize else None)
     try:
+        # HER models need the env at load time (the buffer is rebuilt around it)
+        model = load_model(spec, env=env, which=which)
         return evaluate(model, env, episodes)
     finally:
         env.close()

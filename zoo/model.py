@@ -27,12 +27,19 @@ def schedule(value: float | str) -> float | Callable[[float], float]:
     return value
 
 
+def check_action_space(task: Task, algo: Algo) -> None:
+    """An algorithm that cannot act in the task's action space, said before any config is read."""
+    action_space = task.spaces()[1]
+    if not algo.accepts(action_space):
+        kind = type(action_space).__name__
+        raise ZooError(f"{algo.name} cannot act in {task.name}'s {kind} action space; "
+                       f"use an algorithm for {kind} actions (zoo tasks shows the default)")
+
+
 def check_compatible(task: Task, algo: Algo, hp: Hyperparams, env: VecEnv) -> None:
     """Refuse combinations SB3 would reject late or silently mis-train, with a line saying why."""
     if not algo.accepts(env.action_space):
-        kind = type(env.action_space).__name__
-        raise ZooError(f"{algo.name} cannot act in {task.name}'s {kind} action space; "
-                       f"use an algorithm for {kind} actions (zoo tasks shows the default)")
+        check_action_space(task, algo)
     is_dict = isinstance(env.observation_space, spaces.Dict)
     if is_dict and hp.policy != "MultiInputPolicy":
         raise ZooError(f"{task.name} has dict observations: set policy: MultiInputPolicy")

@@ -19,7 +19,7 @@ from zoo.config import Hyperparams
 from zoo.envs import make_vec_env
 from zoo.errors import ZooError
 from zoo.evaluate import EvalResult
-from zoo.model import build_model, check_compatible
+from zoo.model import build_model, check_action_space, check_compatible
 
 
 @dataclass(frozen=True)
@@ -61,6 +61,7 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     """
     task = tasks.get(task_name)
     algo = get_algo(algo_name or task.default_algo)
+    check_action_space(task, algo)
     hp = config.load(task.name, algo.name, list(overrides))
     if steps is not None:
         hp = hp.model_copy(update={"n_timesteps": steps})

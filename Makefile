@@ -1,0 +1,47 @@
+# One-command entry points. `make train TASK=cartpole` and `make test` set everything up themselves.
+# torch is installed first from its CPU build (a plain requirement would pull a multi-GB CUDA build).
+
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+TORCH  := torch==2.13.0
+
+TASK  ?= cartpole
+ALGO  ?=
+STEPS ?=
+SEED  ?=
+ARGS  ?=
+RUN   ?=
+EPISODES ?= 10
+
+export MUJOCO_GL ?= egl
+
+.PHONY: install train eval tasks test clean
+
+install: $(STAMP)
+
+# Re-runs only when pyproject.toml changes; otherwise `make install` returns at once.
+$(STAMP): pyproject.toml
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q $(TORCH)
+	$(BIN)/python -m pip install -q -e '.[test]'
+	@touch $(STAMP)
+
+train: install
+	$(BIN)/zoo train $(TASK) $(if $(ALGO),--algo $(ALGO)) $(if $(STEPS),--steps $(STEPS)) \
+		$(if $(SEED),--seed $(SEED)) $(ARGS)
+
+eval: install
+	@test -n "$(RUN)" || { echo "make eval: set RUN=<run folder>, e.g. make eval RUN=runs/cartpole/ppo/<stamp>-s0"; exit 2; }
+	$(BIN)/zoo eval $(RUN) --episodes $(EPISODES) $(ARGS)
+
+tasks: install
+	@$(BIN)/zoo tasks
+
+test: install
+	$(BIN)/python -m pytest $(ARGS)
+
+clean:
+	rm -rf runs .pytest_cache

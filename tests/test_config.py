@@ -1,0 +1,100 @@
+"""Every shipped config validates; mistakes give the documented one-line errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+import tasks
+from zoo import config
+from zoo.algos import ALGOS
+from zoo.errors import ZooError
+
+SHIPPED = [(path.stem, task) for path in sorted(config.HYPERPARAMS_DIR.glob("*.yml"))
+           for task in yaml.safe_load(path.read_text())]
+
+
+@pytest.mark.parametrize(("algo", "task"), SHIPPED, ids=[f"{a}-{t}" for a, t in SHIPPED])
+def test_every_shipped_config_validates(algo: str, task: str) -> None:
+    assert algo in ALGOS
+    tasks.get(task)  # keyed by a registered task name
+    hp = config.load(task, algo)
+    assert hp.n_timesteps > 0
+
+
+def test_every_task_has_a_config_for_its_default_algorithm() -> None:
+    have = config.tasks_with_config()
+    for task in tasks.all_tasks():
+        assert task.default_algo in have.get(task.name, []), task.name
+
+
+def _write(tmp_path: Path, text: str, algo: str = "ppo") -> Path:
+    (tmp_path / f"{algo}.yml").write_text(text)
+    return tmp_path
+
+
+def test_misspelled_key_names_file_key_and_nearest(tmp_path: Path) -> None:
+    d = _write(tmp_path, "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n  learning_rat: 0.001\n")
+    with pytest.raises(ZooError, match=r"ppo\.yml: cartpole: unknown key 'learning_rat' "
+                                       r"\(did you mean: learning_rate"):
+        config.load("cartpole", "ppo", directory=d)
+
+
+def test_misspelled_nested_key(tmp_path: Path) -> None:
+    d = _write(tmp_path, "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n"
+                         "  policy_kwargs: {net_arc: [64]}\n")
+    with pytest.raises(ZooError, match=r"unknown key policy_kwargs\.net_arc \(did you mean: net_arch"):
+        config.load("cartpole", "ppo", directory=d)
+
+
+def test_eval_style_string_is_refused(tmp_path: Path) -> None:
+    d = _write(tmp_path, "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n"
+                         "  policy_kwargs: \"dict(net_arch=[64, 64], activation_fn=nn.ReLU)\"\n")
+    with pytest.raises(ZooError, match="policy_kwargs must be a YAML mapping.*never evaluated"):
+        config.load("cartpole", "ppo", directory=d)
+
+
+def test_unknown_activation_lists_the_choices(tmp_path: Path) -> None:
+    d = _write(tmp_path, "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n"
+                         "  policy_kwargs: {activation_fn: nn.ReLU}\n")
+    with pytest.raises(ZooError, match=r"policy_kwargs\.activation_fn: Input should be 'tanh', 'relu'"):
+        config.load("cartpole", "ppo", directory=d)
+
+
+def test_python_tags_are_refused(tmp_path: Path) -> None:
+    d = _write(tmp_path, "cartpole: !!python/object/apply:os.system ['echo owned']\n")
+    with pytest.raises(ZooError, match=r"ppo\.yml: not valid YAML"):
+        config.load("cartpole", "ppo", directory=d)
+
+
+def test_parameter_the_algorithm_lacks(tmp_path: Path) -> None:
+    d = _write(tmp_path, "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n  buffer_size: 100\n")
+    with pytest.raises(ZooError, match="'buffer_size' is not a parameter of PPO"):
+        config.load("cartpole", "ppo", directory=d)
+
+
+def test_wrong_type_names_the_key(tmp_path: Path) -> None:
+    d = _write(tmp_path, "cartpole:\n  n_timesteps: lots\n  policy: MlpPolicy\n")
+    with pytest.raises(ZooError, match="cartpole: n_timesteps: .*got 'lots'"):
+        config.load("cartpole", "ppo", directory=d)
+
+
+def test_missing_config_lists_algorithms_that_have_one() -> None:
+    with pytest.raises(ZooError, match="no td3 config for task 'hand-manipulate'.*: sac, tqc"):
+        config.load("hand-manipulate", "td3")
+
+
+def test_overrides_apply_and_nest() -> None:
+    hp = config.load("cartpole", "ppo", ["learning_rate=3e-4", "policy_kwargs.net_arch=[32, 32]",
+                                         "n_envs=2"])
+    assert hp.learning_rate == pytest.approx(3e-4)
+    assert hp.policy_kwargs.net_arch == [32, 32]
+    assert hp.n_envs == 2
+    assert config.load("cartpole", "ppo", ["learning_rate=lin_0.01"]).learning_rate == "lin_0.01"
+
+
+def test_unknown_override_key_suggests_nearest() -> None:
+    with pytest.raises(ZooError, match=r"--set 'n_step=64': unknown key 'n_step' \(did you mean: n_steps"):
+        config.load("cartpole", "ppo", ["n_step=64"])

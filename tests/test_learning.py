@@ -1,0 +1,54 @@
+"""Learning tests: shipped configs must learn, asserted on a fresh deterministic evaluation."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import tasks
+from tests.conftest import ROOT
+from zoo import runs
+from zoo.envs import make_vec_env
+from zoo.evaluate import evaluate_run, load_model
+from zoo.train import train
+
+FETCH_REACH_STEPS = 4_000  # the shipped config solves FetchReach by ~3,000 steps
+
+
+def test_cartpole_ppo_reaches_500_with_shipped_defaults(tmp_path: Path) -> None:
+    result = train("cartpole", runs_dir=tmp_path, quiet=True)
+    fresh = evaluate_run(result.run, episodes=10, seed=12_345)  # unseen seed, final model
+    assert fresh.mean == 500.0, fresh.line()
+
+
+def test_fetch_reach_sac_her_succeeds(tmp_path: Path) -> None:
+    result = train("fetch-reach", "sac", steps=FETCH_REACH_STEPS, runs_dir=tmp_path, quiet=True)
+    fresh = evaluate_run(result.run, episodes=20, seed=12_345)
+    assert fresh.success_rate >= 0.9, fresh.line()
+
+
+def test_ctrl_c_stops_hand_manipulate_cleanly_and_saves(tmp_path: Path) -> None:
+    cmd = [sys.executable, "-m", "zoo.cli", "train", "hand-manipulate", "--runs-dir", str(tmp_path),
+           "--set", "learning_starts=200", "--quiet"]
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    deadline = time.monotonic() + 120
+    while not list(tmp_path.rglob("events.out.tfevents.*")) and time.monotonic() < deadline:
+        time.sleep(0.5)
+    time.sleep(8)  # past learning_starts: gradient updates are running
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err, err
+    assert "interrupted at" in out + err
+    run = Path(out.strip().splitlines()[-1])
+    spec = runs.load_run(run)
+    env = make_vec_env(tasks.get(spec.task), spec.hyperparams, seed=0, training=False,
+                       stats=run / runs.VECNORMALIZE)
+    model = load_model(spec, env=env)
+    assert model.num_timesteps > 200  # the model so far, not an untrained one
+    assert evaluate_run(run, episodes=1).returns  # and the folder evaluates as it is

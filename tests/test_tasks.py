@@ -1,0 +1,100 @@
+"""One test sweeps every registered task on the real simulator (dm_control's suite_test style)."""
+
+from __future__ import annotations
+
+import itertools
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import tasks
+from tasks.hands import manipulate_env_id
+
+ALL = [t.name for t in tasks.all_tasks()]
+EXPECTED = {
+    "cartpole", "cartpole-swingup", "inverted-pendulum", "half-cheetah", "hopper", "walker", "ant",
+    "humanoid", "walker-walk", "cheetah-run", "hand-reach", "hand-manipulate", "adroit-door",
+    "adroit-hammer", "adroit-pen", "adroit-relocate", "fetch-reach", "fetch-push", "fetch-slide",
+    "fetch-pick-place", "pong", "breakout",
+}
+
+
+def test_registry_holds_the_22_tasks() -> None:
+    assert set(ALL) == EXPECTED and len(ALL) == 22
+
+
+def _finite(obs) -> bool:
+    if isinstance(obs, dict):
+        return all(_finite(v) for v in obs.values())
+    return bool(np.all(np.isfinite(obs)))
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_every_task_builds_resets_and_steps(name: str) -> None:
+    task = tasks.get(name)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        env = task.make()
+    obs, info = env.reset(seed=0)
+    env.action_space.seed(0)
+    assert env.observation_space.contains(obs), f"{name}: reset observation outside its space"
+    for _ in range(5):
+        obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+        assert env.observation_space.contains(obs), f"{name}: observation outside its space"
+        assert _finite(obs), f"{name}: non-finite observation"
+        assert np.isfinite(reward), f"{name}: non-finite reward {reward}"
+        if task.success:
+            assert "is_success" in info, f"{name} claims a success signal but info has none"
+        if terminated or truncated:
+            obs, info = env.reset()
+    if task.goal_conditioned:
+        assert isinstance(env.observation_space, gym.spaces.Dict)
+        assert {"achieved_goal", "desired_goal"} <= set(env.observation_space.spaces)
+        assert hasattr(env.unwrapped, "compute_reward")
+    env.close()
+
+
+def test_atari_uses_no_double_frame_skip() -> None:
+    env = tasks.get("pong").make()
+    ale_env = env.unwrapped
+    assert ale_env._frameskip == 4  # ALE v5 repeats each action 4 frames itself
+    names = []
+    layer = env
+    while isinstance(layer, gym.Wrapper):
+        names.append(type(layer).__name__)
+        layer = layer.env
+    assert "MaxAndSkipEnv" not in names, names
+    assert env.observation_space.shape == (84, 84, 1)
+    env.close()
+
+
+def test_every_hand_manipulate_variant_is_a_real_env_id() -> None:
+    from tasks import _gym  # registers gymnasium_robotics
+
+    _gym.make("HandReach-v3").close()
+    targets = {"block": ["rotate-z", "rotate-parallel", "rotate-xyz", "full"],
+               "egg": ["rotate-xyz", "full"], "pen": ["rotate-xyz", "full"]}
+    for obj, names in targets.items():
+        for target, dense, touch in itertools.product(names, [False, True], ["none", "boolean", "continuous"]):
+            env_id = manipulate_env_id(obj, target, dense, touch)
+            assert env_id in gym.registry, env_id
+
+
+def test_task_options_build_the_variant() -> None:
+    env = tasks.get("hand-manipulate").make(object="egg", target="full", dense=True)
+    assert env.spec.id == "HandManipulateEggDense-v1"
+    env.close()
+    env = tasks.get("fetch-push").make(dense=True)
+    assert env.spec.id == "FetchPushDense-v4"
+    env.close()
+
+
+def test_unknown_task_and_option_suggest_the_nearest() -> None:
+    with pytest.raises(tasks.TaskError, match="did you mean: hand-manipulate"):
+        tasks.get("hand-manipulat")
+    with pytest.raises(tasks.TaskError, match="has no option 'dens'.*did you mean: dense"):
+        tasks.get("fetch-reach").make(dens=True)
+    with pytest.raises(tasks.TaskError, match="target for the egg must be one of rotate-xyz, full"):
+        tasks.get("hand-manipulate").make(object="egg")
