@@ -17,7 +17,7 @@ EPISODES ?= 10
 
 export MUJOCO_GL ?= egl
 
-.PHONY: install train eval tasks test clean
+.PHONY: install train eval tasks test bench clean
 
 install: $(STAMP)
 
@@ -42,6 +42,9 @@ tasks: install
 
 test: install
 	$(BIN)/python -m pytest $(ARGS)
+
+bench: install
+	$(BIN)/python benchmarks/throughput.py
 
 clean:
 	rm -rf runs .pytest_cache

@@ -1,10 +1,12 @@
 # TQC (sb3-contrib). Sources: RL Zoo hyperparams/tqc.yml (MuJoCo, Fetch and Shadow hand with HER).
 # hand-manipulate is sized for a 2-core CPU: RL Zoo's 3x512 nets and 2048 batches run about
-# 4x slower per step here; 3x256 and 512 keep the same recipe at a rate a CPU can sustain.
+# 4x slower per step here; 3x256 nets, 512 batches and two envs per gradient step (an update-to-data
+# ratio of 0.5; Plappert et al. used 0.2 per worker) keep the recipe at a rate a CPU can sustain.
 
 hand-manipulate: &her
   n_timesteps: !!float 1e6
   policy: MultiInputPolicy
+  n_envs: 2
   normalize: {norm_obs: true, norm_reward: false}
   buffer_size: 1000000
   batch_size: 512

@@ -19,7 +19,12 @@ def _build(env_id: str, render_mode: str | None = None, **kwargs: Any) -> gym.En
     render_kwargs = {"render_kwargs": {"width": 240, "height": 240}} if render_mode else {}
     env = _gym.make(env_id, render_mode=render_mode, **render_kwargs, **kwargs)
     env = gym.wrappers.FlattenObservation(env)
-    return gym.wrappers.DtypeObservation(env, np.float32)
+    space = gym.spaces.Box(-np.inf, np.inf, env.observation_space.shape, np.float32)
+    return gym.wrappers.TransformObservation(env, _to_float32, space)
+
+
+def _to_float32(obs: np.ndarray) -> np.ndarray:
+    return obs.astype(np.float32)
 
 
 for name, domain_task, family, what in [

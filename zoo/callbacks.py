@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 from stable_baselines3.common.callbacks import BaseCallback
@@ -41,8 +42,9 @@ class Progress(BaseCallback):
             self.bar.close()
 
     def write(self, line: str) -> None:
-        """Print a line above the bar without breaking it."""
-        tqdm.write(line) if not self.disable else print(line, flush=True)
+        """Print a line above the bar without breaking it (nothing when the bar is disabled)."""
+        if not self.disable:
+            tqdm.write(line)
 
 
 def save_model(model, run: Path, name: str = runs.MODEL) -> None:
@@ -62,8 +64,11 @@ class Evaluation(BaseCallback):
     logs ``eval/*`` to TensorBoard and prints one line.
     """
 
-    def __init__(self, eval_env: VecEnv, run: Path, every: int, episodes: int, progress: Progress) -> None:
+    def __init__(self, eval_env: VecEnv, run: Path, every: int, episodes: int, progress: Progress,
+                 on_eval: Callable[[EvalResult, int], None] | None = None) -> None:
         super().__init__()
+        self.on_eval = on_eval
+        self.history: list[tuple[int, EvalResult]] = []
         self.eval_env = eval_env
         self.run = run
         self.every = every
@@ -101,6 +106,9 @@ class Evaluation(BaseCallback):
         if has_success:
             self.logger.record("eval/success_rate", result.success_rate)
         self.progress.write(f"eval @ {self.num_timesteps:>9,d} steps: {result.line()}")
+        self.history.append((self.num_timesteps, result))
+        if self.on_eval is not None:
+            self.on_eval(result, self.num_timesteps)
         return result
 
     def _write_csv(self) -> None:

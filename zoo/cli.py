@@ -54,7 +54,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a hyperparameter, e.g. --set learning_rate=0.001 "
                         "--set policy_kwargs.net_arch=[64,64] --set env_kwargs.dense=true")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--config", type=Path, metavar="FILE",
+                   help="read the task's block from this YAML file (e.g. one written by zoo tune --export) "
+                        "instead of hyperparams/<algo>.yml")
+    p.add_argument("--quiet", action="store_true", help="no progress bar and no evaluation lines")
 
     p = sub.add_parser("eval", help="evaluate a run's saved model on fresh episodes")
     p.add_argument("run", type=Path, help="run folder printed by `zoo train`")
@@ -63,6 +66,37 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=non_negative_int, help="evaluation seed (default: run seed + 20000)")
 
     sub.add_parser("tasks", help="list every registered task")
+
+    p = sub.add_parser("tune", help="Optuna search: TPE + pruning, embedded journal or a database")
+    p.add_argument("task", nargs="?", help="task name (see `zoo tasks`)")
+    p.add_argument("--algo", help="algorithm (default: the task's default)")
+    p.add_argument("--trials", type=positive_int, default=20,
+                   help="the study's target of complete-or-pruned trials, shared by all workers (default 20)")
+    p.add_argument("--steps", type=positive_int, help="training steps per trial (default: the config's)")
+    p.add_argument("--storage", help="database URL (postgresql+psycopg://user:pw@host/db, sqlite:///f.db) "
+                                     "or a .log journal file; default: runs/tune/<study>/journal.log")
+    p.add_argument("--study", help="study name (default: <task>-<algo>)")
+    p.add_argument("--seeds", type=positive_int, default=1, help="seeds per trial, averaged (default 1)")
+    p.add_argument("--metric", choices=["return", "success"], default="return")
+    p.add_argument("--pruner", choices=["median", "halving", "none"], default="median")
+    p.add_argument("--evaluations", type=positive_int, default=5, help="evaluations per trial (default 5)")
+    p.add_argument("--multi-objective", action="store_true", help="maximise the metric, minimise wall time")
+    p.add_argument("--timeout", type=positive_int, help="stop starting trials after this many seconds")
+    p.add_argument("--resume", action="store_true", help="fail unless the study already exists")
+    p.add_argument("--heartbeat", type=positive_int, default=60,
+                   help="database heartbeat seconds; a silent worker's trial is retried after 2x this")
+    p.add_argument("--sampler-seed", type=non_negative_int, help="seed of the TPE sampler")
+    p.add_argument("--runs-dir", type=Path, default=Path("runs"), help="root of runs/tune/<study>/")
+    p.add_argument("--export", metavar="RUN_OR_STUDY",
+                   help="write the best trial (or a run's) config as a hyperparams block, then exit")
+    p.add_argument("--out", type=Path, help="with --export: the file to write")
+    p.add_argument("--describe", metavar="ALGO", help="print ALGO's search space, then exit")
+
+    p = sub.add_parser("dashboard", help="optuna-dashboard on a study, bound to 127.0.0.1")
+    p.add_argument("study", nargs="?", help="study folder (runs/tune/<study>) when no --storage")
+    p.add_argument("--storage", help="database URL instead of a study folder's journal")
+    p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
+    p.add_argument("--port", type=positive_int, default=8080)
     return parser
 
 
@@ -70,7 +104,7 @@ def _train(args: argparse.Namespace) -> int:
     from zoo.train import train
 
     result = train(args.task, args.algo, args.steps, args.seed, args.runs_dir, args.overrides,
-                   quiet=args.quiet, argv=["zoo", *sys.argv[1:]])
+                   quiet=args.quiet, argv=["zoo", *sys.argv[1:]], config_file=args.config)
     if result.final is not None:
         print(f"final: {result.final.line()} at {result.steps:,d} steps")
     print(result.run)
@@ -93,7 +127,50 @@ def _tasks(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks}
+def _tune(args: argparse.Namespace) -> int:
+    if args.describe:
+        from zoo import spaces
+        from zoo.algos import get_algo
+
+        get_algo(args.describe)
+        print("\n".join(spaces.describe(args.describe.lower(), goal=True)))
+        return 0
+    if args.export:
+        from zoo.tune_report import export
+
+        path = export(args.export, args.storage, args.runs_dir, args.out)
+        print(path.read_text(), end="")
+        print(path)
+        return 0
+    if not args.task:
+        from zoo.errors import ZooError
+
+        raise ZooError("give a TASK to tune, or --export RUN_OR_STUDY, or --describe ALGO")
+    import tasks
+    from zoo.tune import TuneSpec, study_dir, summary, tune
+    from zoo.tune_report import report
+
+    algo = args.algo or tasks.get(args.task).default_algo
+    spec = TuneSpec(task=args.task, algo=algo.lower(), trials=args.trials, steps=args.steps,
+                    seeds=args.seeds, metric=args.metric, pruner=args.pruner,
+                    evaluations=args.evaluations, multi_objective=args.multi_objective)
+    study = tune(spec, args.runs_dir, args.study, args.storage, args.resume, args.timeout,
+                 args.heartbeat, args.sampler_seed)
+    folder = study_dir(args.runs_dir, study.study_name)
+    for path in report(study, folder):
+        print(f"wrote {path}")
+    print(summary(study))
+    print(folder)
+    return 0
+
+
+def _dashboard(args: argparse.Namespace) -> int:
+    from zoo.dashboard import serve
+
+    return serve(args.study, args.storage, args.host, args.port)
+
+
+COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "tune": _tune, "dashboard": _dashboard}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -253,33 +253,56 @@ def parse_override(item: str) -> tuple[list[str], Any]:
     return key.split("."), value
 
 
-def apply_overrides(block: dict[str, Any], items: list[str]) -> dict[str, Any]:
-    """Return ``block`` with each ``--set`` override applied; unknown keys fail with a hint."""
+def merge(block: dict[str, Any], updates: dict[str, Any], source: str = "update") -> dict[str, Any]:
+    """``block`` with ``updates`` applied; a mapping value updates the mapping under its key
+    (``{"policy_kwargs": {"net_arch": [64]}}`` keeps the block's other policy kwargs)."""
     merged = {k: (dict(v) if isinstance(v, dict) else v) for k, v in block.items()}
-    for item in items:
-        path, value = parse_override(item)
-        if path[0] not in Hyperparams.model_fields:
-            raise ZooError(f"--set {item!r}: unknown key {path[0]!r}"
-                           f"{nearest(path[0], Hyperparams.model_fields)}")
-        if len(path) == 1:
-            merged[path[0]] = value
-        elif len(path) == 2:
-            inner = merged.get(path[0])
-            merged[path[0]] = {**(inner if isinstance(inner, dict) else {}), path[1]: value}
+    for key, value in updates.items():
+        if key not in Hyperparams.model_fields:
+            raise ZooError(f"{source}: unknown key {key!r}{nearest(key, Hyperparams.model_fields)}")
+        inner = merged.get(key)
+        if isinstance(value, dict) and isinstance(inner, dict):
+            merged[key] = {**inner, **value}
         else:
-            raise ZooError(f"--set {item!r}: keys nest at most one level (outer.inner=value)")
+            merged[key] = value
     return merged
 
 
+def apply_overrides(block: dict[str, Any], items: list[str]) -> dict[str, Any]:
+    """Return ``block`` with each ``--set`` override applied; unknown keys fail with a hint."""
+    for item in items:
+        path, value = parse_override(item)
+        if len(path) > 2:
+            raise ZooError(f"--set {item!r}: keys nest at most one level (outer.inner=value)")
+        update = {path[0]: value} if len(path) == 1 else {path[0]: {path[1]: value}}
+        block = merge(block, update, f"--set {item!r}")
+    return block
+
+
 def load(task: str, algo_name: str, overrides: list[str] | None = None,
-         directory: Path = HYPERPARAMS_DIR) -> Hyperparams:
-    """The validated config of ``task`` for ``algo_name`` with ``--set`` overrides applied."""
+         directory: Path = HYPERPARAMS_DIR, updates: dict[str, Any] | None = None,
+         file: Path | None = None) -> Hyperparams:
+    """The validated config of ``task`` for ``algo_name``.
+
+    :param overrides: ``--set key=value`` strings, applied last.
+    :param updates: a mapping of keys to apply first (an Optuna trial's sample).
+    :param file: a YAML file of the same layout to read instead of ``hyperparams/<algo>.yml``
+        (an exported tuning result, say).
+    """
     algo = get_algo(algo_name)
-    path = config_path(algo.name, directory)
+    path = file or config_path(algo.name, directory)
+    if file is not None and not file.is_file():
+        raise ZooError(f"config file {str(file)!r} does not exist")
     blocks = read_yaml(path) if path.exists() else {}
     if not isinstance(blocks, dict) or task not in blocks:
+        if file is not None:
+            raise ZooError(f"{file} has no block for task {task!r}; its tasks: "
+                           f"{', '.join(map(str, blocks)) if isinstance(blocks, dict) else 'none'}")
         have = tasks_with_config(directory).get(task, [])
         choice = f"algorithms with a config for it: {', '.join(have)}" if have else "no algorithm has one"
         raise ZooError(f"no {algo.name} config for task {task!r} in {path}; {choice}")
-    block = apply_overrides(blocks[task] or {}, overrides or [])
+    block = blocks[task] or {}
+    if not isinstance(block, dict):
+        raise ZooError(f"{path.name}: {task}: expected a mapping of hyperparameters")
+    block = apply_overrides(merge(block, updates or {}), overrides or [])
     return validate(block, algo, f"{path.name}: {task}")

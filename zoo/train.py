@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import os
 import signal
-from collections.abc import Sequence
+import sys
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from types import FrameType
+from typing import Any
 
 import torch
 
@@ -24,10 +26,13 @@ from zoo.model import build_model, check_action_space, check_compatible
 
 @dataclass(frozen=True)
 class TrainResult:
+    """What a finished (or interrupted) training run left behind."""
+
     run: Path
     steps: int
     final: EvalResult | None
     interrupted: bool
+    evaluations: tuple[tuple[int, EvalResult], ...] = ()
 
 
 def default_threads(algo: Algo, hp: Hyperparams) -> int:
@@ -53,33 +58,50 @@ def _raise_interrupt(signum: int, frame: FrameType | None) -> None:
 
 def train(task_name: str, algo_name: str | None = None, steps: int | None = None, seed: int = 0,
           runs_dir: Path = Path("runs"), overrides: Sequence[str] = (), quiet: bool = False,
-          argv: list[str] | None = None) -> TrainResult:
+          argv: list[str] | None = None, config_file: Path | None = None,
+          updates: dict[str, Any] | None = None,
+          on_eval: Callable[[EvalResult, int], None] | None = None) -> TrainResult:
     """Train ``task_name`` with its tuned config and write a complete run folder.
 
     Everything that can be wrong with the request is checked before the run folder is created.
     Ctrl-C (or SIGTERM) stops training cleanly and saves the model so far.
+
+    :param config_file: read the task's block from this YAML file instead of ``hyperparams/``.
+    :param updates: hyperparameters applied over the config before ``overrides`` (a tuning trial).
+    :param on_eval: called after every periodic evaluation with the result and the step; an
+        exception it raises (``optuna.TrialPruned``) stops training and propagates.
     """
     task = tasks.get(task_name)
     algo = get_algo(algo_name or task.default_algo)
     check_action_space(task, algo)
-    hp = config.load(task.name, algo.name, list(overrides))
+    hp = config.load(task.name, algo.name, list(overrides), updates=updates, file=config_file)
     if steps is not None:
         hp = hp.model_copy(update={"n_timesteps": steps})
     torch.set_num_threads(hp.torch_threads or default_threads(algo, hp))
     device = resolve_device(hp.device)
 
     env = make_vec_env(task, hp, seed)
-    check_compatible(task, algo, hp, env)
     eval_env = make_vec_env(task, hp, seed + 10_000, n_envs=1, training=False)
-    model = build_model(algo, hp, env, seed, device)
+    try:
+        check_compatible(task, algo, hp, env)
+        model = build_model(algo, hp, env, seed, device)
+        return _learn(task.name, algo, hp, seed, device, model, eval_env, runs_dir, quiet, argv, on_eval)
+    finally:
+        env.close()
+        eval_env.close()
 
-    run = runs.new_run_dir(runs_dir, task.name, algo.name, seed)
-    runs.write_run_files(runs.RunSpec(run, task.name, algo.name, seed, hp), device, argv)
+
+def _learn(task: str, algo: Algo, hp: Hyperparams, seed: int, device: str, model, eval_env,
+           runs_dir: Path, quiet: bool, argv: list[str] | None,
+           on_eval: Callable[[EvalResult, int], None] | None) -> TrainResult:
+    """Create the run folder and train into it."""
+    run = runs.new_run_dir(runs_dir, task, algo.name, seed)
+    runs.write_run_files(runs.RunSpec(run, task, algo.name, seed, hp), device, argv)
     model.tensorboard_log = str(run / "tb")
 
     progress = Progress(hp.n_timesteps, disable=quiet)
     evaluation = Evaluation(eval_env, run, every=min(hp.eval_freq, hp.n_timesteps),
-                            episodes=hp.eval_episodes, progress=progress)
+                            episodes=hp.eval_episodes, progress=progress, on_eval=on_eval)
     callbacks = [progress, evaluation, Checkpoint(run, hp.checkpoint_freq)]
     interrupted = False
     previous = signal.signal(signal.SIGTERM, _raise_interrupt)
@@ -87,14 +109,14 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
         model.learn(total_timesteps=hp.n_timesteps, callback=callbacks, tb_log_name=algo.cls)
     except KeyboardInterrupt:
         interrupted = True
-        progress._on_training_end()
     finally:
         signal.signal(signal.SIGTERM, previous)
+        progress._on_training_end()
     save_model(model, run)
     if not interrupted and evaluation.last_eval != model.num_timesteps:
         evaluation.run_evaluation()
     if interrupted:
-        progress.write(f"interrupted at {model.num_timesteps:,d} steps; model saved to {run / runs.MODEL}")
-    env.close()
-    eval_env.close()
-    return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest, interrupted=interrupted)
+        print(f"interrupted at {model.num_timesteps:,d} steps; model saved to {run / runs.MODEL}",
+              file=sys.stderr, flush=True)
+    return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest,
+                       interrupted=interrupted, evaluations=tuple(evaluation.history))

@@ -1,0 +1,115 @@
+"""Training throughput per task family, and CartPole's time to solve, with the shipped configs.
+
+Trains each family's representative task for a short budget and writes
+``benchmarks/results/throughput.csv``: env steps/s of training (updates included) beside the raw
+simulator rate with random actions. Then trains CartPole with its shipped PPO config on three seeds
+and writes ``benchmarks/results/time_to_solve.csv``: the steps and wall-clock seconds until the
+periodic deterministic 10-episode evaluation first reaches 500. Run with ``make bench``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+import tempfile
+import time
+import warnings
+from pathlib import Path
+
+import torch
+
+import tasks
+from zoo.train import train
+
+CASES = [  # (task, algo, steps)
+    ("cartpole", "ppo", 20_000),
+    ("inverted-pendulum", "ppo", 10_000),
+    ("half-cheetah", "sac", 3_000),
+    ("cartpole-swingup", "sac", 3_000),
+    ("fetch-reach", "sac", 3_000),
+    ("hand-manipulate", "tqc", 2_000),
+    ("adroit-door", "sac", 3_000),
+    ("pong", "ppo", 4_096),
+]
+RESULTS = Path(__file__).resolve().parent / "results"
+SOLVE_SEEDS = (0, 1, 2)
+
+
+def raw_rate(task_name: str, seconds: float = 3.0) -> float:
+    """Simulator steps/s with random actions (one env, no learning)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        env = tasks.get(task_name).make()
+    env.reset(seed=0)
+    n, start = 0, time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+        n += 1
+        if terminated or truncated:
+            env.reset()
+    env.close()
+    return n / (time.perf_counter() - start)
+
+
+def write_csv(path: Path, rows: list[dict]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    print(f"wrote {path}", file=sys.stderr)
+
+
+def time_to_solve(seed: int, threshold: float = 500.0) -> dict:
+    """Steps and seconds until CartPole's periodic evaluation first reaches ``threshold``."""
+    with tempfile.TemporaryDirectory() as tmp:
+        result = train("cartpole", "ppo", seed=seed, runs_dir=Path(tmp), quiet=True)
+        with (result.run / "evaluations.csv").open() as fh:
+            solved = next((r for r in csv.DictReader(fh) if float(r["mean_return"]) >= threshold), None)
+    return {"task": "cartpole", "algo": "ppo", "seed": seed, "threshold": threshold,
+            "solved_at_steps": solved["timesteps"] if solved else "",
+            "solved_at_wall_s": solved["wall_s"] if solved else ""}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--only", nargs="*", help="measure only these tasks' throughput (merged into the CSV)")
+    parser.add_argument("--skip-solve", action="store_true", help="skip CartPole's time to solve")
+    args = parser.parse_args()
+    rows = []
+    for task, algo, steps in CASES:
+        if args.only is not None and task not in args.only:
+            continue
+        threads = torch.get_num_threads()
+        with tempfile.TemporaryDirectory() as tmp:
+            # learning starts after 200 steps (HER needs whole episodes) and evaluation is pushed past the budget: pure training rate
+            start = time.perf_counter()
+            result = train(task, algo, steps=steps, runs_dir=Path(tmp), quiet=True,
+                           overrides=[f"eval_freq={10 * steps}", "eval_episodes=1"]
+                           + (["learning_starts=200"] if algo in ("sac", "tqc") else []))
+            wall = time.perf_counter() - start
+        row = {"task": task, "family": tasks.get(task).family, "algo": algo,
+               "steps": result.steps, "wall_s": round(wall, 1),
+               "train_steps_per_s": round(result.steps / wall, 1),
+               "raw_env_steps_per_s": round(raw_rate(task)), "torch_threads": torch.get_num_threads()}
+        torch.set_num_threads(threads)
+        rows.append(row)
+        print(row, flush=True)
+    if args.only is not None and (RESULTS / "throughput.csv").exists():
+        with (RESULTS / "throughput.csv").open() as fh:
+            kept = [r for r in csv.DictReader(fh) if r["task"] not in args.only]
+        order = [c[0] for c in CASES]
+        rows = sorted(kept + rows, key=lambda r: order.index(r["task"]))
+    if rows:
+        write_csv(RESULTS / "throughput.csv", rows)
+    if args.skip_solve:
+        return
+    solves = [time_to_solve(seed) for seed in SOLVE_SEEDS]
+    for row in solves:
+        print(row, flush=True)
+    write_csv(RESULTS / "time_to_solve.csv", solves)
+
+
+if __name__ == "__main__":
+    main()

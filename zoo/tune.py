@@ -1,0 +1,214 @@
+"""tune(task, algo, ...) -> an Optuna study: TPE sampling, pruning on periodic evaluations.
+
+A trial samples hyperparameters from ``zoo.spaces``, applies them over the task's shipped config,
+trains on ``seeds`` seeds with ``zoo.train.train`` and scores the mean true return (or success
+rate) of the last evaluations. ``--trials N`` is the study's target of complete-or-pruned trials,
+shared by every worker on the same storage, so a rerun resumes and a larger N extends.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+import optuna
+from optuna.study import MaxTrialsCallback
+from optuna.trial import TrialState
+
+import tasks
+from zoo import config, runs, spaces
+from zoo.algos import get_algo
+from zoo.errors import ZooError
+from zoo.evaluate import EvalResult
+from zoo.storage import existing_studies, masked, open_storage
+from zoo.train import train
+
+DONE = (TrialState.COMPLETE, TrialState.PRUNED)
+LAST_EVALS = 2  # the objective averages the last evaluations, not the single final one
+
+
+class Diverged(Exception):
+    """Training produced NaN or inf (loss, action, return)."""
+
+
+class Surplus(Exception):
+    """The study already has enough finished and live trials; this one is not needed."""
+
+
+def _surplus(trial: optuna.Trial, target: int) -> bool:
+    """Would this trial overshoot the target? Stale trials were already failed and re-queued by
+    Optuna (heartbeat) before this trial started, so running ones here are alive."""
+    others = [t for t in trial.study.get_trials(deepcopy=False) if t.number != trial.number]
+    busy = sum(t.state in (*DONE, TrialState.RUNNING, TrialState.WAITING) for t in others)
+    return busy >= target
+
+
+@dataclass(frozen=True)
+class TuneSpec:
+    """What a study is asked to do; recorded in the study's user attributes."""
+
+    task: str
+    algo: str
+    trials: int
+    steps: int | None = None
+    seeds: int = 1
+    metric: Literal["return", "success"] = "return"
+    pruner: Literal["median", "halving", "none"] = "median"
+    evaluations: int = 5
+    multi_objective: bool = False
+
+
+def score(result: EvalResult, metric: str) -> float:
+    return result.success_rate if metric == "success" else result.mean
+
+
+def _pruner(name: str, evaluations: int) -> optuna.pruners.BasePruner:
+    if name == "median":
+        return optuna.pruners.MedianPruner(n_startup_trials=3, n_warmup_steps=max(1, evaluations // 3))
+    if name == "halving":
+        return optuna.pruners.SuccessiveHalvingPruner(min_resource=1, reduction_factor=3)
+    return optuna.pruners.NopPruner()
+
+
+def study_dir(runs_dir: Path, name: str) -> Path:
+    return runs_dir / "tune" / name
+
+
+def objective(spec: TuneSpec, runs_dir: Path):
+    """The function Optuna calls once per trial."""
+    task = tasks.get(spec.task)
+    base = config.load(spec.task, spec.algo)
+    steps = spec.steps or base.n_timesteps
+    eval_freq = max(1, steps // spec.evaluations)
+
+    def run(trial: optuna.Trial) -> float | tuple[float, float]:
+        if _surplus(trial, spec.trials):
+            trial.set_user_attr("reason", "not needed: the study has its trials")
+            trial.study.stop()
+            raise Surplus
+        sampled = spaces.SPACES[spec.algo](trial, base.n_envs, task.goal_conditioned)
+        # exported as the shipped block with the sampled values: the full budget, not the trial's
+        trial.set_user_attr("config", runs.resolved(config.load(spec.task, spec.algo, updates=sampled)))
+        updates = config.merge(sampled, {"n_timesteps": steps, "eval_freq": eval_freq})
+        start, scores = time.monotonic(), []
+        for k in range(spec.seeds):
+            def report(result: EvalResult, step: int, first_seed: bool = k == 0) -> None:
+                value = score(result, spec.metric)
+                if not math.isfinite(result.mean):
+                    raise Diverged(f"non-finite evaluation return {result.mean} at step {step}")
+                if first_seed and not spec.multi_objective:
+                    trial.report(value, step)
+                    if trial.should_prune():
+                        raise optuna.TrialPruned(f"pruned at step {step} with {value:.3f}")
+
+            try:
+                result = train(spec.task, spec.algo, seed=k, updates=updates, quiet=True,
+                               runs_dir=study_dir(runs_dir, trial.study.study_name) / "trials",
+                               on_eval=report)
+            except (Diverged, ValueError, RuntimeError) as exc:
+                if not isinstance(exc, Diverged) and "nan" not in str(exc).lower():
+                    raise
+                reason = f"diverged: {str(exc).splitlines()[0][:200]}"
+                trial.set_user_attr("reason", reason)
+                raise optuna.TrialPruned(reason) from None
+            trial.set_user_attr(f"run_seed{k}", str(result.run))
+            last = [score(r, spec.metric) for _, r in result.evaluations[-LAST_EVALS:]]
+            scores.append(float(np.mean(last)))
+        value = float(np.mean(scores))
+        if spec.multi_objective:
+            return value, time.monotonic() - start
+        return value
+
+    return run
+
+
+def _check_same_spec(study: optuna.Study, spec: TuneSpec) -> None:
+    made_for = study.user_attrs.get("task"), study.user_attrs.get("algo")
+    if made_for != (None, None) and made_for != (spec.task, spec.algo):
+        raise ZooError(f"study {study.study_name!r} tunes {made_for[1]} on {made_for[0]}, not "
+                       f"{spec.algo} on {spec.task}; pick another --study name")
+
+
+def open_study(spec: TuneSpec, runs_dir: Path, name: str, storage_url: str | None,
+               resume: bool = False, heartbeat: int = 60, seed: int | None = None) -> optuna.Study:
+    """Create the study, or load it when it exists (``resume`` demands that it exists)."""
+    folder = study_dir(runs_dir, name)
+    storage = open_storage(storage_url, folder, heartbeat)
+    names = existing_studies(storage)
+    if resume and name not in names:
+        raise ZooError(f"no study {name!r} to resume in {masked(storage_url) if storage_url else folder}; "
+                       f"existing studies: {', '.join(names) or 'none'}")
+    directions = ["maximize", "minimize"] if spec.multi_objective else ["maximize"]
+    sampler = optuna.samplers.TPESampler(n_startup_trials=5, multivariate=True, seed=seed)
+    study = optuna.create_study(storage=storage, study_name=name, directions=directions,
+                                sampler=sampler, pruner=_pruner(spec.pruner, spec.evaluations),
+                                load_if_exists=True)
+    _check_same_spec(study, spec)
+    for key, value in {"task": spec.task, "algo": spec.algo, "metric": spec.metric}.items():
+        study.set_user_attr(key, value)
+    folder.mkdir(parents=True, exist_ok=True)
+    runs.write_yaml(folder / "study.yml", {
+        "study": name, "task": spec.task, "algo": spec.algo, "metric": spec.metric,
+        "storage": masked(storage_url) if storage_url else runs_dir_relative(folder),
+        "multi_objective": spec.multi_objective})
+    return study
+
+
+def runs_dir_relative(folder: Path) -> str:
+    return str(folder / "journal.log")
+
+
+def done_count(study: optuna.Study) -> int:
+    return len(study.get_trials(deepcopy=False, states=DONE))
+
+
+def print_trial(study: optuna.Study, trial: optuna.trial.FrozenTrial) -> None:
+    """One progress line per finished trial."""
+    state = trial.state.name.lower()
+    if trial.values:
+        value = ", ".join(f"{v:.3f}" for v in trial.values)
+    else:
+        value = trial.user_attrs.get("reason", "")
+    line = f"trial {trial.number:>3d} {state:<8s} {value}  [{done_count(study)} done]"
+    if len(study.directions) == 1 and done_count(study) and any(
+            t.state == TrialState.COMPLETE for t in study.get_trials(deepcopy=False)):
+        line += f"  best {study.best_value:.3f} (trial {study.best_trial.number})"
+    print(line, flush=True)
+
+
+def summary(study: optuna.Study) -> str:
+    """The best trial (or the Pareto front of a multi-objective study), in one or more lines."""
+    complete = [t for t in study.get_trials(deepcopy=False) if t.state == TrialState.COMPLETE]
+    counts = {s.name.lower(): len(study.get_trials(deepcopy=False, states=(s,))) for s in
+              (TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL)}
+    head = f"study {study.study_name}: " + ", ".join(f"{n} {k}" for k, n in counts.items())
+    if not complete:
+        return head + "; no complete trial yet"
+    best = study.best_trials if len(study.directions) > 1 else [study.best_trial]
+    lines = [f"best trial {t.number}: " + ", ".join(f"{v:.4g}" for v in t.values) + f"  {t.params}"
+             for t in best]
+    return "\n".join([head, *lines])
+
+
+def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
+         storage_url: str | None = None, resume: bool = False, timeout: float | None = None,
+         heartbeat: int = 60, seed: int | None = None) -> optuna.Study:
+    """Run trials until the study holds ``spec.trials`` complete-or-pruned ones (or ``timeout``)."""
+    get_algo(spec.algo)
+    if spec.algo not in spaces.SPACES:
+        raise ZooError(f"no search space for {spec.algo}; choose one of {', '.join(spaces.SPACES)}")
+    config.load(spec.task, spec.algo)  # a task without a config for the algorithm fails here
+    if spec.metric == "success" and not tasks.get(spec.task).success:
+        raise ZooError(f"{spec.task} has no success signal; use --metric return")
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    study = open_study(spec, runs_dir, name or f"{spec.task}-{spec.algo}", storage_url, resume,
+                       heartbeat, seed)
+    remaining = spec.trials - done_count(study)
+    if remaining > 0:
+        study.optimize(objective(spec, runs_dir), timeout=timeout, gc_after_trial=True, catch=(Surplus,),
+                       callbacks=[MaxTrialsCallback(spec.trials, states=DONE), print_trial])
+    return study
