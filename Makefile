@@ -14,10 +14,13 @@ SEED  ?=
 ARGS  ?=
 RUN   ?=
 EPISODES ?= 10
+TRIALS ?= 20
+STORAGE ?=
+STUDY ?=
 
 export MUJOCO_GL ?= egl
 
-.PHONY: install train eval tasks test bench clean
+.PHONY: install train eval tasks tune dashboard test bench clean
 
 install: $(STAMP)
 
@@ -40,11 +43,23 @@ eval: install
 tasks: install
 	@$(BIN)/zoo tasks
 
+# STORAGE=postgresql+psycopg://user:pw@host/db STUDY=name make tune ... on several machines share one study
+tune: install
+	$(BIN)/zoo tune $(TASK) $(if $(ALGO),--algo $(ALGO)) --trials $(TRIALS) $(if $(STEPS),--steps $(STEPS)) \
+		$(if $(STORAGE),--storage '$(STORAGE)') $(if $(STUDY),--study $(STUDY)) $(ARGS)
+
+# make dashboard STUDY=<name or runs/tune/<name>>  or  make dashboard STORAGE=postgresql+psycopg://...
+dashboard: install
+	$(BIN)/zoo dashboard $(STUDY) $(if $(STORAGE),--storage '$(STORAGE)') $(ARGS)
+
 test: install
+	@scripts/system-deps.sh
 	$(BIN)/python -m pytest $(ARGS)
 
 bench: install
+	@scripts/system-deps.sh
 	$(BIN)/python benchmarks/throughput.py
+	$(BIN)/python -m benchmarks.tune_storage
 
 clean:
 	rm -rf runs .pytest_cache

@@ -36,12 +36,13 @@ def test_ctrl_c_stops_hand_manipulate_cleanly_and_saves(tmp_path: Path) -> None:
            "--set", "learning_starts=200", "--quiet"]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             env={**os.environ, "PYTHONUNBUFFERED": "1"})
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + 300  # a fresh venv compiles its bytecode on first import
     while not list(tmp_path.rglob("events.out.tfevents.*")) and time.monotonic() < deadline:
         time.sleep(0.5)
+    assert proc.poll() is None, proc.communicate()
     time.sleep(8)  # past learning_starts: gradient updates are running
     proc.send_signal(signal.SIGINT)
-    out, err = proc.communicate(timeout=120)
+    out, err = proc.communicate(timeout=300)
     assert proc.returncode == 130, err
     assert "Traceback" not in err, err
     assert "interrupted at" in out + err

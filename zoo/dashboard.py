@@ -8,13 +8,17 @@ from zoo.errors import ZooError
 from zoo.storage import JOURNAL, open_storage
 
 
-def serve(study_folder: str | None, storage_url: str | None, host: str, port: int) -> int:
+def serve(study: str | None, storage_url: str | None, host: str, port: int,
+          runs_dir: Path = Path("runs")) -> int:
+    """Serve until Ctrl-C. ``study`` is a study folder or a study name under ``runs/tune/``."""
+    folder = Path(".")
     if storage_url is None:
-        if study_folder is None:
-            raise ZooError("give a study folder (runs/tune/<study>) or --storage URL")
-        if not (Path(study_folder) / JOURNAL).is_file():
-            raise ZooError(f"{study_folder} has no {JOURNAL}; pass a folder printed by zoo tune")
-    storage = open_storage(storage_url, Path(study_folder or "."))
+        if study is None:
+            raise ZooError("give a study (a name or runs/tune/<study>) or --storage URL")
+        folder = Path(study) if Path(study).is_dir() else runs_dir / "tune" / study
+        if not (folder / JOURNAL).is_file():
+            raise ZooError(f"{folder} has no {JOURNAL}; pass a study folder printed by zoo tune")
+    storage = open_storage(storage_url, folder)
     from optuna_dashboard import run_server
 
     print(f"optuna-dashboard on http://{host}:{port}/ (Ctrl-C stops it)", flush=True)

@@ -9,7 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import optuna
-from optuna.storages import BaseStorage, JournalStorage, RDBStorage, RetryFailedTrialCallback
+from optuna.storages import BaseStorage, JournalStorage, RDBStorage, RetryHeartbeatStaleTrialCallback
 from optuna.storages.journal import JournalFileBackend
 
 from zoo.errors import ZooError
@@ -52,7 +52,7 @@ def open_storage(url: str | None, study_dir: Path, heartbeat: int = 60) -> BaseS
 
     try:
         return RDBStorage(url, heartbeat_interval=heartbeat, grace_period=2 * heartbeat,
-                          failed_trial_callback=RetryFailedTrialCallback(max_retry=3),
+                          heartbeat_stale_trial_callback=RetryHeartbeatStaleTrialCallback(max_retry=3),
                           engine_kwargs={"pool_pre_ping": True} if not url.startswith("sqlite") else None)
     except (sqlalchemy.exc.SQLAlchemyError, ImportError, ValueError) as exc:
         reason = _scrub(str(getattr(exc, "orig", None) or exc).strip().splitlines()[0], url)

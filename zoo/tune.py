@@ -9,6 +9,8 @@ shared by every worker on the same storage, so a rerun resumes and a larger N ex
 from __future__ import annotations
 
 import math
+import os
+import socket
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -68,6 +70,7 @@ def score(result: EvalResult, metric: str) -> float:
 
 def _pruner(name: str, evaluations: int) -> optuna.pruners.BasePruner:
     if name == "median":
+        # judge a trial from its second evaluation on, against at least 3 finished trials
         return optuna.pruners.MedianPruner(n_startup_trials=3, n_warmup_steps=max(1, evaluations // 3))
     if name == "halving":
         return optuna.pruners.SuccessiveHalvingPruner(min_resource=1, reduction_factor=3)
@@ -94,14 +97,19 @@ def objective(spec: TuneSpec, runs_dir: Path):
         # exported as the shipped block with the sampled values: the full budget, not the trial's
         trial.set_user_attr("config", runs.resolved(config.load(spec.task, spec.algo, updates=sampled)))
         updates = config.merge(sampled, {"n_timesteps": steps, "eval_freq": eval_freq})
+        trial.set_user_attr("worker", f"{socket.gethostname()}:{os.getpid()}")
         start, scores = time.monotonic(), []
         for k in range(spec.seeds):
+            reported = []
+
             def report(result: EvalResult, step: int, first_seed: bool = k == 0) -> None:
+                """Pruning sees the evaluation index (0, 1, ...), so warm-up counts evaluations."""
                 value = score(result, spec.metric)
                 if not math.isfinite(result.mean):
                     raise Diverged(f"non-finite evaluation return {result.mean} at step {step}")
                 if first_seed and not spec.multi_objective:
-                    trial.report(value, step)
+                    trial.report(value, len(reported))
+                    reported.append(step)
                     if trial.should_prune():
                         raise optuna.TrialPruned(f"pruned at step {step} with {value:.3f}")
 
@@ -112,7 +120,7 @@ def objective(spec: TuneSpec, runs_dir: Path):
             except (Diverged, ValueError, RuntimeError) as exc:
                 if not isinstance(exc, Diverged) and "nan" not in str(exc).lower():
                     raise
-                reason = f"diverged: {str(exc).splitlines()[0][:200]}"
+                reason = f"diverged: NaN or inf in training ({str(exc).splitlines()[0][:160]})"
                 trial.set_user_attr("reason", reason)
                 raise optuna.TrialPruned(reason) from None
             trial.set_user_attr(f"run_seed{k}", str(result.run))

@@ -1,0 +1,191 @@
+"""Optuna searches on tiny budgets: spaces, study lifecycle, pruning, divergence, PostgreSQL."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import optuna
+import pytest
+import yaml
+from optuna.storages import RetryHeartbeatStaleTrialCallback
+from optuna.trial import TrialState
+
+from tests.conftest import ROOT, run_zoo
+from tests.postgres import PASSWORD, postgres_server
+from tests.test_cli import assert_one_line_error
+from zoo import config, spaces
+from zoo.algos import get_algo
+from zoo.tune import TuneSpec, open_study, tune
+
+# a PPO sample close to the shipped CartPole config, in the search space's own parameter names
+GOOD_PPO = {"n_steps": 32, "batch_size_pow": 8, "one_minus_gamma": 0.02, "one_minus_gae_lambda": 0.2,
+            "learning_rate": 1e-3, "ent_coef": 1e-8, "max_grad_norm": 0.5, "vf_coef": 0.5,
+            "net_arch": "small", "activation_fn": "tanh", "n_epochs": 20, "clip_range": 0.2}
+BASE_TASK = {"ppo": "cartpole", "a2c": "cartpole", "trpo": "cartpole", "dqn": "cartpole",
+             "qrdqn": "cartpole", "sac": "fetch-reach", "tqc": "fetch-reach", "ddpg": "fetch-reach",
+             "td3": "half-cheetah", "crossq": "half-cheetah"}
+
+
+@pytest.mark.parametrize("algo", sorted(spaces.SPACES))
+def test_every_search_space_samples_valid_configs(algo: str) -> None:
+    task = BASE_TASK[algo]
+    goal = task.startswith("fetch")
+    block = yaml.safe_load((config.HYPERPARAMS_DIR / f"{algo}.yml").read_text())[task]
+    study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=0))
+    described = {line.split(":")[0] for line in spaces.describe(algo, goal)}
+    for _ in range(30):
+        trial = study.ask()
+        sampled = spaces.SPACES[algo](trial, block.get("n_envs", 1), goal)
+        config.validate(config.merge(block, sampled), get_algo(algo), f"{algo} sample")
+        assert set(trial.params) <= described  # every sampled parameter is in the description
+        study.tell(trial, 0.0)
+
+
+def test_study_completes_resumes_and_exports_a_config_that_trains(tmp_path: Path) -> None:
+    args = ["tune", "cartpole", "--algo", "ppo", "--steps", "2048", "--evaluations", "2",
+            "--runs-dir", str(tmp_path), "--sampler-seed", "0"]
+    first = run_zoo(*args, "--trials", "2")
+    assert first.returncode == 0, first.stderr
+    folder = tmp_path / "tune" / "cartpole-ppo"
+    assert first.stdout.strip().splitlines()[-1] == str(folder)
+    assert "best trial" in first.stdout and "trial   1" in first.stdout
+    for name in ["trials.csv", "history.png", "parallel_coordinates.png", "importances.png",
+                 "best-ppo.yml", "journal.log", "study.yml"]:
+        assert (folder / name).is_file(), name
+
+    again = run_zoo(*args, "--trials", "3")  # the same command with a larger target resumes
+    assert again.returncode == 0, again.stderr
+    study = optuna.load_study(study_name="cartpole-ppo", storage=optuna.storages.JournalStorage(
+        optuna.storages.journal.JournalFileBackend(str(folder / "journal.log"))))
+    assert len([t for t in study.trials if t.state in (TrialState.COMPLETE, TrialState.PRUNED)]) == 3
+    rows = (folder / "trials.csv").read_text().splitlines()
+    assert len(rows) == 1 + 3
+
+    exported = run_zoo("tune", "--export", str(folder), "--out", str(tmp_path / "best.yml"))
+    assert exported.returncode == 0, exported.stderr
+    block = yaml.safe_load((tmp_path / "best.yml").read_text())["cartpole"]
+    assert block["n_timesteps"] == config.load("cartpole", "ppo").n_timesteps  # the full budget
+    trained = run_zoo("train", "cartpole", "--algo", "ppo", "--config", str(tmp_path / "best.yml"),
+                      "--steps", "512", "--runs-dir", str(tmp_path / "runs"), "--quiet")
+    assert trained.returncode == 0, trained.stderr
+    run = Path(trained.stdout.strip().splitlines()[-1])
+    saved = yaml.safe_load((run / "config.yml").read_text())["hyperparams"]
+    assert {k: v for k, v in saved.items() if k != "n_timesteps"} == \
+           {k: v for k, v in block.items() if k != "n_timesteps"}
+
+
+def _study(tmp_path: Path, name: str, trials: int, evaluations: int = 4) -> tuple[TuneSpec, optuna.Study]:
+    spec = TuneSpec(task="cartpole", algo="ppo", trials=trials, steps=4096, evaluations=evaluations)
+    return spec, open_study(spec, tmp_path, name, None, seed=0)
+
+
+def test_median_pruner_prunes_a_bad_trial(tmp_path: Path) -> None:
+    spec, study = _study(tmp_path, "prune", trials=4)
+    for _ in range(3):
+        study.enqueue_trial(GOOD_PPO)
+    # a one-layer ReLU net at the lowest learning rate: measured here it returns 9.9 and 35.5 at
+    # the evaluations where the good trials return 136.9 and 208.2
+    study.enqueue_trial({**GOOD_PPO, "net_arch": "tiny", "activation_fn": "relu", "learning_rate": 1e-5})
+    tune(spec, tmp_path, "prune")
+    states = [t.state for t in study.trials]
+    assert states[:3] == [TrialState.COMPLETE] * 3
+    assert states[3] == TrialState.PRUNED, [t.intermediate_values for t in study.trials]
+
+
+def test_a_diverging_trial_is_recorded_and_the_study_goes_on(tmp_path: Path) -> None:
+    spec, study = _study(tmp_path, "nan", trials=2, evaluations=2)
+    with pytest.warns(UserWarning):  # Optuna warns that 1e20 is outside the sampled range
+        study.enqueue_trial({**GOOD_PPO, "learning_rate": 1e20})
+        study.enqueue_trial(GOOD_PPO)
+        tune(spec, tmp_path, "nan")
+    first, second = study.trials
+    assert first.state == TrialState.PRUNED
+    assert first.user_attrs["reason"].startswith("diverged: NaN or inf")
+    assert second.state == TrialState.COMPLETE
+
+
+BAD_TUNE = [
+    (["--storage", "foo://nowhere"], "is not a database URL or a .log journal file"),
+    (["--storage", f"postgresql+psycopg://zoo:{PASSWORD}@127.0.0.1:1/optuna"], "cannot open storage"),
+    (["--resume", "--study", "never-made"], "no study 'never-made' to resume"),
+    (["--metric", "success"], "cartpole has no success signal"),
+]
+
+
+@pytest.mark.parametrize(("args", "expected"), BAD_TUNE, ids=[a[0] for a, _ in BAD_TUNE])
+def test_bad_tune_input(args: list[str], expected: str, tmp_path: Path) -> None:
+    result = run_zoo("tune", "cartpole", "--trials", "1", "--runs-dir", str(tmp_path), *args)
+    assert_one_line_error(result, expected)
+    assert PASSWORD not in result.stderr + result.stdout
+
+
+def _worker(url: str, seed: int, tmp_path: Path) -> subprocess.Popen:
+    cmd = [sys.executable, "-m", "zoo.cli", "tune", "cartpole", "--algo", "ppo", "--trials", "4",
+           "--steps", "4096", "--evaluations", "2", "--storage", url, "--study", "shared",
+           "--heartbeat", "1", "--sampler-seed", str(seed), "--pruner", "none",
+           "--runs-dir", str(tmp_path / f"w{seed}")]
+    return subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            env={**os.environ, "PYTHONUNBUFFERED": "1"})
+
+
+def test_two_postgres_workers_share_a_study_and_a_killed_trial_is_retried(tmp_path: Path) -> None:
+    with postgres_server() as url:
+        victim, survivor = _worker(url, 1, tmp_path), _worker(url, 2, tmp_path)
+        killed = None
+        deadline = time.monotonic() + 120
+        while killed is None and time.monotonic() < deadline:
+            time.sleep(0.5)
+            try:
+                study = optuna.load_study(study_name="shared", storage=url)
+            except KeyError:
+                continue
+            for t in study.get_trials(states=(TrialState.RUNNING,)):
+                if t.user_attrs.get("worker", "").endswith(f":{victim.pid}"):
+                    time.sleep(1.0)  # mid-trial, heartbeats flowing
+                    victim.send_signal(signal.SIGKILL)
+                    killed = t.number
+                    break
+        assert killed is not None, "the victim never started a trial"
+        victim.wait(timeout=30)
+        out, err = survivor.communicate(timeout=300)
+        assert survivor.returncode == 0, err
+        assert PASSWORD not in out + err
+        study = optuna.load_study(study_name="shared", storage=url)
+        done = study.get_trials(states=(TrialState.COMPLETE, TrialState.PRUNED))
+        assert len(done) == 4
+        assert study.trials[killed].state == TrialState.FAIL
+        retried = [t for t in study.trials if RetryHeartbeatStaleTrialCallback.retried_trial_number(t) == killed]
+        assert retried and retried[0].state in (TrialState.COMPLETE, TrialState.PRUNED)
+        study_yml = (tmp_path / "w2" / "tune" / "shared" / "study.yml").read_text()
+        assert PASSWORD not in study_yml and "***" in study_yml
+
+
+def test_dashboard_serves_on_loopback_only(tmp_path: Path) -> None:
+    import urllib.request
+
+    from tests.postgres import free_port
+
+    folder = tmp_path / "tune" / "dash"
+    open_study(TuneSpec(task="cartpole", algo="ppo", trials=1), tmp_path, "dash", None)
+    port = free_port()
+    proc = subprocess.Popen([sys.executable, "-m", "zoo.cli", "dashboard", str(folder), "--port", str(port)],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        status, deadline = None, time.monotonic() + 60
+        while status is None and time.monotonic() < deadline:
+            try:
+                status = urllib.request.urlopen(f"http://127.0.0.1:{port}/dashboard", timeout=2).status
+            except OSError:
+                time.sleep(0.5)
+        assert status == 200
+        listening = subprocess.run(["ss", "-Hltn", f"sport = :{port}"], capture_output=True, text=True).stdout
+        local = {line.split()[3] for line in listening.splitlines()}  # State Recv-Q Send-Q Local Peer
+        assert local == {f"127.0.0.1:{port}"}, listening
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=30)
