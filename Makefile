@@ -13,14 +13,14 @@ STEPS ?=
 SEED  ?=
 ARGS  ?=
 RUN   ?=
-EPISODES ?= 10
+EPISODES ?=
 TRIALS ?= 20
 STORAGE ?=
 STUDY ?=
 
 export MUJOCO_GL ?= egl
 
-.PHONY: install train eval tasks tune dashboard test bench clean
+.PHONY: install train eval tasks record replay tune dashboard test bench clean
 
 install: $(STAMP)
 
@@ -38,7 +38,16 @@ train: install
 
 eval: install
 	@test -n "$(RUN)" || { echo "make eval: set RUN=<run folder>, e.g. make eval RUN=runs/cartpole/ppo/<stamp>-s0"; exit 2; }
-	$(BIN)/zoo eval $(RUN) --episodes $(EPISODES) $(ARGS)
+	$(BIN)/zoo eval $(RUN) --episodes $(or $(EPISODES),10) $(ARGS)
+
+# make record RUN=<run folder> [EPISODES=3]
+record: install
+	@test -n "$(RUN)" || { echo "make record: set RUN=<run folder>"; exit 2; }
+	$(BIN)/zoo record $(RUN) --episodes $(or $(EPISODES),3) $(ARGS)
+
+# make replay RUN=<run folder>  or  make replay FILE=<file.rrd>  (web viewer on 127.0.0.1 when headless)
+replay: install
+	$(BIN)/zoo replay $(RUN) $(if $(FILE),--file $(FILE)) $(ARGS)
 
 tasks: install
 	@$(BIN)/zoo tasks
@@ -58,8 +67,9 @@ test: install
 
 bench: install
 	@scripts/system-deps.sh
-	$(BIN)/python benchmarks/throughput.py
+	$(BIN)/python -m benchmarks.throughput
 	$(BIN)/python -m benchmarks.tune_storage
+	$(BIN)/python -m benchmarks.record_overhead
 
 clean:
 	rm -rf runs .pytest_cache

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import sys
 import tempfile
 import time
 import warnings
@@ -20,6 +19,7 @@ from pathlib import Path
 import torch
 
 import tasks
+from benchmarks.common import RESULTS, write_csv
 from zoo.train import train
 
 CASES = [  # (task, algo, steps)
@@ -32,7 +32,6 @@ CASES = [  # (task, algo, steps)
     ("adroit-door", "sac", 3_000),
     ("pong", "ppo", 4_096),
 ]
-RESULTS = Path(__file__).resolve().parent / "results"
 SOLVE_SEEDS = (0, 1, 2)
 
 
@@ -50,15 +49,6 @@ def raw_rate(task_name: str, seconds: float = 3.0) -> float:
             env.reset()
     env.close()
     return n / (time.perf_counter() - start)
-
-
-def write_csv(path: Path, rows: list[dict]) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-    print(f"wrote {path}", file=sys.stderr)
 
 
 def time_to_solve(seed: int, threshold: float = 500.0) -> dict:
@@ -102,13 +92,13 @@ def main() -> None:
         order = [c[0] for c in CASES]
         rows = sorted(kept + rows, key=lambda r: order.index(r["task"]))
     if rows:
-        write_csv(RESULTS / "throughput.csv", rows)
+        write_csv("throughput.csv", rows)
     if args.skip_solve:
         return
     solves = [time_to_solve(seed) for seed in SOLVE_SEEDS]
     for row in solves:
         print(row, flush=True)
-    write_csv(RESULTS / "time_to_solve.csv", solves)
+    write_csv("time_to_solve.csv", solves)
 
 
 if __name__ == "__main__":

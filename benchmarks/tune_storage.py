@@ -8,19 +8,17 @@ journal and on PostgreSQL with the same tiny budget. Writes ``benchmarks/results
 
 from __future__ import annotations
 
-import csv
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import optuna
 
+from benchmarks.common import write_csv
 from tests.postgres import postgres_server
 from zoo.storage import open_storage
 from zoo.tune import TuneSpec, tune
 
-RESULTS = Path(__file__).resolve().parent / "results" / "tune_storage.csv"
 N_TRIVIAL = 50
 N_CARTPOLE = 6
 
@@ -64,12 +62,7 @@ def main() -> None:
             rows.append({"storage": name, "overhead_ms_per_trial": round(ms, 1),
                          "cartpole_trials_per_hour": round(tph) if tph else ""})
             print(rows[-1], flush=True)
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    with RESULTS.open("w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-    print(f"wrote {RESULTS}", file=sys.stderr)
+    write_csv("tune_storage.csv", rows)
 
 
 if __name__ == "__main__":

@@ -10,15 +10,25 @@ _PLUGINS = {"ALE/": "ale_py", "dm_control/": "shimmy", "Fetch": "gymnasium_robot
             "Hand": "gymnasium_robotics", "Adroit": "gymnasium_robotics"}
 
 
-def make(env_id: str, render_mode: str | None = None, **kwargs: Any) -> gym.Env:
+def make(env_id: str, render_mode: str | None = None, render_size: tuple[int, int] | None = None,
+         **kwargs: Any) -> gym.Env:
     """``gym.make`` after registering the plug-in package that provides ``env_id``.
 
     Heavy simulators (ALE, dm_control, Gymnasium-Robotics) are imported only when one of their
-    tasks is built, so ``zoo tasks`` and ``zoo --help`` start quickly.
+    tasks is built. ``render_size`` (width, height) asks MuJoCo-based envs to render offscreen at
+    that size, without shadows or reflections where the env lets us say so (several times faster
+    on a CPU); ALE frames keep the console's own 160x210.
     """
     for prefix, module in _PLUGINS.items():
         if env_id.startswith(prefix):
             gym.register_envs(__import__(module))
+    if render_mode and render_size and not env_id.startswith("ALE/"):
+        width, height = render_size
+        if env_id.startswith("dm_control/"):
+            kwargs["render_kwargs"] = {"width": width, "height": height,
+                                       "render_flag_overrides": {"shadow": False, "reflection": False}}
+        elif env_id != "CartPole-v1":
+            kwargs.update(width=width, height=height)
     return gym.make(env_id, render_mode=render_mode, **kwargs)
 
 
@@ -36,3 +46,25 @@ class SuccessInfo(gym.Wrapper):
         obs, reward, terminated, truncated, info = self.env.step(action)
         info["is_success"] = float(bool(info.get(self._key, False)))
         return obs, reward, terminated, truncated, info
+
+
+class TrueReward(gym.Wrapper):
+    """Copy the real env's reward into ``info["reward_true"]`` before any preprocessing or shaping
+    changes it, so per-step logs and evaluations can always see the task's own reward."""
+
+    def step(self, action: Any) -> tuple[Any, SupportsFloat, bool, bool, dict[str, Any]]:
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        info["reward_true"] = float(reward)
+        return obs, reward, terminated, truncated, info
+
+
+def fast_offscreen(env: gym.Env) -> None:
+    """Turn shadows and reflections off in a MuJoCo env's offscreen viewer (call after the first
+    ``render()``, which creates it): about 10x faster frames on a CPU (Mesa)."""
+    renderer = getattr(env.unwrapped, "mujoco_renderer", None)
+    viewer = getattr(renderer, "viewer", None)
+    if viewer is not None and hasattr(viewer, "scn"):
+        import mujoco
+
+        viewer.scn.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
+        viewer.scn.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = 0

@@ -6,6 +6,7 @@ MLP policies apply directly.
 
 from __future__ import annotations
 
+from functools import partial
 from typing import Any
 
 import gymnasium as gym
@@ -15,9 +16,9 @@ from tasks import _gym
 from tasks.registry import Task, register
 
 
-def _build(env_id: str, render_mode: str | None = None, **kwargs: Any) -> gym.Env:
-    render_kwargs = {"render_kwargs": {"width": 240, "height": 240}} if render_mode else {}
-    env = _gym.make(env_id, render_mode=render_mode, **render_kwargs, **kwargs)
+def _build(env_id: str, render_mode: str | None = None, render_size: tuple[int, int] | None = None,
+           **kwargs: Any) -> gym.Env:
+    env = _gym.make(env_id, render_mode=render_mode, render_size=render_size or (240, 240), **kwargs)
     env = gym.wrappers.FlattenObservation(env)
     space = gym.spaces.Box(-np.inf, np.inf, env.observation_space.shape, np.float32)
     return gym.wrappers.TransformObservation(env, _to_float32, space)
@@ -35,6 +36,6 @@ for name, domain_task, family, what in [
     env_id = f"dm_control/{domain_task}-v0"
     register(Task(
         name=name, family=family, env_id=env_id, default_algo="sac",
-        builder=lambda render_mode=None, _id=env_id: _build(_id, render_mode),
+        builder=partial(_build, env_id),
         description=f"dm_control: {what}, 1000 steps",
     ))

@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+from functools import partial
+
 import gymnasium as gym
 
 from tasks import _gym
 from tasks.registry import Task, register
 
 
-def _build(base: str, render_mode: str | None = None, dense: bool = False) -> gym.Env:
-    return _gym.make(f"{base}{'Dense' if dense else ''}-v4", render_mode=render_mode)
+def _build(base: str, render_mode: str | None = None, render_size: tuple[int, int] | None = None,
+           dense: bool = False) -> gym.Env:
+    return _gym.make(f"{base}{'Dense' if dense else ''}-v4", render_mode=render_mode,
+                     render_size=render_size)
 
 
 for name, base, what in [
@@ -20,6 +24,6 @@ for name, base, what in [
 ]:
     register(Task(
         name=name, family="arm", env_id=f"{base}-v4", default_algo="sac",
-        builder=lambda render_mode=None, dense=False, _b=base: _build(_b, render_mode, dense),
+        builder=partial(_build, base),
         options={"dense": False}, success=True, goal_conditioned=True, description=what,
     ))

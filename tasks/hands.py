@@ -31,17 +31,24 @@ def manipulate_env_id(obj: str, target: str, dense: bool, touch_sensors: str) ->
     return f"HandManipulate{_OBJECTS[obj]}{targets[target]}{_TOUCH[touch_sensors]}{'Dense' if dense else ''}-v1"
 
 
-def _manipulate(render_mode: str | None = None, object: str = "block", target: str = "rotate-z",
-                dense: bool = False, touch_sensors: str = "none") -> gym.Env:
-    return _gym.make(manipulate_env_id(object, target, dense, touch_sensors), render_mode=render_mode)
+Size = tuple[int, int] | None
 
 
-def _reach(render_mode: str | None = None, dense: bool = False) -> gym.Env:
-    return _gym.make(f"HandReach{'Dense' if dense else ''}-v3", render_mode=render_mode)
+def _manipulate(render_mode: str | None = None, render_size: Size = None, object: str = "block",
+                target: str = "rotate-z", dense: bool = False, touch_sensors: str = "none") -> gym.Env:
+    return _gym.make(manipulate_env_id(object, target, dense, touch_sensors), render_mode=render_mode,
+                     render_size=render_size)
 
 
-def _adroit(base: str, render_mode: str | None = None, dense: bool = True) -> gym.Env:
-    env = _gym.make(f"{base}{'' if dense else 'Sparse'}-v1", render_mode=render_mode)
+def _reach(render_mode: str | None = None, render_size: Size = None, dense: bool = False) -> gym.Env:
+    return _gym.make(f"HandReach{'Dense' if dense else ''}-v3", render_mode=render_mode,
+                     render_size=render_size)
+
+
+def _adroit(base: str, render_mode: str | None = None, render_size: Size = None,
+            dense: bool = True) -> gym.Env:
+    env = _gym.make(f"{base}{'' if dense else 'Sparse'}-v1", render_mode=render_mode,
+                    render_size=render_size)
     return _gym.SuccessInfo(env, "success")
 
 

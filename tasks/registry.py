@@ -76,15 +76,18 @@ class Task:
         self,
         render_mode: str | None = None,
         monitor: Callable[[gym.Env], gym.Env] | None = None,
+        render_size: tuple[int, int] | None = None,
         **options: Any,
     ) -> gym.Env:
         """Build the environment for this task with the given variant options.
 
         :param render_mode: passed to the underlying env (``"rgb_array"`` for offscreen frames).
+        :param render_size: (width, height) of offscreen frames where the env can choose.
         :param monitor: wrapper that records the true reward (e.g. SB3's ``Monitor``); it is placed
             on the real env, below any reward-changing preprocessing.
         """
-        env = self.builder(render_mode=render_mode, **self.resolve_options(options))
+        env = self.builder(render_mode=render_mode, render_size=render_size,
+                           **self.resolve_options(options))
         if monitor is not None:
             env = monitor(env)
         return self.preprocess(env) if self.preprocess is not None else env

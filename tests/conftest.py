@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -17,6 +18,25 @@ def run_zoo(*args: str, cwd: Path | None = None, timeout: float = 600) -> subpro
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     return subprocess.run([*ZOO, *args], cwd=cwd or ROOT, capture_output=True, text=True,
                           timeout=timeout, env=env)
+
+
+def wait_http(url: str, seconds: float = 60) -> int | None:
+    """Poll ``url`` until it answers; its HTTP status, or None if it never did."""
+    import urllib.request
+
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        try:
+            return urllib.request.urlopen(url, timeout=2).status
+        except OSError:
+            time.sleep(0.5)
+    return None
+
+
+def listening_addresses() -> set[str]:
+    """Local addresses of every listening TCP socket (``ss``: State Recv-Q Send-Q Local Peer)."""
+    out = subprocess.run(["ss", "-Hltn"], capture_output=True, text=True, check=True).stdout
+    return {line.split()[3] for line in out.splitlines()}
 
 
 @pytest.fixture

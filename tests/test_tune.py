@@ -15,7 +15,7 @@ import yaml
 from optuna.storages import RetryHeartbeatStaleTrialCallback
 from optuna.trial import TrialState
 
-from tests.conftest import ROOT, run_zoo
+from tests.conftest import ROOT, listening_addresses, run_zoo, wait_http
 from tests.postgres import PASSWORD, postgres_server
 from tests.test_cli import assert_one_line_error
 from zoo import config, spaces
@@ -166,8 +166,6 @@ def test_two_postgres_workers_share_a_study_and_a_killed_trial_is_retried(tmp_pa
 
 
 def test_dashboard_serves_on_loopback_only(tmp_path: Path) -> None:
-    import urllib.request
-
     from tests.postgres import free_port
 
     folder = tmp_path / "tune" / "dash"
@@ -176,16 +174,9 @@ def test_dashboard_serves_on_loopback_only(tmp_path: Path) -> None:
     proc = subprocess.Popen([sys.executable, "-m", "zoo.cli", "dashboard", str(folder), "--port", str(port)],
                             cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        status, deadline = None, time.monotonic() + 60
-        while status is None and time.monotonic() < deadline:
-            try:
-                status = urllib.request.urlopen(f"http://127.0.0.1:{port}/dashboard", timeout=2).status
-            except OSError:
-                time.sleep(0.5)
-        assert status == 200
-        listening = subprocess.run(["ss", "-Hltn", f"sport = :{port}"], capture_output=True, text=True).stdout
-        local = {line.split()[3] for line in listening.splitlines()}  # State Recv-Q Send-Q Local Peer
-        assert local == {f"127.0.0.1:{port}"}, listening
+        assert wait_http(f"http://127.0.0.1:{port}/dashboard") == 200
+        local = {a for a in listening_addresses() if a.rsplit(":", 1)[1] == str(port)}
+        assert local == {f"127.0.0.1:{port}"}, local
     finally:
         proc.send_signal(signal.SIGINT)
         proc.wait(timeout=30)

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import csv
 import io
+import subprocess
+import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -136,3 +138,61 @@ class Checkpoint(BaseCallback):
             save_model(self.model, self.dir, f"step-{self.num_timesteps}.zip")
             save_model(self.model, self.run)
         return True
+
+
+class RecordEvery(BaseCallback):
+    """Every ``every`` steps, record one deterministic evaluation episode to
+    ``rollouts/train-step-<N>.rrd``, tagged with its training step, to watch a policy improve.
+
+    Rendering and logging an episode costs milliseconds per step, far more than a training step
+    of a small policy, so the episode is recorded by a separate process from a snapshot of the
+    model: training pays only for the snapshot (and, at the end, for waiting on the last one).
+    """
+
+    def __init__(self, run: Path, every: int, seed: int) -> None:
+        super().__init__()
+        self.run, self.every, self.seed = run, every, seed
+        self.last = 0
+        self.seconds = 0.0
+        self.workers: list[tuple[subprocess.Popen, Path]] = []
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps - self.last >= self.every:
+            self.last = self.num_timesteps
+            self.record()
+        return True
+
+    def record(self) -> None:
+        start = time.monotonic()
+        folder = self.run / "rollouts"
+        folder.mkdir(exist_ok=True)
+        step = self.num_timesteps
+        snapshot = folder / f".snapshot-{step}.zip"
+        with snapshot.open("wb") as fh:
+            self.model.save(fh)
+        cmd = [sys.executable, "-m", "zoo.record", str(self.run), str(snapshot),
+               str(folder / f"train-step-{step}.rrd"), str(step), str(self.seed + step)]
+        venv = self.model.get_vec_normalize_env()
+        if venv is not None:  # the recording normalises with the statistics of this moment
+            venv.save(str(snapshot.with_suffix(".pkl")))
+            cmd.append(str(snapshot.with_suffix(".pkl")))
+        log = (folder / f".record-{step}.log").open("w")
+        self.workers.append((subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT,
+                                              start_new_session=True), folder / log.name))
+        log.close()
+        self.seconds += time.monotonic() - start
+
+    def _on_training_end(self) -> None:
+        self.wait()
+
+    def wait(self) -> None:
+        """Wait for every recording process; a failed one is reported, never fatal to training."""
+        start = time.monotonic()
+        for proc, log in self.workers:
+            if proc.wait() != 0:
+                tail = log.read_text().strip().splitlines()[-1:] if log.exists() else []
+                print(f"warning: recording {log.name} failed: {' '.join(tail)}", file=sys.stderr)
+            else:
+                log.unlink(missing_ok=True)
+        self.workers.clear()
+        self.seconds += time.monotonic() - start

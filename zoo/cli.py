@@ -31,6 +31,13 @@ def positive_int(text: str) -> int:
     return int(value)
 
 
+def _size(text: str) -> tuple[int, int]:
+    width, sep, height = text.lower().partition("x")
+    if not sep or not width.isdigit() or not height.isdigit() or int(width) < 16 or int(height) < 16:
+        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT of at least 16x16, e.g. 160x120, got {text!r}")
+    return int(width), int(height)
+
+
 def non_negative_int(text: str) -> int:
     try:
         value = int(text)
@@ -57,6 +64,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--config", type=Path, metavar="FILE",
                    help="read the task's block from this YAML file (e.g. one written by zoo tune --export) "
                         "instead of hyperparams/<algo>.yml")
+    p.add_argument("--record-every", type=non_negative_int, metavar="N",
+                   help="record one evaluation episode to <run>/rollouts/ every N steps (0: never; "
+                        "default: the config's record_every, 0)")
     p.add_argument("--quiet", action="store_true", help="no progress bar and no evaluation lines")
 
     p = sub.add_parser("eval", help="evaluate a run's saved model on fresh episodes")
@@ -66,6 +76,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=non_negative_int, help="evaluation seed (default: run seed + 20000)")
 
     sub.add_parser("tasks", help="list every registered task")
+
+    p = sub.add_parser("record", help="roll a run's policy out into a Rerun .rrd file (no display needed)")
+    p.add_argument("run", type=Path, help="run folder printed by `zoo train`")
+    p.add_argument("--episodes", type=positive_int, default=3, help="episodes (default 3)")
+    p.add_argument("--out", type=Path, help="the .rrd file (default: <run>/rollouts/<stamp>-<N>ep.rrd)")
+    p.add_argument("--size", type=_size, default=(160, 120), metavar="WxH",
+                   help="camera frame size (default 160x120)")
+
+    p = sub.add_parser("replay", help="open recordings in the Rerun viewer (web on 127.0.0.1 when headless)")
+    p.add_argument("run", type=Path, nargs="?", help="run folder: opens every recording in rollouts/")
+    p.add_argument("--file", type=Path, help="one .rrd file instead of a run folder")
+    view = p.add_mutually_exclusive_group()
+    view.add_argument("--web", action="store_true", default=None,
+                      help="serve the web viewer (the default when there is no display)")
+    view.add_argument("--native", dest="web", action="store_false", help="open the native viewer")
+    p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
+    p.add_argument("--port", type=positive_int, default=9090, help="web viewer HTTP port (default 9090)")
+    p.add_argument("--grpc-port", type=positive_int, default=9876, help="data port (default 9876)")
 
     p = sub.add_parser("tune", help="Optuna search: TPE + pruning, embedded journal or a database")
     p.add_argument("task", nargs="?", help="task name (see `zoo tasks`)")
@@ -103,7 +131,8 @@ def build_parser() -> argparse.ArgumentParser:
 def _train(args: argparse.Namespace) -> int:
     from zoo.train import train
 
-    result = train(args.task, args.algo, args.steps, args.seed, args.runs_dir, args.overrides,
+    overrides = args.overrides + ([f"record_every={args.record_every}"] if args.record_every is not None else [])
+    result = train(args.task, args.algo, args.steps, args.seed, args.runs_dir, overrides,
                    quiet=args.quiet, argv=["zoo", *sys.argv[1:]], config_file=args.config)
     if result.final is not None:
         print(f"final: {result.final.line()} at {result.steps:,d} steps")
@@ -125,6 +154,26 @@ def _tasks(args: argparse.Namespace) -> int:
 
     print(task_table())
     return 0
+
+
+def _record(args: argparse.Namespace) -> int:
+    from zoo.record import record_run
+
+    rollout = record_run(args.run, args.episodes, args.out, args.size)
+    line = ", ".join(f"{r:.2f}" for r in rollout.returns)
+    print(f"recorded {len(rollout.returns)} episode(s), {rollout.steps} steps, true returns {line}")
+    print(rollout.path)
+    return 0
+
+
+def _replay(args: argparse.Namespace) -> int:
+    from zoo.errors import ZooError
+    from zoo.replay import recordings_of, replay
+
+    if (args.run is None) == (args.file is None):
+        raise ZooError("give a run folder or --file FILE.rrd, not both")
+    files = [args.file] if args.file else recordings_of(args.run)
+    return replay(files, args.web, args.host, args.port, args.grpc_port)
 
 
 def _tune(args: argparse.Namespace) -> int:
@@ -170,7 +219,8 @@ def _dashboard(args: argparse.Namespace) -> int:
     return serve(args.study, args.storage, args.host, args.port)
 
 
-COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "tune": _tune, "dashboard": _dashboard}
+COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "record": _record, "replay": _replay,
+            "tune": _tune, "dashboard": _dashboard}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -100,6 +100,7 @@ class Hyperparams(_Strict):
     eval_freq: PositiveInt = 10_000
     eval_episodes: PositiveInt = 10
     checkpoint_freq: PositiveInt = 100_000
+    record_every: NonNegInt = 0  # record an evaluation episode to Rerun every N steps; 0: never
     torch_threads: PositiveInt | None = None
     device: Literal["auto", "cpu", "cuda"] = "auto"
     # --- passed to the algorithm -------------------------------------------------------------
@@ -163,7 +164,8 @@ class Hyperparams(_Strict):
 
 SUITE_KEYS = frozenset({
     "n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "noise_type",
-    "noise_std", "vec_env", "eval_freq", "eval_episodes", "checkpoint_freq", "torch_threads", "device",
+    "noise_std", "vec_env", "eval_freq", "eval_episodes", "checkpoint_freq", "record_every",
+    "torch_threads", "device",
 })
 _NESTED = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,
            "normalize": NormalizeKwargs}

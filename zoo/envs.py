@@ -5,17 +5,24 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import gymnasium as gym
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import (DummyVecEnv, SubprocVecEnv, VecEnv, VecFrameStack,
                                               VecNormalize)
 
 from tasks import Task
+from tasks._gym import TrueReward
 from zoo.config import Hyperparams, NormalizeKwargs
+
+
+def _monitor(env: gym.Env) -> gym.Env:
+    """What sits on the real env: SB3's Monitor (true episode returns) and the true step reward."""
+    return TrueReward(Monitor(env))
 
 
 def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = None,
                  training: bool = True, render_mode: str | None = None,
-                 stats: Path | None = None) -> VecEnv:
+                 stats: Path | None = None, render_size: tuple[int, int] | None = None) -> VecEnv:
     """Build ``n_envs`` copies of the task, each with a ``Monitor`` on the true reward.
 
     Evaluation envs (``training=False``) never normalise rewards, so returns are the task's own;
@@ -28,7 +35,8 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
 
     def factory(rank: int):
         def build():
-            env = task.make(render_mode=render_mode, monitor=Monitor, **options)
+            env = task.make(render_mode=render_mode, monitor=_monitor, render_size=render_size,
+                            **options)
             env.action_space.seed(seed + rank)
             return env
         return build

@@ -16,7 +16,7 @@ import torch
 import tasks
 from zoo import config, runs
 from zoo.algos import Algo, get_algo
-from zoo.callbacks import Checkpoint, Evaluation, Progress, save_model
+from zoo.callbacks import Checkpoint, Evaluation, Progress, RecordEvery, save_model
 from zoo.config import Hyperparams
 from zoo.envs import make_vec_env
 from zoo.errors import ZooError
@@ -33,6 +33,7 @@ class TrainResult:
     final: EvalResult | None
     interrupted: bool
     evaluations: tuple[tuple[int, EvalResult], ...] = ()
+    record_seconds: float = 0.0  # wall time spent recording Rerun episodes during training
 
 
 def default_threads(algo: Algo, hp: Hyperparams) -> int:
@@ -103,6 +104,9 @@ def _learn(task: str, algo: Algo, hp: Hyperparams, seed: int, device: str, model
     evaluation = Evaluation(eval_env, run, every=min(hp.eval_freq, hp.n_timesteps),
                             episodes=hp.eval_episodes, progress=progress, on_eval=on_eval)
     callbacks = [progress, evaluation, Checkpoint(run, hp.checkpoint_freq)]
+    recorder = RecordEvery(run, hp.record_every, seed + 40_000) if hp.record_every else None
+    if recorder is not None:
+        callbacks.append(recorder)
     interrupted = False
     previous = signal.signal(signal.SIGTERM, _raise_interrupt)
     try:
@@ -112,6 +116,8 @@ def _learn(task: str, algo: Algo, hp: Hyperparams, seed: int, device: str, model
     finally:
         signal.signal(signal.SIGTERM, previous)
         progress._on_training_end()
+        if recorder is not None:
+            recorder.wait()
     save_model(model, run)
     if not interrupted and evaluation.last_eval != model.num_timesteps:
         evaluation.run_evaluation()
@@ -119,4 +125,5 @@ def _learn(task: str, algo: Algo, hp: Hyperparams, seed: int, device: str, model
         print(f"interrupted at {model.num_timesteps:,d} steps; model saved to {run / runs.MODEL}",
               file=sys.stderr, flush=True)
     return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest,
-                       interrupted=interrupted, evaluations=tuple(evaluation.history))
+                       interrupted=interrupted, evaluations=tuple(evaluation.history),
+                       record_seconds=recorder.seconds if recorder else 0.0)

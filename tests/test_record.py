@@ -1,0 +1,150 @@
+"""Rerun recordings read back with Rerun's own reader, and the viewer served on loopback."""
+
+from __future__ import annotations
+
+import signal
+import socket
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import psutil
+import pytest
+import rerun.chunk
+
+from tests.conftest import ROOT, listening_addresses, run_zoo, wait_http
+from tests.postgres import free_port
+from tests.test_cli import assert_one_line_error
+
+
+def contents(path: Path) -> dict[str, list]:
+    """Entity path -> list of (static, record batch) chunks."""
+    found: dict[str, list] = {}
+    for chunk in rerun.chunk.RrdReader(str(path)).store().stream():
+        found.setdefault(chunk.entity_path, []).append((chunk.is_static, chunk.to_record_batch()))
+    return found
+
+
+def rows(found: dict[str, list], entity: str) -> int:
+    return sum(batch.num_rows for _, batch in found.get(entity, []))
+
+
+def scalars(found: dict[str, list], entity: str) -> np.ndarray:
+    """Per-step scalar values of an entity, ordered by the step timeline."""
+    steps, values = [], []
+    for _, batch in found[entity]:
+        steps += batch.column("step").to_pylist()
+        values += [v[0] for v in batch.column("Scalars:scalars").to_pylist()]
+    return np.asarray(values)[np.argsort(steps)]
+
+
+def _train(runs: Path, *args: str) -> Path:
+    result = run_zoo("train", *args, "--runs-dir", str(runs), "--quiet")
+    assert result.returncode == 0, result.stderr
+    return Path(result.stdout.strip().splitlines()[-1])
+
+
+@pytest.fixture(scope="module")
+def cartpole_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return _train(tmp_path_factory.mktemp("runs"), "cartpole", "--steps", "2048", "--record-every", "1024")
+
+
+def test_record_holds_one_row_per_step(cartpole_run: Path) -> None:
+    result = run_zoo("record", str(cartpole_run), "--episodes", "2")
+    assert result.returncode == 0, result.stderr
+    path = Path(result.stdout.strip().splitlines()[-1])
+    assert path.parent == cartpole_run / "rollouts" and path.suffix == ".rrd"
+    found = contents(path)
+    steps = rows(found, "/reward/true")
+    assert steps > 2
+    for entity in ["/policy/action", "/reward/shaped", "/camera/rgb", "/env/obs"]:
+        assert rows(found, entity) == steps, entity
+    assert rows(found, "/episode/return") == 2
+    printed = [float(x) for x in result.stdout.split("true returns ")[1].splitlines()[0].split(", ")]
+    assert scalars(found, "/episode/return").tolist() == pytest.approx(printed)
+    assert sum(printed) == pytest.approx(scalars(found, "/reward/true").sum())
+    assert not list(path.parent.glob(".*tmp*")), "temporary files left behind"
+
+
+def test_recording_during_training_is_tagged_with_the_training_step(cartpole_run: Path) -> None:
+    files = sorted((cartpole_run / "rollouts").glob("train-step-*.rrd"))
+    assert [f.name for f in files][:2] == ["train-step-1024.rrd", "train-step-2048.rrd"]
+    for chunk in rerun.chunk.RrdReader(str(files[0])).store().stream():
+        if chunk.entity_path == "/reward/true":
+            assert set(chunk.to_record_batch().column("train_step").to_pylist()) == {1024}
+
+
+def test_mujoco_scene_and_reward_terms(tmp_path: Path) -> None:
+    run = _train(tmp_path, "half-cheetah", "--steps", "200", "--set", "learning_starts=1000")
+    result = run_zoo("record", str(run), "--episodes", "1", "--size", "64x48")
+    assert result.returncode == 0, result.stderr
+    found = contents(Path(result.stdout.strip().splitlines()[-1]))
+    steps = rows(found, "/reward/true")
+    assert steps == 1000  # one whole HalfCheetah episode
+    geoms = [e for e, chunks in found.items() if e.startswith("/scene/") and "/geom" in e]
+    assert len(geoms) >= 9 and all(static for e in geoms for static, _ in found[e])
+    shapes = {name for e in geoms for _, b in found[e] for name in b.schema.names}
+    assert any(n.startswith("Capsules3D:") for n in shapes) and any(n.startswith("Boxes3D:") for n in shapes)
+    assert rows(found, "/scene/torso") == steps  # the torso's pose, every step
+    # HalfCheetah-v5's reward is the sum of its two reported terms, step by step
+    total = scalars(found, "/reward/forward") + scalars(found, "/reward/ctrl")
+    assert np.allclose(total, scalars(found, "/reward/true"), atol=1e-6)
+
+
+def test_bad_record_and_replay_input(cartpole_run: Path, tmp_path: Path) -> None:
+    corrupt = tmp_path / "corrupt.rrd"
+    corrupt.write_bytes(b"not a recording")
+    good = next((cartpole_run / "rollouts").glob("train-step-*.rrd"))
+    truncated = tmp_path / "truncated.rrd"
+    truncated.write_bytes(good.read_bytes()[: good.stat().st_size // 2])
+    no_model = tmp_path / "no-model"
+    no_model.mkdir()
+    (no_model / "config.yml").write_text((cartpole_run / "config.yml").read_text())
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        busy.listen()
+        port = busy.getsockname()[1]
+        cases = [
+            (["record", str(tmp_path / "missing")], "does not exist"),
+            (["record", str(no_model)], "has no model.zip"),
+            (["record", str(cartpole_run), "--out", str(tmp_path / "x.txt")], "must end in .rrd"),
+            (["replay", "--file", str(corrupt)], "is not a complete Rerun recording"),
+            (["replay", "--file", str(truncated)], "is cut short"),
+            (["replay", "--file", str(tmp_path / "none.rrd")], "does not exist"),
+            (["replay", "--file", str(good), "--web", "--port", str(port)], f"port {port} on 127.0.0.1 is in use"),
+        ]
+        for args, expected in cases:
+            assert_one_line_error(run_zoo(*args), expected)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["corrupt.rrd", "no-model", "truncated.rrd"]
+
+
+def test_web_viewer_serves_on_loopback_and_stops_its_children(cartpole_run: Path) -> None:
+    port, grpc = free_port(), free_port()
+    proc = subprocess.Popen([sys.executable, "-m", "zoo.cli", "replay", str(cartpole_run), "--web",
+                             "--port", str(port), "--grpc-port", str(grpc)], cwd=ROOT,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert wait_http(f"http://127.0.0.1:{port}/") == 200
+        children = psutil.Process(proc.pid).children(recursive=True)
+        assert children, "the viewer runs as a child process"
+        local = listening_addresses()
+        assert {f"127.0.0.1:{port}", f"127.0.0.1:{grpc}"} <= local
+        assert not {f"0.0.0.0:{port}", f"[::]:{port}", f"*:{port}"} & local
+    finally:
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=30)
+    assert f"http://127.0.0.1:{port}/" in out
+    gone, alive = psutil.wait_procs(children, timeout=10)
+    assert not alive, f"left running: {alive}"
+
+
+def test_atari_records_the_screen_and_the_agents_stacked_frames(tmp_path: Path) -> None:
+    run = _train(tmp_path, "pong", "--steps", "256", "--set", "n_envs=2")
+    result = run_zoo("record", str(run), "--episodes", "1")
+    assert result.returncode == 0, result.stderr
+    found = contents(Path(result.stdout.strip().splitlines()[-1]))
+    steps = rows(found, "/reward/true")
+    assert steps > 100 and rows(found, "/camera/rgb") == steps and rows(found, "/agent/frames") == steps
+    image_format = found["/agent/frames"][0][1].column("Image:format").to_pylist()[0][0]
+    assert (image_format["width"], image_format["height"]) == (4 * 84, 84)  # 4 frames side by side

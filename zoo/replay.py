@@ -1,0 +1,103 @@
+"""``zoo replay``: open recordings in the Rerun viewer: native where there is a display, else the
+web viewer served on 127.0.0.1 only, until Ctrl-C stops it and every child process with it."""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import warnings
+from pathlib import Path
+
+from zoo import runs
+from zoo.errors import ZooError
+
+
+def check_rrd(path: Path) -> None:
+    """A readable, complete ``.rrd`` file, or a ZooError naming what is wrong with it."""
+    if not path.is_file():
+        raise ZooError(f"recording {str(path)!r} does not exist")
+    import rerun.chunk
+
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # a file without its footer was cut short
+            reader = rerun.chunk.RrdReader(str(path))
+            if not reader.recordings():
+                raise ValueError("it holds no recording")
+    except Warning:
+        raise ZooError(f"{path} is cut short (no footer: the recording did not finish); record it "
+                       f"again with zoo record") from None
+    except (RuntimeError, ValueError) as exc:
+        reason = str(exc).split(": ")[-1] if str(exc) else type(exc).__name__
+        raise ZooError(f"{path} is not a complete Rerun recording ({reason}); record it again "
+                       f"with zoo record") from None
+
+
+def recordings_of(run: Path) -> list[Path]:
+    """Every recording in a run folder's ``rollouts/``, oldest first."""
+    runs.load_run(run)
+    files = sorted((run / "rollouts").glob("*.rrd"), key=lambda p: p.stat().st_mtime)
+    if not files:
+        raise ZooError(f"{run} has no recordings; make one with: zoo record {run}")
+    return files
+
+
+def has_display() -> bool:
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+def _port_free(host: str, port: int) -> bool:
+    with socket.socket() as s:
+        try:
+            s.bind((host, port))
+        except OSError:
+            return False
+    return True
+
+
+def viewer_command(files: list[Path], web: bool, host: str, port: int, grpc_port: int) -> list[str]:
+    cmd = [sys.executable, "-m", "rerun", *map(str, files)]
+    if web:
+        cmd += ["--web-viewer", "--bind", host, "--web-viewer-port", str(port), "--port", str(grpc_port)]
+    return cmd
+
+
+def replay(files: list[Path], web: bool | None = None, host: str = "127.0.0.1", port: int = 9090,
+           grpc_port: int = 9876) -> int:
+    """Open ``files`` in a viewer and wait; on Ctrl-C stop the viewer's whole process group."""
+    for path in files:
+        check_rrd(path)
+    web = (not has_display()) if web is None else web
+    if web:
+        for p in (port, grpc_port):
+            if not _port_free(host, p):
+                raise ZooError(f"port {p} on {host} is in use; pick others with --port/--grpc-port")
+        print(f"Rerun web viewer: http://{host}:{port}/?url=rerun%2Bhttp://{host}:{grpc_port}/proxy",
+              flush=True)
+        if host == "127.0.0.1":
+            print(f"from a laptop: ssh -L {port}:127.0.0.1:{port} -L {grpc_port}:127.0.0.1:{grpc_port} "
+                  f"<this server>, then open the same URL; Ctrl-C stops it", flush=True)
+    proc = subprocess.Popen(viewer_command(files, web, host, port, grpc_port), start_new_session=True)
+    try:
+        return proc.wait()
+    except KeyboardInterrupt:
+        return 0
+    finally:
+        stop(proc)
+
+
+def stop(proc: subprocess.Popen) -> None:
+    """SIGTERM the viewer's process group, then SIGKILL whatever is left after 10 s."""
+    if proc.poll() is not None:
+        return
+    try:
+        os.killpg(proc.pid, signal.SIGTERM)
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    except ProcessLookupError:
+        pass

@@ -1,0 +1,99 @@
+"""A MuJoCo model as a Rerun 3D scene: geoms logged once as static shapes under their body, and
+each body's world pose logged per step as a transform, so the viewer shows a scene to orbit.
+
+Works for Gymnasium MuJoCo, Gymnasium-Robotics and dm_control (through shimmy) envs alike.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import rerun as rr
+
+ROOT = "scene"
+_PLANE_HALF = 5.0  # an infinite MuJoCo plane (size 0) drawn as a 10 m square
+
+
+def mujoco_handles(env: gym.Env) -> tuple[Any, Any] | None:
+    """(MjModel, MjData) of a MuJoCo-based env, or None for other simulators."""
+    import mujoco
+
+    inner = env.unwrapped
+    model, data = getattr(inner, "model", None), getattr(inner, "data", None)
+    if isinstance(model, mujoco.MjModel) and isinstance(data, mujoco.MjData):
+        return model, data
+    physics = getattr(getattr(inner, "_env", None), "physics", None)  # shimmy's dm_control env
+    if physics is not None:
+        return physics.model.ptr, physics.data.ptr
+    return None
+
+
+def _name(model: Any, body: int) -> str:
+    import mujoco
+
+    name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, body) or f"body{body}"
+    return "".join(c if c.isalnum() or c in "_-" else "_" for c in name)
+
+
+def _xyzw(wxyz: np.ndarray) -> list[float]:
+    return [float(wxyz[1]), float(wxyz[2]), float(wxyz[3]), float(wxyz[0])]
+
+
+def _colour(model: Any, geom: int) -> list[int]:
+    mat = model.geom_matid[geom]
+    rgba = model.mat_rgba[mat] if mat >= 0 else model.geom_rgba[geom]
+    return [int(255 * min(max(c, 0.0), 1.0)) for c in rgba]
+
+
+def _shape(model: Any, geom: int) -> Any | None:
+    """The Rerun archetype for one geom, in the geom's own frame; None if it is not drawn."""
+    import mujoco
+
+    kind, size, colour = model.geom_type[geom], model.geom_size[geom], [_colour(model, geom)]
+    t = mujoco.mjtGeom
+    if kind == t.mjGEOM_BOX:
+        return rr.Boxes3D(half_sizes=[size[:3]], colors=colour, fill_mode="solid")
+    if kind == t.mjGEOM_PLANE:
+        hx, hy = (size[0] or _PLANE_HALF), (size[1] or _PLANE_HALF)
+        return rr.Boxes3D(half_sizes=[[hx, hy, 0.001]], colors=colour, fill_mode="solid")
+    if kind == t.mjGEOM_SPHERE:
+        return rr.Ellipsoids3D(half_sizes=[[size[0]] * 3], colors=colour, fill_mode="solid")
+    if kind == t.mjGEOM_ELLIPSOID:
+        return rr.Ellipsoids3D(half_sizes=[size[:3]], colors=colour, fill_mode="solid")
+    if kind in (t.mjGEOM_CAPSULE, t.mjGEOM_CYLINDER):  # a cylinder drawn as its capsule
+        return rr.Capsules3D(lengths=[2 * size[1]], radii=[size[0]], translations=[[0, 0, -size[1]]],
+                             colors=colour)
+    if kind == t.mjGEOM_MESH:
+        mesh = model.geom_dataid[geom]
+        v0, nv = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+        f0, nf = model.mesh_faceadr[mesh], model.mesh_facenum[mesh]
+        return rr.Mesh3D(vertex_positions=model.mesh_vert[v0:v0 + nv],
+                         triangle_indices=model.mesh_face[f0:f0 + nf], albedo_factor=colour[0])
+    return None
+
+
+def log_static(rec: rr.RecordingStream, model: Any) -> int:
+    """Log every visible geom once (static); returns how many were logged."""
+    count = 0
+    for geom in range(model.ngeom):
+        # MuJoCo's default view shows geom groups 0-2; alpha 0 marks collision-only geoms
+        if model.geom_group[geom] > 2 or model.geom_rgba[geom][3] == 0 and model.geom_matid[geom] < 0:
+            continue
+        shape = _shape(model, geom)
+        if shape is None:
+            continue
+        path = f"{ROOT}/{_name(model, model.geom_bodyid[geom])}/geom{geom}"
+        rec.log(path, rr.Transform3D(translation=model.geom_pos[geom],
+                                     quaternion=_xyzw(model.geom_quat[geom])), static=True)
+        rec.log(path, shape, static=True)
+        count += 1
+    return count
+
+
+def log_poses(rec: rr.RecordingStream, model: Any, data: Any) -> None:
+    """Each body's world pose at the current time (body 0, the world, never moves)."""
+    for body in range(1, model.nbody):
+        rec.log(f"{ROOT}/{_name(model, body)}",
+                rr.Transform3D(translation=data.xpos[body], quaternion=_xyzw(data.xquat[body])))
