@@ -17,6 +17,7 @@ EPISODES ?=
 TRIALS ?= 20
 STORAGE ?=
 STUDY ?=
+RESUME ?=
 
 export MUJOCO_GL ?= egl
 
@@ -32,9 +33,10 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install -q -e '.[test]'
 	@touch $(STAMP)
 
+# make train TASK=...  or  make train RESUME=<run folder> to continue an interrupted run
 train: install
-	$(BIN)/zoo train $(TASK) $(if $(ALGO),--algo $(ALGO)) $(if $(STEPS),--steps $(STEPS)) \
-		$(if $(SEED),--seed $(SEED)) $(ARGS)
+	$(BIN)/zoo train $(if $(RESUME),--resume $(RESUME),$(TASK) $(if $(ALGO),--algo $(ALGO)) \
+		$(if $(STEPS),--steps $(STEPS)) $(if $(SEED),--seed $(SEED))) $(ARGS)
 
 eval: install
 	@test -n "$(RUN)" || { echo "make eval: set RUN=<run folder>, e.g. make eval RUN=runs/cartpole/ppo/<stamp>-s0"; exit 2; }

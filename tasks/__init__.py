@@ -8,8 +8,8 @@ import os
 # Offscreen MuJoCo rendering only works through EGL on a headless machine; respect a user's choice.
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-from tasks.registry import Task, TaskError, all_tasks, get, register  # noqa: E402
 # Registration order is the order of the task table.
-from tasks import classic, locomotion, dmc, hands, fetch, atari  # noqa: E402,F401,I001
+from tasks import atari, classic, dmc, fetch, hands, locomotion  # noqa: E402,F401,I001
+from tasks.registry import Task, TaskError, all_tasks, get, register  # noqa: E402
 
 __all__ = ["Task", "TaskError", "all_tasks", "get", "register"]

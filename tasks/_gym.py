@@ -6,8 +6,28 @@ from typing import Any, SupportsFloat
 
 import gymnasium as gym
 
-_PLUGINS = {"ALE/": "ale_py", "dm_control/": "shimmy", "Fetch": "gymnasium_robotics",
-            "Hand": "gymnasium_robotics", "Adroit": "gymnasium_robotics"}
+
+def _ale():
+    import ale_py
+
+    return ale_py
+
+
+def _shimmy():
+    import shimmy
+
+    return shimmy
+
+
+def _robotics():
+    import gymnasium_robotics
+
+    return gymnasium_robotics
+
+
+# env-id prefix -> the package that registers it (imported explicitly, never by a name from input)
+_PLUGINS = {"ALE/": _ale, "dm_control/": _shimmy, "Fetch": _robotics, "Hand": _robotics,
+            "Adroit": _robotics}
 
 
 def make(env_id: str, render_mode: str | None = None, render_size: tuple[int, int] | None = None,
@@ -19,9 +39,9 @@ def make(env_id: str, render_mode: str | None = None, render_size: tuple[int, in
     that size, without shadows or reflections where the env lets us say so (several times faster
     on a CPU); ALE frames keep the console's own 160x210.
     """
-    for prefix, module in _PLUGINS.items():
+    for prefix, plugin in _PLUGINS.items():
         if env_id.startswith(prefix):
-            gym.register_envs(__import__(module))
+            gym.register_envs(plugin())
     if render_mode and render_size and not env_id.startswith("ALE/"):
         width, height = render_size
         if env_id.startswith("dm_control/"):

@@ -20,6 +20,15 @@ def run_zoo(*args: str, cwd: Path | None = None, timeout: float = 600) -> subpro
                           timeout=timeout, env=env)
 
 
+def assert_one_line_error(result, expected: str) -> None:
+    assert result.returncode != 0, result.stdout
+    lines = result.stderr.strip().splitlines()
+    errors = [line for line in lines if "error" in line]
+    assert "Traceback" not in result.stderr, result.stderr
+    assert len(errors) == 1, result.stderr
+    assert expected in errors[0], errors[0]
+
+
 def wait_http(url: str, seconds: float = 60) -> int | None:
     """Poll ``url`` until it answers; its HTTP status, or None if it never did."""
     import urllib.request

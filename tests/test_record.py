@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import signal
-import socket
 import subprocess
 import sys
 from pathlib import Path
@@ -15,7 +14,6 @@ import rerun.chunk
 
 from tests.conftest import ROOT, listening_addresses, run_zoo, wait_http
 from tests.postgres import free_port
-from tests.test_cli import assert_one_line_error
 
 
 def contents(path: Path) -> dict[str, list]:
@@ -47,7 +45,7 @@ def _train(runs: Path, *args: str) -> Path:
 
 @pytest.fixture(scope="module")
 def cartpole_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return _train(tmp_path_factory.mktemp("runs"), "cartpole", "--steps", "2048", "--record-every", "1024")
+    return _train(tmp_path_factory.mktemp("runs"), "cartpole", "--steps", "3072", "--record-every", "1024")
 
 
 def test_record_holds_one_row_per_step(cartpole_run: Path) -> None:
@@ -69,7 +67,9 @@ def test_record_holds_one_row_per_step(cartpole_run: Path) -> None:
 
 def test_recording_during_training_is_tagged_with_the_training_step(cartpole_run: Path) -> None:
     files = sorted((cartpole_run / "rollouts").glob("train-step-*.rrd"))
-    assert [f.name for f in files][:2] == ["train-step-1024.rrd", "train-step-2048.rrd"]
+    # every 1024 steps, strictly before the end of training at 3072
+    assert [f.name for f in files] == ["train-step-1024.rrd", "train-step-2048.rrd"]
+    assert not list((cartpole_run / "rollouts").glob(".*")), "snapshots or logs left behind"
     for chunk in rerun.chunk.RrdReader(str(files[0])).store().stream():
         if chunk.entity_path == "/reward/true":
             assert set(chunk.to_record_batch().column("train_step").to_pylist()) == {1024}
@@ -90,33 +90,6 @@ def test_mujoco_scene_and_reward_terms(tmp_path: Path) -> None:
     # HalfCheetah-v5's reward is the sum of its two reported terms, step by step
     total = scalars(found, "/reward/forward") + scalars(found, "/reward/ctrl")
     assert np.allclose(total, scalars(found, "/reward/true"), atol=1e-6)
-
-
-def test_bad_record_and_replay_input(cartpole_run: Path, tmp_path: Path) -> None:
-    corrupt = tmp_path / "corrupt.rrd"
-    corrupt.write_bytes(b"not a recording")
-    good = next((cartpole_run / "rollouts").glob("train-step-*.rrd"))
-    truncated = tmp_path / "truncated.rrd"
-    truncated.write_bytes(good.read_bytes()[: good.stat().st_size // 2])
-    no_model = tmp_path / "no-model"
-    no_model.mkdir()
-    (no_model / "config.yml").write_text((cartpole_run / "config.yml").read_text())
-    with socket.socket() as busy:
-        busy.bind(("127.0.0.1", 0))
-        busy.listen()
-        port = busy.getsockname()[1]
-        cases = [
-            (["record", str(tmp_path / "missing")], "does not exist"),
-            (["record", str(no_model)], "has no model.zip"),
-            (["record", str(cartpole_run), "--out", str(tmp_path / "x.txt")], "must end in .rrd"),
-            (["replay", "--file", str(corrupt)], "is not a complete Rerun recording"),
-            (["replay", "--file", str(truncated)], "is cut short"),
-            (["replay", "--file", str(tmp_path / "none.rrd")], "does not exist"),
-            (["replay", "--file", str(good), "--web", "--port", str(port)], f"port {port} on 127.0.0.1 is in use"),
-        ]
-        for args, expected in cases:
-            assert_one_line_error(run_zoo(*args), expected)
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["corrupt.rrd", "no-model", "truncated.rrd"]
 
 
 def test_web_viewer_serves_on_loopback_and_stops_its_children(cartpole_run: Path) -> None:

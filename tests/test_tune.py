@@ -17,7 +17,6 @@ from optuna.trial import TrialState
 
 from tests.conftest import ROOT, listening_addresses, run_zoo, wait_http
 from tests.postgres import PASSWORD, postgres_server
-from tests.test_cli import assert_one_line_error
 from zoo import config, spaces
 from zoo.algos import get_algo
 from zoo.tune import TuneSpec, open_study, tune
@@ -107,21 +106,6 @@ def test_a_diverging_trial_is_recorded_and_the_study_goes_on(tmp_path: Path) -> 
     assert first.state == TrialState.PRUNED
     assert first.user_attrs["reason"].startswith("diverged: NaN or inf")
     assert second.state == TrialState.COMPLETE
-
-
-BAD_TUNE = [
-    (["--storage", "foo://nowhere"], "is not a database URL or a .log journal file"),
-    (["--storage", f"postgresql+psycopg://zoo:{PASSWORD}@127.0.0.1:1/optuna"], "cannot open storage"),
-    (["--resume", "--study", "never-made"], "no study 'never-made' to resume"),
-    (["--metric", "success"], "cartpole has no success signal"),
-]
-
-
-@pytest.mark.parametrize(("args", "expected"), BAD_TUNE, ids=[a[0] for a, _ in BAD_TUNE])
-def test_bad_tune_input(args: list[str], expected: str, tmp_path: Path) -> None:
-    result = run_zoo("tune", "cartpole", "--trials", "1", "--runs-dir", str(tmp_path), *args)
-    assert_one_line_error(result, expected)
-    assert PASSWORD not in result.stderr + result.stdout
 
 
 def _worker(url: str, seed: int, tmp_path: Path) -> subprocess.Popen:

@@ -6,6 +6,7 @@ import of a dotted path taken from user input.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from gymnasium import spaces
@@ -15,21 +16,32 @@ from zoo.errors import ZooError, nearest
 _ON_POLICY_SPACES = (spaces.Box, spaces.Discrete, spaces.MultiDiscrete, spaces.MultiBinary)
 
 
+def _sb3() -> object:
+    import stable_baselines3
+
+    return stable_baselines3
+
+
+def _contrib() -> object:
+    import sb3_contrib
+
+    return sb3_contrib
+
+
 @dataclass(frozen=True)
 class Algo:
     """An algorithm users can name: where its class lives and which action spaces it handles."""
 
     name: str
-    module: str
+    package: Callable[[], object]
     cls: str
     action_spaces: tuple[type[spaces.Space], ...]
     off_policy: bool
 
     def load_class(self) -> type:
-        """Import the algorithm class (lazily: torch and SB3 are slow to import)."""
-        import importlib
-
-        return getattr(importlib.import_module(self.module), self.cls)
+        """The algorithm class, imported lazily (torch and SB3 are slow to import) from the fixed
+        package of this table entry."""
+        return getattr(self.package(), self.cls)
 
     def accepts(self, action_space: spaces.Space) -> bool:
         return isinstance(action_space, self.action_spaces)
@@ -39,16 +51,16 @@ _CONTINUOUS = (spaces.Box,)
 _DISCRETE = (spaces.Discrete,)
 
 ALGOS: dict[str, Algo] = {a.name: a for a in [
-    Algo("ppo", "stable_baselines3", "PPO", _ON_POLICY_SPACES, off_policy=False),
-    Algo("a2c", "stable_baselines3", "A2C", _ON_POLICY_SPACES, off_policy=False),
-    Algo("trpo", "sb3_contrib", "TRPO", _ON_POLICY_SPACES, off_policy=False),
-    Algo("dqn", "stable_baselines3", "DQN", _DISCRETE, off_policy=True),
-    Algo("qrdqn", "sb3_contrib", "QRDQN", _DISCRETE, off_policy=True),
-    Algo("sac", "stable_baselines3", "SAC", _CONTINUOUS, off_policy=True),
-    Algo("td3", "stable_baselines3", "TD3", _CONTINUOUS, off_policy=True),
-    Algo("ddpg", "stable_baselines3", "DDPG", _CONTINUOUS, off_policy=True),
-    Algo("tqc", "sb3_contrib", "TQC", _CONTINUOUS, off_policy=True),
-    Algo("crossq", "sb3_contrib", "CrossQ", _CONTINUOUS, off_policy=True),
+    Algo("ppo", _sb3, "PPO", _ON_POLICY_SPACES, off_policy=False),
+    Algo("a2c", _sb3, "A2C", _ON_POLICY_SPACES, off_policy=False),
+    Algo("trpo", _contrib, "TRPO", _ON_POLICY_SPACES, off_policy=False),
+    Algo("dqn", _sb3, "DQN", _DISCRETE, off_policy=True),
+    Algo("qrdqn", _contrib, "QRDQN", _DISCRETE, off_policy=True),
+    Algo("sac", _sb3, "SAC", _CONTINUOUS, off_policy=True),
+    Algo("td3", _sb3, "TD3", _CONTINUOUS, off_policy=True),
+    Algo("ddpg", _sb3, "DDPG", _CONTINUOUS, off_policy=True),
+    Algo("tqc", _contrib, "TQC", _CONTINUOUS, off_policy=True),
+    Algo("crossq", _contrib, "CrossQ", _CONTINUOUS, off_policy=True),
 ]}
 
 

@@ -10,11 +10,14 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
+import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecEnv, sync_envs_normalization
 from tqdm import tqdm
 
 from zoo import runs
+from zoo.errors import Diverged
 from zoo.evaluate import EvalResult, evaluate
 
 EVAL_COLUMNS = ("timesteps", "mean_return", "std_return", "success_rate", "episodes", "wall_s")
@@ -87,9 +90,25 @@ class Evaluation(BaseCallback):
             self.run_evaluation()
         return True
 
+    def state(self) -> dict:
+        """What a checkpoint needs to continue this callback without duplicate or missing rows."""
+        return {"last_eval": self.last_eval, "best": self.best,
+                "wall_s": round(time.monotonic() - self.start, 3)}
+
+    def restore(self, state: dict, step: int) -> None:
+        """Continue from a checkpoint at ``step``: keep the rows up to it, drop any after."""
+        path = self.run / runs.EVALUATIONS
+        if path.is_file():
+            with path.open() as fh:
+                self.rows = [r for r in csv.DictReader(fh) if int(r["timesteps"]) <= step]
+        self.last_eval = state.get("last_eval", 0)
+        self.best = tuple(state["best"]) if state.get("best") else None
+        self.start = time.monotonic() - state.get("wall_s", 0.0)
+        self._write_csv()
+
     def run_evaluation(self) -> EvalResult:
-        """Evaluate now (also called once more at the end of training)."""
-        self.last_eval = self.num_timesteps
+        """Evaluate now (also called once more at the end of training). ``last_eval`` moves only
+        once the row is written, so an evaluation cut short is redone after a resume."""
         if self.model.get_vec_normalize_env() is not None:
             sync_envs_normalization(self.training_env, self.eval_env)
         result = self.latest = evaluate(self.model, self.eval_env, self.episodes)
@@ -100,6 +119,7 @@ class Evaluation(BaseCallback):
                           "episodes": len(result.returns),
                           "wall_s": round(time.monotonic() - self.start, 2)})
         self._write_csv()
+        self.last_eval = self.num_timesteps
         score = (result.success_rate if has_success else 0.0, result.mean)
         if self.best is None or score > self.best:
             self.best = score
@@ -122,22 +142,46 @@ class Evaluation(BaseCallback):
 
 
 class Checkpoint(BaseCallback):
-    """Every ``every`` steps, save ``checkpoints/step-<N>.zip`` and refresh ``model.zip``."""
+    """Every ``every`` steps or ``minutes`` of wall-clock time, whichever comes first, write a
+    checkpoint (``zoo.checkpoint``) and refresh ``model.zip``."""
 
-    def __init__(self, run: Path, every: int) -> None:
+    def __init__(self, run: Path, every: int, minutes: float, evaluation: Evaluation,
+                 start_step: int = 0) -> None:
         super().__init__()
-        self.dir = run / "checkpoints"
-        self.run = run
-        self.every = every
-        self.last = 0
+        self.run, self.every, self.seconds, self.evaluation = run, every, 60 * minutes, evaluation
+        self.last = start_step
+        self.last_time = time.monotonic()
 
     def _on_step(self) -> bool:
-        if self.num_timesteps - self.last >= self.every:
-            self.last = self.num_timesteps
-            self.dir.mkdir(exist_ok=True)
-            save_model(self.model, self.dir, f"step-{self.num_timesteps}.zip")
-            save_model(self.model, self.run)
+        due_time = self.seconds > 0 and time.monotonic() - self.last_time >= self.seconds
+        if self.num_timesteps - self.last >= self.every or due_time:
+            self.save()
         return True
+
+    def save(self) -> Path:
+        from zoo import checkpoint
+
+        self.last, self.last_time = self.num_timesteps, time.monotonic()
+        path = checkpoint.save(self.run, self.model, self.evaluation.state())
+        save_model(self.model, self.run)
+        return path
+
+
+class DivergenceGuard(BaseCallback):
+    """Stop on a NaN or inf action or reward (every step) or parameter (every rollout) instead of
+    training on garbage."""
+
+    def _on_step(self) -> bool:
+        for key in ("actions", "rewards"):
+            value = self.locals.get(key)
+            if value is not None and not np.all(np.isfinite(value)):
+                raise Diverged(f"non-finite {key[:-1]} at step {self.num_timesteps}")
+        return True
+
+    def _on_rollout_end(self) -> None:
+        for name, param in self.model.policy.named_parameters():
+            if not torch.isfinite(param).all():
+                raise Diverged(f"non-finite parameter {name} at step {self.num_timesteps}")
 
 
 class RecordEvery(BaseCallback):
@@ -146,7 +190,9 @@ class RecordEvery(BaseCallback):
 
     Rendering and logging an episode costs milliseconds per step, far more than a training step
     of a small policy, so the episode is recorded by a separate process from a snapshot of the
-    model: training pays only for the snapshot (and, at the end, for waiting on the last one).
+    model: training pays only for the snapshot. Recordings fall strictly before the end of
+    training, where nothing would be left to overlap them with; ``zoo record RUN`` records the
+    final policy.
     """
 
     def __init__(self, run: Path, every: int, seed: int) -> None:
@@ -157,7 +203,7 @@ class RecordEvery(BaseCallback):
         self.workers: list[tuple[subprocess.Popen, Path]] = []
 
     def _on_step(self) -> bool:
-        if self.num_timesteps - self.last >= self.every:
+        if self.num_timesteps - self.last >= self.every and self.num_timesteps < self.model._total_timesteps:
             self.last = self.num_timesteps
             self.record()
         return True

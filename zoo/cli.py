@@ -53,7 +53,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     p = sub.add_parser("train", help="train a task with its tuned config; prints the run folder last")
-    p.add_argument("task", help="task name (see `zoo tasks`)")
+    p.add_argument("task", nargs="?", help="task name (see `zoo tasks`)")
+    p.add_argument("--resume", type=Path, metavar="RUN",
+                   help="continue an interrupted run to its planned steps from its latest checkpoint")
     p.add_argument("--algo", help="algorithm (default: the task's default, see `zoo tasks`)")
     p.add_argument("--steps", type=positive_int, help="total environment steps (default: n_timesteps)")
     p.add_argument("--seed", type=non_negative_int, default=0, help="random seed (default 0)")
@@ -129,8 +131,20 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _train(args: argparse.Namespace) -> int:
-    from zoo.train import train
+    from zoo.errors import ZooError
+    from zoo.train import resume, train
 
+    if args.resume is not None:
+        extra = [f for f in ("task", "algo", "steps", "config", "record_every") if getattr(args, f)]
+        if extra or args.overrides:
+            raise ZooError(f"--resume continues a run as it was configured; drop {', '.join(extra) or '--set'}")
+        result = resume(args.resume, quiet=args.quiet)
+        if result.final is not None:
+            print(f"final: {result.final.line()} at {result.steps:,d} steps")
+        print(result.run)
+        return 130 if result.interrupted else 0
+    if not args.task:
+        raise ZooError("give a TASK to train (see zoo tasks), or --resume RUN")
     overrides = args.overrides + ([f"record_every={args.record_every}"] if args.record_every is not None else [])
     result = train(args.task, args.algo, args.steps, args.seed, args.runs_dir, overrides,
                    quiet=args.quiet, argv=["zoo", *sys.argv[1:]], config_file=args.config)

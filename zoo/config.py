@@ -100,6 +100,7 @@ class Hyperparams(_Strict):
     eval_freq: PositiveInt = 10_000
     eval_episodes: PositiveInt = 10
     checkpoint_freq: PositiveInt = 100_000
+    checkpoint_minutes: Annotated[float, Field(ge=0)] = 10.0  # also checkpoint this often; 0: off
     record_every: NonNegInt = 0  # record an evaluation episode to Rerun every N steps; 0: never
     torch_threads: PositiveInt | None = None
     device: Literal["auto", "cpu", "cuda"] = "auto"
@@ -164,7 +165,7 @@ class Hyperparams(_Strict):
 
 SUITE_KEYS = frozenset({
     "n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "noise_type",
-    "noise_std", "vec_env", "eval_freq", "eval_episodes", "checkpoint_freq", "record_every",
+    "noise_std", "vec_env", "eval_freq", "eval_episodes", "checkpoint_freq", "checkpoint_minutes", "record_every",
     "torch_threads", "device",
 })
 _NESTED = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,

@@ -7,8 +7,13 @@ from typing import Any
 
 import gymnasium as gym
 from stable_baselines3.common.monitor import Monitor
-from stable_baselines3.common.vec_env import (DummyVecEnv, SubprocVecEnv, VecEnv, VecFrameStack,
-                                              VecNormalize)
+from stable_baselines3.common.vec_env import (
+    DummyVecEnv,
+    SubprocVecEnv,
+    VecEnv,
+    VecFrameStack,
+    VecNormalize,
+)
 
 from tasks import Task
 from tasks._gym import TrueReward
@@ -26,7 +31,8 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
     """Build ``n_envs`` copies of the task, each with a ``Monitor`` on the true reward.
 
     Evaluation envs (``training=False``) never normalise rewards, so returns are the task's own;
-    ``stats`` is a saved ``vecnormalize.pkl`` to normalise observations with, frozen.
+    ``stats`` is a saved ``vecnormalize.pkl`` to start from: frozen for evaluation, still updated
+    for training (a resumed run).
     ``DummyVecEnv`` is the default: on a 2-core machine it beats ``SubprocVecEnv``.
     """
     n = n_envs or hp.n_envs
@@ -48,8 +54,8 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
         venv = VecFrameStack(venv, task.frame_stack)
     if hp.normalize and stats is not None:
         venv = VecNormalize.load(str(stats), venv)
-        venv.training = False
-        venv.norm_reward = False
+        venv.training = training
+        venv.norm_reward = venv.norm_reward and training
     elif hp.normalize:
         norm = hp.normalize if isinstance(hp.normalize, NormalizeKwargs) else NormalizeKwargs()
         gamma = hp.gamma if hp.gamma is not None else 0.99

@@ -9,4 +9,10 @@ class ZooError(Exception):
 
 KNOWN_ERRORS = (ZooError, TaskError)
 
-__all__ = ["KNOWN_ERRORS", "TaskError", "ZooError", "nearest"]
+
+
+class Diverged(ZooError):
+    """Training produced NaN or inf (loss, parameters, action or reward)."""
+
+
+__all__ = ["KNOWN_ERRORS", "Diverged", "TaskError", "ZooError", "nearest"]

@@ -13,7 +13,8 @@ import numpy as np
 import rerun as rr
 
 ROOT = "scene"
-_PLANE_HALF = 5.0  # an infinite MuJoCo plane (size 0) drawn as a 10 m square
+_PLANE_HALF = 2.5  # floors are drawn as a 5 m square at most, so the robot fills the view
+_FLOOR = [90, 90, 90, 255]  # textured floors have a white material colour
 
 
 def mujoco_handles(env: gym.Env) -> tuple[Any, Any] | None:
@@ -56,8 +57,8 @@ def _shape(model: Any, geom: int) -> Any | None:
     if kind == t.mjGEOM_BOX:
         return rr.Boxes3D(half_sizes=[size[:3]], colors=colour, fill_mode="solid")
     if kind == t.mjGEOM_PLANE:
-        hx, hy = (size[0] or _PLANE_HALF), (size[1] or _PLANE_HALF)
-        return rr.Boxes3D(half_sizes=[[hx, hy, 0.001]], colors=colour, fill_mode="solid")
+        hx, hy = min(size[0] or _PLANE_HALF, _PLANE_HALF), min(size[1] or _PLANE_HALF, _PLANE_HALF)
+        return rr.Boxes3D(half_sizes=[[hx, hy, 0.001]], colors=[_FLOOR], fill_mode="solid")
     if kind == t.mjGEOM_SPHERE:
         return rr.Ellipsoids3D(half_sizes=[[size[0]] * 3], colors=colour, fill_mode="solid")
     if kind == t.mjGEOM_ELLIPSOID:

@@ -1,8 +1,9 @@
-"""train(task, algo, ...) -> run folder: the one function behind ``zoo train``."""
+"""train(task, algo, ...) -> run folder: the one function behind ``zoo train`` (and ``--resume``)."""
 
 from __future__ import annotations
 
 import os
+import shlex
 import signal
 import sys
 from collections.abc import Callable, Sequence
@@ -14,14 +15,23 @@ from typing import Any
 import torch
 
 import tasks
-from zoo import config, runs
+from zoo import checkpoint, config, runs
 from zoo.algos import Algo, get_algo
-from zoo.callbacks import Checkpoint, Evaluation, Progress, RecordEvery, save_model
+from zoo.callbacks import (
+    Checkpoint,
+    DivergenceGuard,
+    Evaluation,
+    Progress,
+    RecordEvery,
+    save_model,
+)
 from zoo.config import Hyperparams
 from zoo.envs import make_vec_env
-from zoo.errors import ZooError
-from zoo.evaluate import EvalResult
+from zoo.errors import Diverged, ZooError
+from zoo.evaluate import EvalResult, load_model
 from zoo.model import build_model, check_action_space, check_compatible
+
+STATUS = "status.yml"  # finished | interrupted | diverged, with the step reached
 
 
 @dataclass(frozen=True)
@@ -65,7 +75,7 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     """Train ``task_name`` with its tuned config and write a complete run folder.
 
     Everything that can be wrong with the request is checked before the run folder is created.
-    Ctrl-C (or SIGTERM) stops training cleanly and saves the model so far.
+    Ctrl-C (or SIGTERM) stops training cleanly with a checkpoint to resume from.
 
     :param config_file: read the task's block from this YAML file instead of ``hyperparams/``.
     :param updates: hyperparameters applied over the config before ``overrides`` (a tuning trial).
@@ -80,50 +90,98 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
         hp = hp.model_copy(update={"n_timesteps": steps})
     torch.set_num_threads(hp.torch_threads or default_threads(algo, hp))
     device = resolve_device(hp.device)
-
     env = make_vec_env(task, hp, seed)
     eval_env = make_vec_env(task, hp, seed + 10_000, n_envs=1, training=False)
     try:
         check_compatible(task, algo, hp, env)
         model = build_model(algo, hp, env, seed, device)
-        return _learn(task.name, algo, hp, seed, device, model, eval_env, runs_dir, quiet, argv, on_eval)
+        run = runs.new_run_dir(runs_dir, task.name, algo.name, seed)
+        runs.write_run_files(runs.RunSpec(run, task.name, algo.name, seed, hp), device, argv)
+        return _learn(runs.RunSpec(run, task.name, algo.name, seed, hp), model, eval_env, quiet, on_eval)
     finally:
         env.close()
         eval_env.close()
 
 
-def _learn(task: str, algo: Algo, hp: Hyperparams, seed: int, device: str, model, eval_env,
-           runs_dir: Path, quiet: bool, argv: list[str] | None,
-           on_eval: Callable[[EvalResult, int], None] | None) -> TrainResult:
-    """Create the run folder and train into it."""
-    run = runs.new_run_dir(runs_dir, task, algo.name, seed)
-    runs.write_run_files(runs.RunSpec(run, task, algo.name, seed, hp), device, argv)
-    model.tensorboard_log = str(run / "tb")
+def resume(run: Path, quiet: bool = False) -> TrainResult:
+    """Continue an interrupted run to its planned step count from its latest checkpoint (or from
+    the start, when it was stopped before its first one)."""
+    spec = runs.load_run(run)
+    status = config.read_yaml(run / STATUS) if (run / STATUS).is_file() else {}
+    if isinstance(status, dict) and status.get("status") == "finished":
+        raise ZooError(f"{run} already finished ({status.get('steps')} steps); nothing to resume. "
+                       f"Start a new run with: zoo train {spec.task} --algo {spec.algo}")
+    task, algo, hp = tasks.get(spec.task), get_algo(spec.algo), spec.hyperparams
+    ckpt = checkpoint.latest(run)
+    torch.set_num_threads(hp.torch_threads or default_threads(algo, hp))
+    device = resolve_device(hp.device)
+    stats = ckpt / runs.VECNORMALIZE if ckpt is not None and hp.normalize else None
+    step = int(ckpt.name.split("-")[1]) if ckpt is not None else 0
+    env = make_vec_env(task, hp, spec.seed + step, stats=stats, training=True)
+    eval_env = make_vec_env(task, hp, spec.seed + 10_000, n_envs=1, training=False)
+    try:
+        if ckpt is None:
+            model, state = build_model(algo, hp, env, spec.seed, device), {}
+        else:
+            model = load_model(runs.RunSpec(ckpt, spec.task, spec.algo, spec.seed, hp), env=env)
+            state = checkpoint.restore(ckpt, model)
+        with (run / "command.txt").open("a") as fh:
+            fh.write(f"# resumed at step {model.num_timesteps}: {shlex.join(['zoo', *sys.argv[1:]])}\n")
+        return _learn(spec, model, eval_env, quiet, None, state)
+    finally:
+        env.close()
+        eval_env.close()
 
+
+def _learn(spec: runs.RunSpec, model, eval_env, quiet: bool,
+           on_eval: Callable[[EvalResult, int], None] | None, state: dict | None = None) -> TrainResult:
+    """Train into the run folder ``spec.path``, from ``state`` when resuming."""
+    run, hp, algo = spec.path, spec.hyperparams, get_algo(spec.algo)
+    start = model.num_timesteps
+    model.tensorboard_log = str(run / "tb")
     progress = Progress(hp.n_timesteps, disable=quiet)
     evaluation = Evaluation(eval_env, run, every=min(hp.eval_freq, hp.n_timesteps),
                             episodes=hp.eval_episodes, progress=progress, on_eval=on_eval)
-    callbacks = [progress, evaluation, Checkpoint(run, hp.checkpoint_freq)]
-    recorder = RecordEvery(run, hp.record_every, seed + 40_000) if hp.record_every else None
+    evaluation.restore(state or {}, start)
+    saver = Checkpoint(run, hp.checkpoint_freq, hp.checkpoint_minutes, evaluation, start)
+    callbacks = [progress, DivergenceGuard(), evaluation, saver]
+    recorder = RecordEvery(run, hp.record_every, spec.seed + 40_000) if hp.record_every else None
     if recorder is not None:
+        recorder.last = start
         callbacks.append(recorder)
-    interrupted = False
+    status = "finished"
     previous = signal.signal(signal.SIGTERM, _raise_interrupt)
     try:
-        model.learn(total_timesteps=hp.n_timesteps, callback=callbacks, tb_log_name=algo.cls)
+        model.learn(total_timesteps=hp.n_timesteps - start, callback=callbacks, tb_log_name=algo.cls,
+                    reset_num_timesteps=start == 0)
     except KeyboardInterrupt:
-        interrupted = True
+        status = "interrupted"
+    except (Diverged, ValueError) as exc:
+        if not isinstance(exc, Diverged) and "invalid values" not in str(exc):
+            raise
+        status = "diverged"
+        reason = str(exc).splitlines()[0]
     finally:
         signal.signal(signal.SIGTERM, previous)
         progress._on_training_end()
         if recorder is not None:
             recorder.wait()
-    save_model(model, run)
-    if not interrupted and evaluation.last_eval != model.num_timesteps:
-        evaluation.run_evaluation()
-    if interrupted:
-        print(f"interrupted at {model.num_timesteps:,d} steps; model saved to {run / runs.MODEL}",
-              file=sys.stderr, flush=True)
+    if status == "diverged":
+        runs.write_yaml(run / STATUS, {"status": status, "steps": model.num_timesteps})
+        good = checkpoint.latest(run)
+        raise Diverged(f"training diverged ({reason}); the last good checkpoint is "
+                       f"{good or 'none (diverged before the first)'}: lower the learning rate, "
+                       f"or resume from it with zoo train --resume {run}")
+    if status == "interrupted":
+        saver.save()
+        runs.write_yaml(run / STATUS, {"status": status, "steps": model.num_timesteps})
+        print(f"interrupted at {model.num_timesteps:,d} steps; checkpoint saved. Resume with: "
+              f"zoo train --resume {run}", file=sys.stderr, flush=True)
+    else:
+        save_model(model, run)
+        if evaluation.last_eval != model.num_timesteps:
+            evaluation.run_evaluation()
+        runs.write_yaml(run / STATUS, {"status": status, "steps": model.num_timesteps})
     return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest,
-                       interrupted=interrupted, evaluations=tuple(evaluation.history),
+                       interrupted=status == "interrupted", evaluations=tuple(evaluation.history),
                        record_seconds=recorder.seconds if recorder else 0.0)

@@ -24,17 +24,13 @@ from optuna.trial import TrialState
 import tasks
 from zoo import config, runs, spaces
 from zoo.algos import get_algo
-from zoo.errors import ZooError
+from zoo.errors import Diverged, ZooError
 from zoo.evaluate import EvalResult
 from zoo.storage import existing_studies, masked, open_storage
 from zoo.train import train
 
 DONE = (TrialState.COMPLETE, TrialState.PRUNED)
 LAST_EVALS = 2  # the objective averages the last evaluations, not the single final one
-
-
-class Diverged(Exception):
-    """Training produced NaN or inf (loss, action, return)."""
 
 
 class Surplus(Exception):
@@ -117,9 +113,7 @@ def objective(spec: TuneSpec, runs_dir: Path):
                 result = train(spec.task, spec.algo, seed=k, updates=updates, quiet=True,
                                runs_dir=study_dir(runs_dir, trial.study.study_name) / "trials",
                                on_eval=report)
-            except (Diverged, ValueError, RuntimeError) as exc:
-                if not isinstance(exc, Diverged) and "nan" not in str(exc).lower():
-                    raise
+            except Diverged as exc:
                 reason = f"diverged: NaN or inf in training ({str(exc).splitlines()[0][:160]})"
                 trial.set_user_attr("reason", reason)
                 raise optuna.TrialPruned(reason) from None
@@ -145,6 +139,8 @@ def open_study(spec: TuneSpec, runs_dir: Path, name: str, storage_url: str | Non
                resume: bool = False, heartbeat: int = 60, seed: int | None = None) -> optuna.Study:
     """Create the study, or load it when it exists (``resume`` demands that it exists)."""
     folder = study_dir(runs_dir, name)
+    if resume and storage_url is None and not (folder / "journal.log").is_file():
+        raise ZooError(f"no study {name!r} to resume in {folder}; start it without --resume")
     storage = open_storage(storage_url, folder, heartbeat)
     names = existing_studies(storage)
     if resume and name not in names:

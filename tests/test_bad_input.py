@@ -1,0 +1,139 @@
+"""The bad-input battery: every case runs the real CLI and must print one line on stderr (no
+traceback) naming what was wrong and what to do, exit non-zero, and change no file."""
+
+from __future__ import annotations
+
+import shutil
+import socket
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import assert_one_line_error, run_zoo
+from tests.postgres import PASSWORD
+
+CONFIGS = {
+    "malformed.yml": "cartpole:\n  n_timesteps: [1000\n",
+    "python-tag.yml": "cartpole: !!python/object/apply:os.system ['touch /tmp/owned']\n",
+    "unknown-key.yml": "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n  gama: 0.9\n",
+    "wrong-type.yml": "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n  batch_size: big\n",
+    "eval-string.yml": "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n  policy_kwargs: 'dict(net_arch=[8])'\n",
+    "wrong-action-space.yml": "half-cheetah:\n  n_timesteps: 1000\n  policy: MlpPolicy\n",
+}
+
+
+def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
+    """(arguments, expected part of the error line); ``d`` holds the broken inputs."""
+    c = d / "configs"
+    return [
+        # train
+        (["train", "cartpol"], "unknown task 'cartpol' (did you mean: cartpole"),
+        (["train", "cartpole", "--algo", "ppo2"], "unknown algorithm 'ppo2' (did you mean: ppo"),
+        (["train", "half-cheetah", "--algo", "dqn"], "dqn cannot act in half-cheetah's Box action space"),
+        (["train", "cartpole", "--algo", "sac"], "sac cannot act in cartpole's Discrete action space"),
+        (["train", "hand-manipulate", "--algo", "td3"], "no td3 config for task 'hand-manipulate'"),
+        (["train", "cartpole", "--steps", "0"], "expected a positive whole number, got '0'"),
+        (["train", "cartpole", "--steps", "-5"], "expected a positive whole number, got '-5'"),
+        (["train", "cartpole", "--steps", "abc"], "expected a positive whole number, got 'abc'"),
+        (["train", "cartpole", "--steps", "1.5"], "expected a positive whole number, got '1.5'"),
+        (["train", "cartpole", "--seed", "-1"], "expected a whole number >= 0, got '-1'"),
+        (["train", "cartpole", "--set", "n_step=8"], "unknown key 'n_step' (did you mean: n_steps"),
+        (["train", "cartpole", "--set", "learning_rate"], "expected key=value"),
+        (["train", "cartpole", "--set", "n_steps=many"], "n_steps: Input should be a valid integer"),
+        (["train", "cartpole", "--set", "policy_kwargs.activation_fn=nn.ReLU"], "activation_fn: Input should be"),
+        (["train", "fetch-reach", "--set", "env_kwargs.dens=true"], "has no option 'dens'"),
+        (["train", "cartpole", "--config", str(c / "malformed.yml")], "malformed.yml: not valid YAML at line"),
+        (["train", "cartpole", "--config", str(c / "python-tag.yml")], "python-tag.yml: not valid YAML"),
+        (["train", "cartpole", "--config", str(c / "unknown-key.yml")], "unknown key 'gama' (did you mean: gamma"),
+        (["train", "cartpole", "--config", str(c / "wrong-type.yml")], "batch_size: Input should be a valid integer"),
+        (["train", "cartpole", "--config", str(c / "eval-string.yml")], "never evaluated"),
+        (["train", "half-cheetah", "--algo", "dqn", "--config", str(c / "wrong-action-space.yml")],
+         "dqn cannot act in half-cheetah's Box action space"),
+        (["train", "cartpole", "--config", str(c / "missing.yml")], "does not exist"),
+        (["train", "--resume", str(run)], "already finished"),
+        (["train", "--resume", str(d / "foreign")], "is not a run folder (no config.yml)"),
+        (["train", "--resume", str(d / "nowhere")], "does not exist"),
+        (["train", "cartpole", "--resume", str(run)], "--resume continues a run as it was configured"),
+        (["train"], "give a TASK to train"),
+        # eval
+        (["eval", str(d / "nowhere")], "does not exist"),
+        (["eval", str(d / "foreign")], "is not a run folder (no config.yml)"),
+        (["eval", str(d / "no-model")], "has no model.zip"),
+        (["eval", str(d / "corrupt-model")], "could not be loaded"),
+        (["eval", str(d / "bad-config")], "config.yml: not valid YAML"),
+        (["eval", str(run), "--episodes", "0"], "expected a positive whole number, got '0'"),
+        # tune
+        (["tune", "cartpole", "--storage", "foo://nowhere"], "is not a database URL or a .log journal file"),
+        (["tune", "cartpole", "--storage", f"postgresql+psycopg://zoo:{PASSWORD}@127.0.0.1:1/optuna"],
+         "cannot open storage"),
+        (["tune", "cartpole", "--resume", "--study", "never-made"], "no study 'never-made' to resume"),
+        (["tune", "cartpole", "--metric", "success"], "cartpole has no success signal"),
+        (["tune", "--export", str(d / "nowhere")], "is neither a run folder, a study folder nor a study"),
+        (["tune", "--describe", "ppx"], "unknown algorithm 'ppx'"),
+        # record and replay
+        (["record", str(d / "nowhere")], "does not exist"),
+        (["record", str(d / "no-model")], "has no model.zip"),
+        (["record", str(run), "--out", str(d / "x.txt")], "must end in .rrd"),
+        (["record", str(run), "--size", "big"], "expected WIDTHxHEIGHT"),
+        (["replay", "--file", str(d / "corrupt.rrd")], "is not a complete Rerun recording"),
+        (["replay", "--file", str(d / "truncated.rrd")], "is cut short"),
+        (["replay", "--file", str(d / "none.rrd")], "does not exist"),
+        (["replay", str(run)], "has no recordings; make one with: zoo record"),
+        (["replay", "--file", str(d / "good.rrd"), "--web", "--port", str(port)],
+         f"port {port} on 127.0.0.1 is in use"),
+        (["replay"], "give a run folder or --file FILE.rrd"),
+    ]
+
+
+def snapshot(*roots: Path) -> dict[str, tuple[float, int]]:
+    return {str(p): (p.stat().st_mtime, p.stat().st_size) for root in roots for p in root.rglob("*")}
+
+
+@pytest.fixture(scope="module")
+def broken(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
+    """A finished tiny run, a recording, and every broken input the battery needs."""
+    d = tmp_path_factory.mktemp("bad")
+    result = run_zoo("train", "cartpole", "--steps", "512", "--runs-dir", str(d / "runs"), "--quiet")
+    assert result.returncode == 0, result.stderr
+    run = Path(result.stdout.strip().splitlines()[-1])
+    (d / "configs").mkdir()
+    for name, text in CONFIGS.items():
+        (d / "configs" / name).write_text(text)
+    (d / "foreign").mkdir()
+    for name, change in [("no-model", lambda p: (p / "model.zip").unlink()),
+                         ("corrupt-model", lambda p: (p / "model.zip").write_bytes(b"not a zip")),
+                         ("bad-config", lambda p: (p / "config.yml").write_text("task: [cartpole\n"))]:
+        shutil.copytree(run, d / name)
+        change(d / name)
+    good = run_zoo("record", str(run), "--episodes", "1", "--out", str(d / "good.rrd"))
+    assert good.returncode == 0, good.stderr
+    (d / "corrupt.rrd").write_bytes(b"not a recording")
+    data = (d / "good.rrd").read_bytes()
+    (d / "truncated.rrd").write_bytes(data[: len(data) // 2])
+    return d, run
+
+
+def test_at_least_30_bad_inputs_fail_cleanly_and_change_nothing(broken: tuple[Path, Path],
+                                                                tmp_path: Path) -> None:
+    d, run = broken
+    cwd = tmp_path / "cwd"  # where `runs/` would appear if a failed command created one
+    cwd.mkdir()
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        busy.listen()
+        table = cases(d, run, busy.getsockname()[1])
+        assert len(table) >= 30
+        before = snapshot(d, cwd)
+        with ThreadPoolExecutor(max_workers=2) as pool:
+            results = list(pool.map(lambda case: run_zoo(*case[0], cwd=cwd), table))
+    failures = []
+    for (args, expected), result in zip(table, results):
+        try:
+            assert_one_line_error(result, expected)
+            assert PASSWORD not in result.stderr + result.stdout
+        except AssertionError as exc:
+            failures.append(f"zoo {' '.join(args)}: {exc}")
+    assert not failures, "\n".join(failures)
+    assert snapshot(d, cwd) == before, "a failed command created or changed files"
+    assert not Path("/tmp/owned").exists()

@@ -1,0 +1,151 @@
+"""Interruptions of real training runs: SIGKILL at several points, SIGTERM, a full disk, NaN."""
+
+from __future__ import annotations
+
+import csv
+import errno
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import ROOT, assert_one_line_error, run_zoo
+from zoo import checkpoint
+from zoo.errors import ZooError
+from zoo.evaluate import evaluate_run
+
+CARTPOLE = ["cartpole", "--steps", "16384", "--set", "checkpoint_freq=4096", "--set", "eval_freq=2048"]
+
+
+def _start(runs: Path, *args: str) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "zoo.cli", "train", *args, "--runs-dir", str(runs),
+                             "--quiet"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, env={**os.environ, "PYTHONUNBUFFERED": "1"})
+
+
+def _wait_for(condition, seconds: float = 180, every: float = 0.01) -> None:
+    deadline = time.monotonic() + seconds
+    while not condition():
+        assert time.monotonic() < deadline, "timed out"
+        time.sleep(every)
+
+
+def _run_folder(runs: Path) -> Path:
+    found = [p.parent for p in runs.rglob("config.yml")]
+    return found[0] if len(found) == 1 else None
+
+
+def assert_clean_finish(run: Path, planned: int, eval_every: int) -> None:
+    """The resumed run reached its planned steps with a loadable model and a gapless CSV."""
+    result = run_zoo("train", "--resume", str(run), "--quiet")
+    assert result.returncode == 0, result.stderr
+    with (run / "evaluations.csv").open() as fh:
+        steps = [int(r["timesteps"]) for r in csv.DictReader(fh)]
+    assert steps == sorted(set(steps)), f"duplicate or unordered rows: {steps}"
+    assert steps[-1] >= planned
+    gaps = [b - a for a, b in zip(steps, steps[1:])]
+    assert all(g <= eval_every + 2048 for g in gaps), f"missing rows: {steps}"
+    assert "status: finished" in (run / "status.yml").read_text()
+    assert evaluate_run(run, episodes=2).returns  # the final model loads and runs
+    assert not [p for p in run.rglob("*") if ".tmp" in p.name], "temporary files left behind"
+
+
+@pytest.mark.parametrize("when", ["before-first-checkpoint", "mid-way"])
+def test_sigkill_then_resume_finishes_the_plan(when: str, tmp_path: Path) -> None:
+    proc = _start(tmp_path, *CARTPOLE)
+    if when == "before-first-checkpoint":
+        _wait_for(lambda: _run_folder(tmp_path) and list(_run_folder(tmp_path).rglob("events.out.*")))
+        assert checkpoint.latest(_run_folder(tmp_path)) is None
+    else:
+        _wait_for(lambda: _run_folder(tmp_path) and (latest := checkpoint.latest(_run_folder(tmp_path)))
+                  and int(latest.name.split("-")[1]) >= 8192)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait(timeout=30)
+    assert_clean_finish(_run_folder(tmp_path), 16384, 2048)
+
+
+def test_sigkill_during_a_checkpoint_write_keeps_the_previous_one(tmp_path: Path) -> None:
+    # SAC + HER: a checkpoint holds a 1M-transition replay buffer, long enough to be caught mid-write
+    proc = _start(tmp_path, "fetch-reach", "--algo", "sac", "--steps", "2400", "--set", "checkpoint_freq=600",
+                  "--set", "eval_freq=600", "--set", "learning_starts=200")
+    _wait_for(lambda: _run_folder(tmp_path) and checkpoint.latest(_run_folder(tmp_path)))
+    run = _run_folder(tmp_path)
+    _wait_for(lambda: list((run / "checkpoints").glob(".tmp-*")), every=0.002)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait(timeout=30)
+    kept = checkpoint.latest(run)
+    assert kept is not None and (kept / "replay_buffer.pkl").is_file()
+    assert_clean_finish(run, 2400, 600)
+
+
+def test_sigterm_saves_a_checkpoint_and_names_the_resume_command(tmp_path: Path) -> None:
+    proc = _start(tmp_path, *CARTPOLE)
+    _wait_for(lambda: _run_folder(tmp_path) and list(_run_folder(tmp_path).rglob("events.out.*")))
+    time.sleep(1)
+    proc.send_signal(signal.SIGTERM)
+    out, err = proc.communicate(timeout=60)
+    run = _run_folder(tmp_path)
+    assert proc.returncode == 130 and "Traceback" not in err
+    assert f"Resume with: zoo train --resume {run}" in err
+    step = int(re.search(r"interrupted at ([\d,]+) steps", err).group(1).replace(",", ""))
+    assert checkpoint.latest(run).name == f"step-{step}"
+
+
+def test_a_full_disk_keeps_the_previous_checkpoint(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from zoo.train import train
+
+    calls = {"n": 0}
+    real = checkpoint.rng_state
+
+    def rng_state_on_a_full_disk():
+        calls["n"] += 1
+        if calls["n"] == 2:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        return real()
+
+    monkeypatch.setattr(checkpoint, "rng_state", rng_state_on_a_full_disk)
+    with pytest.raises(ZooError, match=r"disk full while writing checkpoint .*step-4096; the previous "
+                                       r"checkpoint .*step-2048 is intact: free space, then resume"):
+        train("cartpole", steps=8192, runs_dir=tmp_path, quiet=True,
+              overrides=["checkpoint_freq=2048", "eval_freq=100000"])
+    run = _run_folder(tmp_path)
+    assert checkpoint.latest(run).name == "step-2048"
+    assert sorted(p.name for p in (run / "checkpoints").iterdir()) == ["latest", "step-2048"]
+
+
+def test_divergence_stops_training_and_names_the_last_good_checkpoint(tmp_path: Path) -> None:
+    result = run_zoo("train", "cartpole", "--steps", "8192", "--set", "learning_rate=1e20",
+                     "--set", "checkpoint_freq=256", "--runs-dir", str(tmp_path), "--quiet")
+    assert_one_line_error(result, "training diverged")
+    assert "the last good checkpoint is" in result.stderr
+    run = _run_folder(tmp_path)
+    assert "status: diverged" in (run / "status.yml").read_text()
+
+
+def test_same_seed_same_results_in_two_fresh_processes(tmp_path: Path) -> None:
+    tables = []
+    for name in ("a", "b"):
+        result = run_zoo("train", "cartpole", "--steps", "4096", "--seed", "7", "--set", "eval_freq=1024",
+                         "--runs-dir", str(tmp_path / name), "--quiet")
+        assert result.returncode == 0, result.stderr
+        with (Path(result.stdout.strip().splitlines()[-1]) / "evaluations.csv").open() as fh:
+            tables.append([{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(fh)])
+    assert tables[0] == tables[1] and len(tables[0]) == 4
+
+
+FORBIDDEN = re.compile(r"\beval\(|\bexec\(|yaml\.load\(|yaml\.unsafe_load|UnsafeLoader|FullLoader|"
+                       r"pickle\.loads?\(|import_module|__import__\(|pydoc\.locate")
+
+
+def test_no_code_is_ever_evaluated_or_imported_by_name() -> None:
+    offenders = []
+    for path in [*ROOT.glob("zoo/*.py"), *ROOT.glob("tasks/**/*.py")]:
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            if FORBIDDEN.search(line):
+                offenders.append(f"{path.relative_to(ROOT)}:{number}: {line.strip()}")
+    assert not offenders, "\n".join(offenders)

@@ -1,0 +1,95 @@
+"""Checkpoints that survive any interruption: ``checkpoints/step-<N>/`` holds the model (with its
+optimiser state and step counter), VecNormalize statistics, the replay buffer (HER included), the
+RNG states and the trainer's own counters. Each is written into a temporary folder and renamed into
+place in one step, then ``checkpoints/latest`` names it, so a kill at any moment leaves the
+previous checkpoint whole. The two newest are kept."""
+
+from __future__ import annotations
+
+import errno
+import json
+import os
+import random
+import shutil
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
+
+from zoo import runs
+from zoo.errors import ZooError
+
+FOLDER = "checkpoints"
+LATEST = "latest"
+KEEP = 2
+
+
+def rng_state() -> dict[str, Any]:
+    """Python, NumPy and torch RNG states as JSON data (no pickle)."""
+    kind, keys, pos, has_gauss, cached = np.random.get_state()
+    return {"python": [random.getstate()[0], list(random.getstate()[1]), random.getstate()[2]],
+            "numpy": [kind, keys.tolist(), int(pos), int(has_gauss), float(cached)],
+            "torch": torch.get_rng_state().tolist()}
+
+
+def set_rng_state(state: dict[str, Any]) -> None:
+    version, internal, gauss = state["python"]
+    random.setstate((version, tuple(internal), gauss))
+    kind, keys, pos, has_gauss, cached = state["numpy"]
+    np.random.set_state((kind, np.asarray(keys, dtype=np.uint32), pos, has_gauss, cached))
+    torch.set_rng_state(torch.tensor(state["torch"], dtype=torch.uint8))
+
+
+def latest(run: Path) -> Path | None:
+    """The newest complete checkpoint of a run, or None."""
+    pointer = run / FOLDER / LATEST
+    if not pointer.is_file():
+        return None
+    path = run / FOLDER / pointer.read_text().strip()
+    return path if (path / "model.zip").is_file() and (path / "state.json").is_file() else None
+
+
+def save(run: Path, model: BaseAlgorithm, state: dict[str, Any]) -> Path:
+    """Write a checkpoint of ``model`` at its current step; ENOSPC keeps the previous one intact."""
+    folder = run / FOLDER
+    folder.mkdir(exist_ok=True)
+    final = folder / f"step-{model.num_timesteps}"
+    tmp = folder / f".tmp-{final.name}-{os.getpid()}"
+    previous = latest(run)
+    for stale in folder.glob(".tmp-*"):  # left by a process killed mid-write
+        shutil.rmtree(stale, ignore_errors=True)
+    try:
+        tmp.mkdir()
+        model.save(tmp / "model.zip")
+        venv = model.get_vec_normalize_env()
+        if venv is not None:
+            venv.save(str(tmp / runs.VECNORMALIZE))
+        if isinstance(model, OffPolicyAlgorithm) and model.replay_buffer is not None:
+            model.save_replay_buffer(tmp / "replay_buffer.pkl")
+        (tmp / "rng.json").write_text(json.dumps(rng_state()))
+        (tmp / "state.json").write_text(json.dumps({**state, "step": model.num_timesteps}))
+        if final.exists():
+            shutil.rmtree(final)
+        os.replace(tmp, final)
+        runs.write_text(folder / LATEST, final.name + "\n")
+    except OSError as exc:
+        shutil.rmtree(tmp, ignore_errors=True)
+        if exc.errno == errno.ENOSPC:
+            kept = f"the previous checkpoint {previous} is intact" if previous else "no checkpoint was kept"
+            raise ZooError(f"disk full while writing checkpoint {final}; {kept}: free space, then "
+                           f"resume with: zoo train --resume {run}") from None
+        raise
+    for old in sorted(folder.glob("step-*"), key=lambda p: int(p.name.split("-")[1]))[:-KEEP]:
+        shutil.rmtree(old, ignore_errors=True)
+    return final
+
+
+def restore(path: Path, model: BaseAlgorithm) -> dict[str, Any]:
+    """Load a checkpoint's replay buffer and RNG states into ``model``; returns the trainer state."""
+    if isinstance(model, OffPolicyAlgorithm) and (path / "replay_buffer.pkl").is_file():
+        model.load_replay_buffer(path / "replay_buffer.pkl")
+    set_rng_state(json.loads((path / "rng.json").read_text()))
+    return json.loads((path / "state.json").read_text())
