@@ -164,3 +164,12 @@ def test_dashboard_serves_on_loopback_only(tmp_path: Path) -> None:
     finally:
         proc.send_signal(signal.SIGINT)
         proc.wait(timeout=30)
+
+
+def test_a_journal_study_left_running_by_a_killed_worker_still_finishes(tmp_path: Path) -> None:
+    spec, study = _study(tmp_path, "stale", trials=2, evaluations=2)
+    study.ask()  # a trial a SIGKILLed worker left RUNNING: the journal file has no heartbeats
+    study.enqueue_trial(GOOD_PPO)
+    study.enqueue_trial(GOOD_PPO)
+    tune(spec, tmp_path, "stale")
+    assert len(study.get_trials(states=(TrialState.COMPLETE, TrialState.PRUNED))) == 2

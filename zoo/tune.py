@@ -26,7 +26,7 @@ from zoo import config, runs, spaces
 from zoo.algos import get_algo
 from zoo.errors import Diverged, ZooError
 from zoo.evaluate import EvalResult
-from zoo.storage import existing_studies, masked, open_storage
+from zoo.storage import DB_SCHEMES, existing_studies, masked, open_storage
 from zoo.train import train
 
 DONE = (TrialState.COMPLETE, TrialState.PRUNED)
@@ -37,12 +37,13 @@ class Surplus(Exception):
     """The study already has enough finished and live trials; this one is not needed."""
 
 
-def _surplus(trial: optuna.Trial, target: int) -> bool:
-    """Would this trial overshoot the target? Stale trials were already failed and re-queued by
-    Optuna (heartbeat) before this trial started, so running ones here are alive."""
+def _surplus(trial: optuna.Trial, target: int, heartbeats: bool) -> bool:
+    """Would this trial overshoot the target? With heartbeats, stale trials were already failed
+    and re-queued before this trial started, so running ones are alive and count; without (the
+    journal file), a running trial may be a killed process's leftover and does not count."""
+    busy_states = (*DONE, TrialState.WAITING, *((TrialState.RUNNING,) if heartbeats else ()))
     others = [t for t in trial.study.get_trials(deepcopy=False) if t.number != trial.number]
-    busy = sum(t.state in (*DONE, TrialState.RUNNING, TrialState.WAITING) for t in others)
-    return busy >= target
+    return sum(t.state in busy_states for t in others) >= target
 
 
 @dataclass(frozen=True)
@@ -77,7 +78,7 @@ def study_dir(runs_dir: Path, name: str) -> Path:
     return runs_dir / "tune" / name
 
 
-def objective(spec: TuneSpec, runs_dir: Path):
+def objective(spec: TuneSpec, runs_dir: Path, heartbeats: bool = False):
     """The function Optuna calls once per trial."""
     task = tasks.get(spec.task)
     base = config.load(spec.task, spec.algo)
@@ -85,7 +86,7 @@ def objective(spec: TuneSpec, runs_dir: Path):
     eval_freq = max(1, steps // spec.evaluations)
 
     def run(trial: optuna.Trial) -> float | tuple[float, float]:
-        if _surplus(trial, spec.trials):
+        if _surplus(trial, spec.trials, heartbeats):
             trial.set_user_attr("reason", "not needed: the study has its trials")
             trial.study.stop()
             raise Surplus
@@ -213,6 +214,7 @@ def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
                        heartbeat, seed)
     remaining = spec.trials - done_count(study)
     if remaining > 0:
-        study.optimize(objective(spec, runs_dir), timeout=timeout, gc_after_trial=True, catch=(Surplus,),
+        heartbeats = storage_url is not None and storage_url.startswith(DB_SCHEMES)
+        study.optimize(objective(spec, runs_dir, heartbeats), timeout=timeout, gc_after_trial=True, catch=(Surplus,),
                        callbacks=[MaxTrialsCallback(spec.trials, states=DONE), print_trial])
     return study
