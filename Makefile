@@ -21,7 +21,7 @@ RESUME ?=
 
 export MUJOCO_GL ?= egl
 
-.PHONY: install train eval tasks record replay tune dashboard test bench clean
+.PHONY: install train eval tasks show record replay tune dashboard test bench clean
 
 install: $(STAMP)
 
@@ -50,6 +50,11 @@ record: install
 # make replay RUN=<run folder>  or  make replay FILE=<file.rrd>  (web viewer on 127.0.0.1 when headless)
 replay: install
 	$(BIN)/zoo replay $(RUN) $(if $(FILE),--file $(FILE)) $(ARGS)
+
+# make show RUN=<run folder>: a PNG of the learning curve (and value + policy on grid worlds)
+show: install
+	@test -n "$(RUN)" || { echo "make show: set RUN=<run folder>"; exit 2; }
+	$(BIN)/zoo show $(RUN) $(ARGS)
 
 tasks: install
 	@$(BIN)/zoo tasks

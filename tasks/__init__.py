@@ -9,7 +9,9 @@ import os
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 # Registration order is the order of the task table.
-from tasks import atari, classic, dmc, fetch, hands, locomotion  # noqa: E402,F401,I001
+# isort: off  (registration order is the order of the task table)
+from tasks import classic, locomotion, dmc, hands, fetch, atari, grids  # noqa: E402,F401
+# isort: on
 from tasks.registry import Task, TaskError, all_tasks, get, register  # noqa: E402
 
 __all__ = ["Task", "TaskError", "all_tasks", "get", "register"]

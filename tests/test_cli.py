@@ -47,7 +47,7 @@ def test_tasks_table_lists_every_task() -> None:
     assert result.returncode == 0, result.stderr
     header, *rows = result.stdout.splitlines()
     assert header.split()[:3] == ["task", "family", "source"]
-    assert len(rows) == 22
+    assert len(rows) == 27
     hand = next(r for r in rows if r.startswith("hand-manipulate "))
     assert "HandManipulateBlockRotateZ-v1" in hand and "yes" in hand and "tqc" in hand
     assert "Box(84, 84, 4)" in next(r for r in rows if r.startswith("pong "))

@@ -13,7 +13,7 @@ from zoo.algos import ALGOS
 from zoo.errors import ZooError
 
 SHIPPED = [(path.stem, task) for path in sorted(config.HYPERPARAMS_DIR.glob("*.yml"))
-           for task in yaml.safe_load(path.read_text())]
+           for task in yaml.safe_load(path.read_text()) if path.stem in ALGOS]  # tabular: test_grids
 
 
 @pytest.mark.parametrize(("algo", "task"), SHIPPED, ids=[f"{a}-{t}" for a, t in SHIPPED])

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -51,5 +52,7 @@ def test_ctrl_c_stops_hand_manipulate_cleanly_and_saves(tmp_path: Path) -> None:
     env = make_vec_env(tasks.get(spec.task), spec.hyperparams, seed=0, training=False,
                        stats=run / runs.VECNORMALIZE)
     model = load_model(spec, env=env)
-    assert model.num_timesteps > 200  # the model so far, not an untrained one
+    reached = int(re.search(r"interrupted at ([\d,]+) steps", err).group(1).replace(",", ""))
+    assert model.num_timesteps == reached > 0  # the model so far, not an untrained one
+    assert (run / "checkpoints" / f"step-{reached}").is_dir()  # and a checkpoint to resume from
     assert evaluate_run(run, episodes=1).returns  # and the folder evaluates as it is

@@ -79,7 +79,7 @@ def test_sigkill_during_a_checkpoint_write_keeps_the_previous_one(tmp_path: Path
     proc.send_signal(signal.SIGKILL)
     proc.wait(timeout=30)
     kept = checkpoint.latest(run)
-    assert kept is not None and (kept / "replay_buffer.pkl").is_file()
+    assert kept is not None and (kept / "replay_buffer.npz").is_file()
     assert_clean_finish(run, 2400, 600)
 
 

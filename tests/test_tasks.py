@@ -17,12 +17,12 @@ EXPECTED = {
     "cartpole", "cartpole-swingup", "inverted-pendulum", "half-cheetah", "hopper", "walker", "ant",
     "humanoid", "walker-walk", "cheetah-run", "hand-reach", "hand-manipulate", "adroit-door",
     "adroit-hammer", "adroit-pen", "adroit-relocate", "fetch-reach", "fetch-push", "fetch-slide",
-    "fetch-pick-place", "pong", "breakout",
+    "fetch-pick-place", "pong", "breakout", "mine-field", "grid-2x2", "chain", "maze", "coin-loop",
 }
 
 
-def test_registry_holds_the_22_tasks() -> None:
-    assert set(ALL) == EXPECTED and len(ALL) == 22
+def test_registry_holds_the_27_tasks() -> None:
+    assert set(ALL) == EXPECTED and len(ALL) == 27
 
 
 def _finite(obs) -> bool:

@@ -64,13 +64,18 @@ ALGOS: dict[str, Algo] = {a.name: a for a in [
 ]}
 
 
+TABULAR_NAMES = ("value-iteration", "policy-iteration", "q-learning", "sarsa", "sarsa-lambda",
+                 "n-step-sarsa", "mc-control")
+
+
 def get_algo(name: str) -> Algo:
-    """Look an algorithm up by its lower-case name."""
+    """Look an SB3 algorithm up by its lower-case name."""
     try:
         return ALGOS[name.lower()]
     except KeyError:
-        raise ZooError(f"unknown algorithm {name!r}{nearest(name, ALGOS)}; "
-                       f"choose one of: {', '.join(ALGOS)}") from None
+        every = [*ALGOS, *TABULAR_NAMES]
+        raise ZooError(f"unknown algorithm {name!r}{nearest(name, every)}; "
+                       f"choose one of: {', '.join(every)}") from None
 
 
 def activation(name: str) -> type:

@@ -25,7 +25,42 @@ from zoo.errors import ZooError
 FOLDER = "checkpoints"
 LATEST = "latest"
 KEEP = 2
+BUFFER = "replay_buffer.npz"
 
+
+def _arrays(buffer: Any) -> dict[str, np.ndarray]:
+    """Every array of a replay buffer (ReplayBuffer, DictReplayBuffer, HerReplayBuffer), by name."""
+    found = {}
+    for name, value in vars(buffer).items():
+        if isinstance(value, np.ndarray) and value.dtype != object:  # HER's info dicts are not kept
+            found[name] = value
+        elif isinstance(value, dict) and value and all(isinstance(v, np.ndarray) for v in value.values()):
+            found.update({f"{name}/{key}": v for key, v in value.items()})
+    return found
+
+
+def save_buffer(buffer: Any, path: Path) -> None:
+    """The filled part of a replay buffer as plain arrays (``.npz``, no pickle): a buffer of 1M
+    transitions holding 2k costs kilobytes, not the full preallocated size."""
+    filled = buffer.buffer_size if buffer.full else buffer.pos
+    arrays = {name: (a[:filled] if a.shape[:1] == (buffer.buffer_size,) else a)
+              for name, a in _arrays(buffer).items()}
+    meta = np.array(json.dumps({"pos": int(buffer.pos), "full": bool(buffer.full), "filled": int(filled)}))
+    with path.open("wb") as fh:
+        np.savez(fh, __meta__=meta, **arrays)
+
+
+def load_buffer(buffer: Any, path: Path) -> None:
+    """Fill a freshly built replay buffer of the same size from ``save_buffer``'s file."""
+    with np.load(path, allow_pickle=False) as data:
+        meta = json.loads(str(data["__meta__"]))
+        for name, target in _arrays(buffer).items():
+            saved = data[name]
+            if target.shape[:1] == (buffer.buffer_size,) and saved.shape[0] == meta["filled"]:
+                target[: meta["filled"]] = saved
+            else:
+                target[...] = saved
+    buffer.pos, buffer.full = meta["pos"], meta["full"]
 
 def rng_state() -> dict[str, Any]:
     """Python, NumPy and torch RNG states as JSON data (no pickle)."""
@@ -68,7 +103,7 @@ def save(run: Path, model: BaseAlgorithm, state: dict[str, Any]) -> Path:
         if venv is not None:
             venv.save(str(tmp / runs.VECNORMALIZE))
         if isinstance(model, OffPolicyAlgorithm) and model.replay_buffer is not None:
-            model.save_replay_buffer(tmp / "replay_buffer.pkl")
+            save_buffer(model.replay_buffer, tmp / BUFFER)
         (tmp / "rng.json").write_text(json.dumps(rng_state()))
         (tmp / "state.json").write_text(json.dumps({**state, "step": model.num_timesteps}))
         if final.exists():
@@ -89,7 +124,7 @@ def save(run: Path, model: BaseAlgorithm, state: dict[str, Any]) -> Path:
 
 def restore(path: Path, model: BaseAlgorithm) -> dict[str, Any]:
     """Load a checkpoint's replay buffer and RNG states into ``model``; returns the trainer state."""
-    if isinstance(model, OffPolicyAlgorithm) and (path / "replay_buffer.pkl").is_file():
-        model.load_replay_buffer(path / "replay_buffer.pkl")
+    if isinstance(model, OffPolicyAlgorithm) and (path / BUFFER).is_file():
+        load_buffer(model.replay_buffer, path / BUFFER)
     set_rng_state(json.loads((path / "rng.json").read_text()))
     return json.loads((path / "state.json").read_text())

@@ -97,6 +97,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--port", type=positive_int, default=9090, help="web viewer HTTP port (default 9090)")
     p.add_argument("--grpc-port", type=positive_int, default=9876, help="data port (default 9876)")
 
+    p = sub.add_parser("show", help="save a PNG of a run: learning curve, and value + policy on grid worlds")
+    p.add_argument("run", type=Path, help="run folder printed by `zoo train`")
+    p.add_argument("--out", type=Path, help="the .png (default <run>/show.png)")
+
     p = sub.add_parser("tune", help="Optuna search: TPE + pruning, embedded journal or a database")
     p.add_argument("task", nargs="?", help="task name (see `zoo tasks`)")
     p.add_argument("--algo", help="algorithm (default: the task's default)")
@@ -190,6 +194,13 @@ def _replay(args: argparse.Namespace) -> int:
     return replay(files, args.web, args.host, args.port, args.grpc_port)
 
 
+def _show(args: argparse.Namespace) -> int:
+    from zoo.show import show
+
+    print(show(args.run, args.out))
+    return 0
+
+
 def _tune(args: argparse.Namespace) -> int:
     if args.describe:
         from zoo import spaces
@@ -233,7 +244,7 @@ def _dashboard(args: argparse.Namespace) -> int:
     return serve(args.study, args.storage, args.host, args.port)
 
 
-COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "record": _record, "replay": _replay,
+COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "record": _record, "replay": _replay, "show": _show,
             "tune": _tune, "dashboard": _dashboard}
 
 

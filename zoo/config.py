@@ -80,6 +80,25 @@ class NormalizeKwargs(_Strict):
     clip_reward: Annotated[float, Field(gt=0)] = 10.0
 
 
+class ShapingConfig(_Strict):
+    """``shaping:`` of a config: see ``tasks.shaping``. Evaluation always uses the true reward."""
+
+    weights: dict[str, float] = {}
+    bonuses: dict[str, float] = {}
+    success_bonus: float = 0.0
+    action_penalty: Annotated[float, Field(ge=0)] = 0.0
+    time_penalty: Annotated[float, Field(ge=0)] = 0.0
+    potential: Literal["goal-distance", "grid-distance"] | None = None
+    alarm_window: Annotated[int, Field(ge=3)] = 5  # evaluations the reward-hacking alarm looks back
+
+    def to_shaping(self):
+        from tasks.shaping import Shaping
+
+        return Shaping(weights=self.weights, bonuses=self.bonuses, success_bonus=self.success_bonus,
+                       action_penalty=self.action_penalty, time_penalty=self.time_penalty,
+                       potential=self.potential)
+
+
 class Hyperparams(_Strict):
     """One task's block in ``hyperparams/<algo>.yml``.
 
@@ -104,6 +123,7 @@ class Hyperparams(_Strict):
     record_every: NonNegInt = 0  # record an evaluation episode to Rerun every N steps; 0: never
     torch_threads: PositiveInt | None = None
     device: Literal["auto", "cpu", "cuda"] = "auto"
+    shaping: ShapingConfig | None = None
     # --- passed to the algorithm -------------------------------------------------------------
     learning_rate: float | str | None = None
     n_steps: PositiveInt | None = None
@@ -166,10 +186,10 @@ class Hyperparams(_Strict):
 SUITE_KEYS = frozenset({
     "n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "noise_type",
     "noise_std", "vec_env", "eval_freq", "eval_episodes", "checkpoint_freq", "checkpoint_minutes", "record_every",
-    "torch_threads", "device",
+    "torch_threads", "device", "shaping",
 })
 _NESTED = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,
-           "normalize": NormalizeKwargs}
+           "normalize": NormalizeKwargs, "shaping": ShapingConfig}
 
 
 def algo_kwargs(hp: Hyperparams) -> dict[str, Any]:
@@ -256,13 +276,15 @@ def parse_override(item: str) -> tuple[list[str], Any]:
     return key.split("."), value
 
 
-def merge(block: dict[str, Any], updates: dict[str, Any], source: str = "update") -> dict[str, Any]:
+def merge(block: dict[str, Any], updates: dict[str, Any], source: str = "update",
+          model: type[BaseModel] | None = None) -> dict[str, Any]:
     """``block`` with ``updates`` applied; a mapping value updates the mapping under its key
     (``{"policy_kwargs": {"net_arch": [64]}}`` keeps the block's other policy kwargs)."""
+    fields = (model or Hyperparams).model_fields
     merged = {k: (dict(v) if isinstance(v, dict) else v) for k, v in block.items()}
     for key, value in updates.items():
-        if key not in Hyperparams.model_fields:
-            raise ZooError(f"{source}: unknown key {key!r}{nearest(key, Hyperparams.model_fields)}")
+        if key not in fields:
+            raise ZooError(f"{source}: unknown key {key!r}{nearest(key, fields)}")
         inner = merged.get(key)
         if isinstance(value, dict) and isinstance(inner, dict):
             merged[key] = {**inner, **value}
@@ -271,14 +293,15 @@ def merge(block: dict[str, Any], updates: dict[str, Any], source: str = "update"
     return merged
 
 
-def apply_overrides(block: dict[str, Any], items: list[str]) -> dict[str, Any]:
+def apply_overrides(block: dict[str, Any], items: list[str],
+                    model: type[BaseModel] | None = None) -> dict[str, Any]:
     """Return ``block`` with each ``--set`` override applied; unknown keys fail with a hint."""
     for item in items:
         path, value = parse_override(item)
         if len(path) > 2:
             raise ZooError(f"--set {item!r}: keys nest at most one level (outer.inner=value)")
         update = {path[0]: value} if len(path) == 1 else {path[0]: {path[1]: value}}
-        block = merge(block, update, f"--set {item!r}")
+        block = merge(block, update, f"--set {item!r}", model)
     return block
 
 

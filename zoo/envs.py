@@ -17,6 +17,7 @@ from stable_baselines3.common.vec_env import (
 
 from tasks import Task
 from tasks._gym import TrueReward
+from tasks.shaping import Shaped
 from zoo.config import Hyperparams, NormalizeKwargs
 
 
@@ -43,6 +44,8 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
         def build():
             env = task.make(render_mode=render_mode, monitor=_monitor, render_size=render_size,
                             **options)
+            if hp.shaping is not None:  # above the true-reward monitor: evaluation stays unshaped
+                env = Shaped(env, hp.shaping.to_shaping(), hp.gamma if hp.gamma is not None else 0.99)
             env.action_space.seed(seed + rank)
             return env
         return build

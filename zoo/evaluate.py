@@ -14,7 +14,7 @@ from stable_baselines3.common.vec_env import VecEnv
 
 import tasks
 from zoo import runs
-from zoo.algos import get_algo
+from zoo.algos import TABULAR_NAMES, get_algo
 from zoo.envs import make_vec_env
 from zoo.errors import ZooError
 
@@ -75,6 +75,11 @@ def evaluate_run(path: Path, episodes: int, which: str = runs.MODEL, seed: int |
     """Rebuild a run's environment from its folder alone and evaluate its saved model."""
     spec = runs.load_run(path)
     task = tasks.get(spec.task)
+    if spec.algo in TABULAR_NAMES:
+        from zoo.tabular_run import evaluate_table, load_table
+
+        return evaluate_table(spec.task, load_table(path), episodes,
+                              seed if seed is not None else spec.seed + 20_000)[0]
     stats = path / runs.VECNORMALIZE
     if spec.hyperparams.normalize and not stats.is_file():
         raise ZooError(f"{path} normalises observations but has no {runs.VECNORMALIZE}; retrain it")

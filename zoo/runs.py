@@ -23,7 +23,7 @@ from typing import Any
 
 import yaml
 
-from zoo.algos import get_algo
+from zoo.algos import TABULAR_NAMES, get_algo
 from zoo.config import SUITE_KEYS, Hyperparams, read_yaml, validate
 from zoo.errors import ZooError
 
@@ -45,6 +45,13 @@ def atomic_path(path: Path) -> Iterator[Path]:
         os.replace(tmp, path)
     finally:
         tmp.unlink(missing_ok=True)
+
+
+def clean_temporaries(run: Path) -> None:
+    """Remove what a killed process left mid-write (``atomic_path``'s hidden temporaries)."""
+    for stale in run.rglob(".*.tmp*"):
+        if stale.is_file():
+            stale.unlink(missing_ok=True)
 
 
 def write_text(path: Path, text: str) -> None:
@@ -122,6 +129,12 @@ def load_run(path: Path) -> RunSpec:
         raise ZooError(f"{config_file}: not a run config (needs task, algo, seed, hyperparams)")
     if not isinstance(data["seed"], int) or isinstance(data["seed"], bool):
         raise ZooError(f"{config_file}: seed must be an integer, got {data['seed']!r}")
+    if data["algo"] in TABULAR_NAMES:
+        from zoo.tabular_run import validate as validate_tabular
+
+        hp = validate_tabular(data["hyperparams"], f"{config_file}: hyperparams")
+        return RunSpec(path=path, task=str(data["task"]), algo=str(data["algo"]), seed=data["seed"],
+                       hyperparams=hp)  # type: ignore[arg-type]
     algo = get_algo(str(data["algo"]))
     hp = validate(data["hyperparams"], algo, f"{config_file}: hyperparams")
     return RunSpec(path=path, task=str(data["task"]), algo=algo.name, seed=data["seed"], hyperparams=hp)

@@ -16,7 +16,7 @@ import torch
 
 import tasks
 from zoo import checkpoint, config, runs
-from zoo.algos import Algo, get_algo
+from zoo.algos import TABULAR_NAMES, Algo, get_algo
 from zoo.callbacks import (
     Checkpoint,
     DivergenceGuard,
@@ -83,6 +83,11 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
         exception it raises (``optuna.TrialPruned``) stops training and propagates.
     """
     task = tasks.get(task_name)
+    if (algo_name or task.default_algo) in TABULAR_NAMES:
+        from zoo.tabular_run import train_tabular
+
+        return train_tabular(task.name, algo_name or task.default_algo, steps, seed, runs_dir,
+                             list(overrides), quiet, argv, config_file)
     algo = get_algo(algo_name or task.default_algo)
     check_action_space(task, algo)
     hp = config.load(task.name, algo.name, list(overrides), updates=updates, file=config_file)
@@ -112,6 +117,7 @@ def resume(run: Path, quiet: bool = False) -> TrainResult:
         raise ZooError(f"{run} already finished ({status.get('steps')} steps); nothing to resume. "
                        f"Start a new run with: zoo train {spec.task} --algo {spec.algo}")
     task, algo, hp = tasks.get(spec.task), get_algo(spec.algo), spec.hyperparams
+    runs.clean_temporaries(run)
     ckpt = checkpoint.latest(run)
     torch.set_num_threads(hp.torch_threads or default_threads(algo, hp))
     device = resolve_device(hp.device)

@@ -1,0 +1,146 @@
+"""The course notes' claims, checked against exact answers on the grid worlds."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from tasks.grids import WORLDS, TabularEnv, mdp_of
+from tasks.shaping import Shaping, shaped_rewards
+from tests.conftest import run_zoo
+from zoo import config
+from zoo.tabular import (LEARNERS, Exploration, Learner, discounted_return, greedy, policy_iteration,
+                         q_values, rollout_return, value_iteration)
+from zoo.tabular_run import load_config
+
+
+@pytest.mark.parametrize("world", sorted(WORLDS))
+def test_value_and_policy_iteration_agree(world: str) -> None:
+    mdp = mdp_of(world)
+    v_vi, pi_vi = value_iteration(mdp)
+    v_pi, pi_pi = policy_iteration(mdp)
+    assert np.allclose(v_vi, v_pi, atol=1e-6)
+    assert np.array_equal(pi_vi, pi_pi)
+
+
+def test_the_notes_returns_and_discounting() -> None:
+    mdp = mdp_of("chain")
+    v, pi = value_iteration(mdp)
+    env = TabularEnv(mdp)
+    s, _ = env.reset(seed=0)
+    rewards, states = [], [s]
+    done = False
+    while not done:
+        s, r, terminated, truncated, _ = env.step(int(pi[s]))
+        rewards.append(r)
+        states.append(s)
+        done = terminated or truncated
+    assert rewards == [0.0, 2.0, 0.0, 5.0]
+    assert discounted_return(rewards, 1.0) == 7.0 == pytest.approx(v[mdp.start])
+    assert discounted_return(rewards[3:], 1.0) == 5.0  # from t = 3
+    assert discounted_return([0.0] * 29 + [10_000.0], 0.9) == pytest.approx(10_000 * 0.9**29)
+    assert 10_000 * 0.9**30 == pytest.approx(423.9, abs=0.05)
+    assert discounted_return([0.0] * 30 + [10_000.0], 0.9) == pytest.approx(423.9, abs=0.05)
+    # the notes: "about +7,397" (10000 * 0.99**30 = 7397.004; the issue's 7397.2 is a rounding slip)
+    assert discounted_return([0.0] * 30 + [10_000.0], 0.99) == pytest.approx(7397.0, abs=0.01)
+
+
+def _optimal_return(world: str) -> float:
+    mdp = mdp_of(world)
+    return rollout_return(TabularEnv(mdp), value_iteration(mdp)[1])[0]
+
+
+@pytest.mark.parametrize("algo", ["q-learning", "sarsa", "sarsa-lambda"])
+@pytest.mark.parametrize("world", ["mine-field", "maze"])
+def test_learners_reach_the_optimal_true_return(algo: str, world: str) -> None:
+    mdp = mdp_of(world)
+    hp = load_config(world, algo, [])  # the shipped config
+    e = hp.exploration
+    learner = Learner(steps=hp.n_timesteps, alpha=hp.alpha, gamma=mdp.gamma, n=hp.n, lam=hp.lam,
+                      explore=Exploration(e.kind, e.epsilon, e.epsilon_final, e.decay_fraction))
+    Q = LEARNERS[algo](TabularEnv(mdp), learner, seed=0)
+    assert rollout_return(TabularEnv(mdp), greedy(Q))[0] == _optimal_return(world)
+
+
+def test_q_learning_through_the_cli_and_show(tmp_path: Path) -> None:
+    result = run_zoo("train", "mine-field", "--algo", "q-learning", "--runs-dir", str(tmp_path), "--quiet")
+    assert result.returncode == 0, result.stderr
+    run = Path(result.stdout.strip().splitlines()[-1])
+    assert (run / "q_table.npy").is_file() and (run / "evaluations.csv").is_file()
+    evaluated = run_zoo("eval", str(run), "--episodes", "5")
+    assert evaluated.returncode == 0, evaluated.stderr
+    assert evaluated.stdout.startswith(f"return {_optimal_return('mine-field'):.2f} ± 0.00")
+    shown = run_zoo("show", str(run))
+    assert shown.returncode == 0, shown.stderr
+    assert Path(shown.stdout.strip()).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize("world", sorted(WORLDS))
+def test_potential_based_shaping_keeps_the_optimal_policy(world: str) -> None:
+    mdp = mdp_of(world)
+    shaping = Shaping(potential="grid-distance")
+    R = shaped_rewards(mdp, shaping, mdp.gamma)
+    v, pi = value_iteration(mdp)
+    v_shaped, pi_shaped = value_iteration(mdp, R=R)
+    q, q_shaped = q_values(mdp, v), q_values(mdp, v_shaped, R)
+    gr, gc = mdp.goal
+    phi = np.array([-(abs(r - gr) + abs(c - gc)) for r, c in mdp.cells], dtype=float)
+    live = ~mdp.terminal
+    assert np.allclose(q_shaped[live], (q - phi[:, None])[live], atol=1e-6)  # Ng et al.: Q' = Q - phi
+    assert np.array_equal(pi_shaped[live], pi[live])
+
+
+def test_a_coin_bonus_turns_the_optimal_policy_into_the_loop() -> None:
+    mdp = mdp_of("coin-loop")
+    _, pi = value_iteration(mdp)
+    _, pi_coin = value_iteration(mdp, R=shaped_rewards(mdp, Shaping(bonuses={"coin": 0.5}), mdp.gamma))
+    corridor = mdp.cells.index((0, 1))
+    assert mdp.actions[pi[corridor]] == "right"  # unshaped: on to the flag
+    assert mdp.actions[pi_coin[corridor]] == "down"  # shaped: into the coin, and back, forever
+    assert rollout_return(TabularEnv(mdp), pi)[0] == 1.0
+    assert rollout_return(TabularEnv(mdp), pi_coin) == (0.0, mdp.max_steps)
+
+
+def test_the_hacking_alarm_fires_on_the_coin_loop(tmp_path: Path) -> None:
+    result = run_zoo("train", "coin-loop", "--algo", "q-learning", "--steps", "8000",
+                     "--set", "shaping={bonuses: {coin: 0.5}}", "--runs-dir", str(tmp_path), "--quiet")
+    assert result.returncode == 0, result.stderr
+    run = Path(result.stdout.strip().splitlines()[-1])
+    assert "warning: reward hacking?" in result.stderr
+    header, *rows = (run / "alerts.csv").read_text().splitlines()
+    assert header == "timesteps,shaped_return,true_return,message" and rows
+    assert "final: return 0.00" in result.stdout  # the true return: the flag is never reached
+
+
+def test_shaped_mujoco_env_keeps_the_true_reward_in_info() -> None:
+    from stable_baselines3.common.monitor import Monitor
+
+    import tasks
+    from tasks._gym import TrueReward
+    from tasks.shaping import Shaped
+
+    task = tasks.get("half-cheetah")
+    shaped = Shaped(task.make(monitor=lambda e: TrueReward(Monitor(e))),
+                    Shaping(weights={"ctrl": 3.0}, time_penalty=0.1), gamma=0.99)
+    plain = task.make()
+    shaped.reset(seed=5)
+    plain.reset(seed=5)
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        action = rng.uniform(-1, 1, size=6).astype(np.float32)
+        _, r_shaped, *_, info = shaped.step(action)
+        _, r_plain, *_, plain_info = plain.step(action)
+        assert info["reward_true"] == pytest.approx(r_plain)
+        assert r_shaped == pytest.approx(r_plain + 2.0 * plain_info["reward_ctrl"] - 0.1)
+        assert info["reward_shaping_time"] == -0.1
+
+
+def test_every_tabular_config_validates() -> None:
+    for algo in ["q-learning", "sarsa", "sarsa-lambda", "n-step-sarsa", "mc-control", "value-iteration",
+                 "policy-iteration"]:
+        for world in yaml.safe_load((config.HYPERPARAMS_DIR / f"{algo}.yml").read_text()):
+            assert world in WORLDS
+            load_config(world, algo, [])
