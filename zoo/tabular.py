@@ -155,26 +155,26 @@ def _episodes(env: gym.Env, Q: np.ndarray, cfg: Learner, rng: np.random.Generato
             s, a = s2, a2
 
 
-def q_learning(env: gym.Env, cfg: Learner, seed: int = 0, hook: Hook | None = None) -> np.ndarray:
-    """Off-policy TD control: Q(s,a) += alpha (r + gamma max_a' Q(s',a') - Q(s,a))."""
+def _td_control(env: gym.Env, cfg: Learner, seed: int, hook: Hook | None,
+                next_value: Callable[[np.ndarray, int, int], float]) -> np.ndarray:
+    """One-step TD control: Q(s,a) += alpha (r + gamma next_value(Q, s', a') - Q(s,a))."""
     rng, Q = np.random.default_rng(seed), np.zeros((env.observation_space.n, env.action_space.n))
-    for step, s, a, r, s2, terminated, done, _ in _episodes(env, Q, cfg, rng, seed):
-        target = r + (0.0 if terminated else cfg.gamma * Q[s2].max())
+    for step, s, a, r, s2, terminated, done, a2 in _episodes(env, Q, cfg, rng, seed):
+        target = r + (0.0 if terminated else cfg.gamma * next_value(Q, s2, a2))
         Q[s, a] += cfg.alpha * (target - Q[s, a])
         if done and hook:
             hook(step, Q)
     return Q
+
+
+def q_learning(env: gym.Env, cfg: Learner, seed: int = 0, hook: Hook | None = None) -> np.ndarray:
+    """Off-policy TD control: bootstrap from the best next action, max_a' Q(s', a')."""
+    return _td_control(env, cfg, seed, hook, lambda Q, s2, a2: Q[s2].max())
 
 
 def sarsa(env: gym.Env, cfg: Learner, seed: int = 0, hook: Hook | None = None) -> np.ndarray:
-    """On-policy TD control: the target uses the action actually taken next."""
-    rng, Q = np.random.default_rng(seed), np.zeros((env.observation_space.n, env.action_space.n))
-    for step, s, a, r, s2, terminated, done, a2 in _episodes(env, Q, cfg, rng, seed):
-        target = r + (0.0 if terminated else cfg.gamma * Q[s2, a2])
-        Q[s, a] += cfg.alpha * (target - Q[s, a])
-        if done and hook:
-            hook(step, Q)
-    return Q
+    """On-policy TD control: bootstrap from the action actually taken next, Q(s', a')."""
+    return _td_control(env, cfg, seed, hook, lambda Q, s2, a2: Q[s2, a2])
 
 
 def sarsa_lambda(env: gym.Env, cfg: Learner, seed: int = 0, hook: Hook | None = None) -> np.ndarray:
