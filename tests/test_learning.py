@@ -43,7 +43,10 @@ def test_ctrl_c_stops_hand_manipulate_cleanly_and_saves(tmp_path: Path) -> None:
     assert proc.poll() is None, proc.communicate()
     time.sleep(8)  # past learning_starts: gradient updates are running
     proc.send_signal(signal.SIGINT)
-    out, err = proc.communicate(timeout=300)
+    try:
+        out, err = proc.communicate(timeout=300)
+    finally:
+        proc.kill()  # never leave a 1M-step run behind when the test fails
     assert proc.returncode == 130, err
     assert "Traceback" not in err, err
     assert "interrupted at" in out + err

@@ -5,6 +5,7 @@ line on stderr with a non-zero exit."""
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -249,6 +250,10 @@ COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "record": _record, 
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    # Ctrl-C must stop training (with a checkpoint) and viewers even when a parent started us with
+    # SIGINT ignored, as a non-interactive shell does for background jobs: Python then installs no
+    # KeyboardInterrupt handler of its own.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     args = build_parser().parse_args(argv)
     from zoo.errors import KNOWN_ERRORS
 
