@@ -39,10 +39,9 @@ def check_action_space(task: Task, algo: Algo) -> None:
                        f"use an algorithm for {kind} actions (zoo tasks shows the default)")
 
 
-def check_compatible(task: Task, algo: Algo, hp: Hyperparams, env: VecEnv) -> None:
-    """Refuse combinations SB3 would reject late or silently mis-train, with a line saying why."""
-    if not algo.accepts(env.action_space):
-        check_action_space(task, algo)
+def check_compatible(task: Task, hp: Hyperparams, env: VecEnv) -> None:
+    """Refuse combinations SB3 would reject late or silently mis-train, with a line saying why.
+    (The action space was checked by ``check_action_space`` before any config was read.)"""
     is_dict = isinstance(env.observation_space, spaces.Dict)
     if is_dict and hp.policy != "MultiInputPolicy":
         raise ZooError(f"{task.name} has dict observations: set policy: MultiInputPolicy")

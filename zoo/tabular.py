@@ -138,6 +138,11 @@ class Learner:
     explore: Exploration = Exploration()
 
 
+def _start(env: gym.Env, seed: int) -> tuple[np.random.Generator, np.ndarray]:
+    """A learner's random generator and its all-zero Q table for ``env``."""
+    return np.random.default_rng(seed), np.zeros((env.observation_space.n, env.action_space.n))
+
+
 def _episodes(env: gym.Env, Q: np.ndarray, cfg: Learner, rng: np.random.Generator, seed: int):
     """Yield (step, state, action, reward, next state, terminated, episode over) along the way."""
     step, episode = 0, 0
@@ -158,7 +163,7 @@ def _episodes(env: gym.Env, Q: np.ndarray, cfg: Learner, rng: np.random.Generato
 def _td_control(env: gym.Env, cfg: Learner, seed: int, hook: Hook | None,
                 next_value: Callable[[np.ndarray, int, int], float]) -> np.ndarray:
     """One-step TD control: Q(s,a) += alpha (r + gamma next_value(Q, s', a') - Q(s,a))."""
-    rng, Q = np.random.default_rng(seed), np.zeros((env.observation_space.n, env.action_space.n))
+    rng, Q = _start(env, seed)
     for step, s, a, r, s2, terminated, done, a2 in _episodes(env, Q, cfg, rng, seed):
         target = r + (0.0 if terminated else cfg.gamma * next_value(Q, s2, a2))
         Q[s, a] += cfg.alpha * (target - Q[s, a])
@@ -179,7 +184,7 @@ def sarsa(env: gym.Env, cfg: Learner, seed: int = 0, hook: Hook | None = None) -
 
 def sarsa_lambda(env: gym.Env, cfg: Learner, seed: int = 0, hook: Hook | None = None) -> np.ndarray:
     """SARSA(lambda) with replacing eligibility traces (backward-view TD(lambda) control)."""
-    rng, Q = np.random.default_rng(seed), np.zeros((env.observation_space.n, env.action_space.n))
+    rng, Q = _start(env, seed)
     E = np.zeros_like(Q)
     for step, s, a, r, s2, terminated, done, a2 in _episodes(env, Q, cfg, rng, seed):
         delta = r + (0.0 if terminated else cfg.gamma * Q[s2, a2]) - Q[s, a]
@@ -196,7 +201,7 @@ def sarsa_lambda(env: gym.Env, cfg: Learner, seed: int = 0, hook: Hook | None = 
 
 def n_step_sarsa(env: gym.Env, cfg: Learner, seed: int = 0, hook: Hook | None = None) -> np.ndarray:
     """n-step SARSA: each update uses n rewards, then bootstraps from Q."""
-    rng, Q = np.random.default_rng(seed), np.zeros((env.observation_space.n, env.action_space.n))
+    rng, Q = _start(env, seed)
     window: list[tuple[int, int, float]] = []
     for step, s, a, r, s2, terminated, done, a2 in _episodes(env, Q, cfg, rng, seed):
         window.append((s, a, r))
@@ -213,7 +218,7 @@ def n_step_sarsa(env: gym.Env, cfg: Learner, seed: int = 0, hook: Hook | None = 
 
 def mc_control(env: gym.Env, cfg: Learner, seed: int = 0, hook: Hook | None = None) -> np.ndarray:
     """Every-visit on-policy Monte Carlo control with a constant step size alpha."""
-    rng, Q = np.random.default_rng(seed), np.zeros((env.observation_space.n, env.action_space.n))
+    rng, Q = _start(env, seed)
     episode: list[tuple[int, int, float]] = []
     for step, s, a, r, s2, terminated, done, _ in _episodes(env, Q, cfg, rng, seed):
         episode.append((s, a, r))

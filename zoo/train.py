@@ -98,7 +98,7 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     env = make_vec_env(task, hp, seed)
     eval_env = make_vec_env(task, hp, seed + 10_000, n_envs=1, training=False)
     try:
-        check_compatible(task, algo, hp, env)
+        check_compatible(task, hp, env)
         model = build_model(algo, hp, env, seed, device)
         run = runs.new_run_dir(runs_dir, task.name, algo.name, seed)
         runs.write_run_files(runs.RunSpec(run, task.name, algo.name, seed, hp), device, argv)
