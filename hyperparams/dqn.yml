@@ -33,3 +33,29 @@ pong: &atari
   eval_episodes: 5
 
 breakout: *atari
+
+# The grid worlds of the course notes: one-hot states (SB3 encodes Discrete observations).
+mine-field: &grid
+  n_timesteps: !!float 5e4
+  policy: MlpPolicy
+  learning_rate: !!float 5e-4
+  batch_size: 128
+  buffer_size: 50000
+  learning_starts: 1000
+  gamma: 0.99
+  train_freq: 1
+  gradient_steps: 1
+  target_update_interval: 250
+  exploration_fraction: 0.3
+  exploration_final_eps: 0.02
+  policy_kwargs: {net_arch: [64, 64]}
+  torch_threads: 1
+  eval_freq: 5000
+  eval_episodes: 1
+
+coin-loop:
+  <<: *grid
+  n_timesteps: !!float 2e4
+  learning_starts: 500
+  gamma: 0.9
+  eval_freq: 1000

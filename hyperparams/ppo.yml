@@ -102,3 +102,21 @@ pong: &atari
   eval_episodes: 5
 
 breakout: *atari
+
+# The grid worlds of the course notes. A random walk rarely reaches E alive, so the entropy bonus
+# is high: without it PPO settles on wandering for 50 steps (return -50) and never finds the end.
+mine-field:
+  n_timesteps: !!float 2e5
+  policy: MlpPolicy
+  n_envs: 8
+  n_steps: 128
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  ent_coef: 0.1
+  learning_rate: lin_1e-3
+  policy_kwargs: {net_arch: {pi: [64, 64], vf: [64, 64]}}
+  torch_threads: 1
+  eval_freq: 10000
+  eval_episodes: 1

@@ -78,6 +78,29 @@ def test_q_learning_through_the_cli_and_show(tmp_path: Path) -> None:
     assert Path(shown.stdout.strip()).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+@pytest.mark.parametrize("algo", ["dqn", "ppo"])
+def test_sb3_reaches_the_optimal_true_return_on_mine_field(algo: str, tmp_path: Path) -> None:
+    """The shipped DQN and PPO configs, trained through the CLI, evaluated greedily afresh."""
+    result = run_zoo("train", "mine-field", "--algo", algo, "--runs-dir", str(tmp_path), "--quiet")
+    assert result.returncode == 0, result.stderr
+    run = Path(result.stdout.strip().splitlines()[-1])
+    evaluated = run_zoo("eval", str(run), "--episodes", "3", "--seed", "7")
+    assert evaluated.returncode == 0, evaluated.stderr
+    assert evaluated.stdout.startswith(f"return {_optimal_return('mine-field'):.2f} ± 0.00")
+
+
+def test_the_hacking_alarm_fires_in_an_sb3_run(tmp_path: Path) -> None:
+    result = run_zoo("train", "coin-loop", "--algo", "dqn", "--steps", "6000",
+                     "--set", "shaping={bonuses: {coin: 0.5}}", "--runs-dir", str(tmp_path), "--quiet")
+    assert result.returncode == 0, result.stderr
+    run = Path(result.stdout.strip().splitlines()[-1])
+    assert "warning: reward hacking?" in result.stderr
+    assert (run / "alerts.csv").read_text().startswith("timesteps,shaped_return,true_return,message\n")
+    rows = (run / "evaluations.csv").read_text().splitlines()
+    assert rows[0].endswith(",shaped_return") and all(r.split(",")[-1] for r in rows[2:])
+    assert "final: return 0.00" in result.stdout  # the true return: the flag is never reached
+
+
 @pytest.mark.parametrize("world", sorted(WORLDS))
 def test_potential_based_shaping_keeps_the_optimal_policy(world: str) -> None:
     mdp = mdp_of(world)

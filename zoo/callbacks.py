@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import csv
 import io
+import math
 import subprocess
 import sys
 import time
+from collections import deque
 from collections.abc import Callable
 from pathlib import Path
 
@@ -17,10 +19,12 @@ from stable_baselines3.common.vec_env import VecEnv, sync_envs_normalization
 from tqdm import tqdm
 
 from zoo import runs
+from zoo.alarm import HackingAlarm
 from zoo.errors import Diverged
 from zoo.evaluate import EvalResult, evaluate
 
-EVAL_COLUMNS = ("timesteps", "mean_return", "std_return", "success_rate", "episodes", "wall_s")
+EVAL_COLUMNS = ("timesteps", "mean_return", "std_return", "success_rate", "episodes", "wall_s",
+                "shaped_return")
 
 
 class Progress(BaseCallback):
@@ -62,17 +66,39 @@ def save_model(model, run: Path, name: str = runs.MODEL) -> None:
             venv.save(str(tmp))
 
 
+class ShapedReturns(BaseCallback):
+    """The shaped returns of the training episodes as they end (``info["shaped_return"]`` from
+    the ``Shaped`` wrapper), beside the true returns the ``Monitor`` keeps, for the hacking alarm."""
+
+    def __init__(self, keep: int = 20) -> None:
+        super().__init__()
+        self.returns: deque[float] = deque(maxlen=keep)
+
+    def _on_step(self) -> bool:
+        for done, info in zip(self.locals["dones"], self.locals["infos"]):
+            if done and "shaped_return" in info:
+                self.returns.append(float(info["shaped_return"]))
+        return True
+
+    def mean(self) -> float:
+        return float(np.mean(self.returns)) if self.returns else math.nan
+
+
 class Evaluation(BaseCallback):
     """Every ``every`` steps, evaluate deterministically on a separate env and record the result.
 
     Writes ``evaluations.csv``, keeps ``best_model.zip`` (best success rate, then best return),
-    logs ``eval/*`` to TensorBoard and prints one line.
+    logs ``eval/*`` to TensorBoard and prints one line. With ``shaped`` (a shaped run) each row
+    also holds the mean shaped return of the latest training episodes, and ``alarm`` compares it
+    with the true return (or success rate, where the task has one).
     """
 
     def __init__(self, eval_env: VecEnv, run: Path, every: int, episodes: int, progress: Progress,
-                 on_eval: Callable[[EvalResult, int], None] | None = None) -> None:
+                 on_eval: Callable[[EvalResult, int], None] | None = None,
+                 shaped: ShapedReturns | None = None, alarm: HackingAlarm | None = None) -> None:
         super().__init__()
         self.on_eval = on_eval
+        self.shaped, self.alarm = shaped, alarm
         self.history: list[tuple[int, EvalResult]] = []
         self.eval_env = eval_env
         self.run = run
@@ -113,12 +139,17 @@ class Evaluation(BaseCallback):
             sync_envs_normalization(self.training_env, self.eval_env)
         result = self.latest = evaluate(self.model, self.eval_env, self.episodes)
         has_success = bool(result.successes)
+        shaped = self.shaped.mean() if self.shaped is not None else math.nan
         self.rows.append({"timesteps": self.num_timesteps, "mean_return": result.mean,
                           "std_return": result.std,
                           "success_rate": result.success_rate if has_success else "",
                           "episodes": len(result.returns),
-                          "wall_s": round(time.monotonic() - self.start, 2)})
+                          "wall_s": round(time.monotonic() - self.start, 2),
+                          "shaped_return": round(shaped, 4) if math.isfinite(shaped) else ""})
         self._write_csv()
+        if self.alarm is not None and math.isfinite(shaped):
+            self.alarm.update(self.num_timesteps, shaped,
+                              result.success_rate if has_success else result.mean)
         self.last_eval = self.num_timesteps
         score = (result.success_rate if has_success else 0.0, result.mean)
         if self.best is None or score > self.best:

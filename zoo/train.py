@@ -16,6 +16,7 @@ import torch
 
 import tasks
 from zoo import checkpoint, config, runs
+from zoo.alarm import HackingAlarm
 from zoo.algos import TABULAR_NAMES, Algo, get_algo
 from zoo.callbacks import (
     Checkpoint,
@@ -23,6 +24,7 @@ from zoo.callbacks import (
     Evaluation,
     Progress,
     RecordEvery,
+    ShapedReturns,
     save_model,
 )
 from zoo.config import Hyperparams
@@ -146,11 +148,14 @@ def _learn(spec: runs.RunSpec, model, eval_env, quiet: bool,
     start = model.num_timesteps
     model.tensorboard_log = str(run / "tb")
     progress = Progress(hp.n_timesteps, disable=quiet)
+    shaped = ShapedReturns() if hp.shaping else None
+    alarm = HackingAlarm(run, hp.shaping.alarm_window) if hp.shaping else None
     evaluation = Evaluation(eval_env, run, every=min(hp.eval_freq, hp.n_timesteps),
-                            episodes=hp.eval_episodes, progress=progress, on_eval=on_eval)
+                            episodes=hp.eval_episodes, progress=progress, on_eval=on_eval,
+                            shaped=shaped, alarm=alarm)
     evaluation.restore(state or {}, start)
     saver = Checkpoint(run, hp.checkpoint_freq, hp.checkpoint_minutes, evaluation, start)
-    callbacks = [progress, DivergenceGuard(), evaluation, saver]
+    callbacks = [progress, DivergenceGuard(), *([shaped] if shaped else []), evaluation, saver]
     recorder = RecordEvery(run, hp.record_every, spec.seed + 40_000) if hp.record_every else None
     if recorder is not None:
         recorder.last = start
