@@ -14,8 +14,9 @@ ROOT = Path(__file__).resolve().parent.parent
 ZOO = [sys.executable, "-m", "zoo.cli"]
 
 
-def run_zoo(*args: str, cwd: Path | None = None, timeout: float = 600) -> subprocess.CompletedProcess:
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+def run_zoo(*args: str, cwd: Path | None = None, timeout: float = 600,
+            env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONUNBUFFERED": "1", **(env or {})}
     return subprocess.run([*ZOO, *args], cwd=cwd or ROOT, capture_output=True, text=True,
                           timeout=timeout, env=env)
 

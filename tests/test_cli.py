@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
 
@@ -42,9 +43,15 @@ def test_eval_from_the_folder_alone(tiny_run: Path, tmp_path: Path) -> None:
     assert "over 3 episodes" in result.stdout
 
 
-def test_tasks_table_lists_every_task() -> None:
-    result = run_zoo("tasks")
+def test_tasks_table_lists_every_task(tmp_path: Path) -> None:
+    cache = {"XDG_CACHE_HOME": str(tmp_path)}
+    result = run_zoo("tasks", env=cache)  # builds every env for its spaces and caches them
     assert result.returncode == 0, result.stderr
+    [cached] = (tmp_path / "robot-zoo").glob("task-spaces-*.json")
+    assert run_zoo("tasks", env=cache).stdout == result.stdout  # from the cache
+    cached.write_text("{not json")  # a damaged cache is rebuilt, not an error
+    assert run_zoo("tasks", env=cache).stdout == result.stdout
+    assert json.loads(cached.read_text())["pong"][0] == "Box(84, 84, 4)"
     header, *rows = result.stdout.splitlines()
     assert header.split()[:3] == ["task", "family", "source"]
     assert len(rows) == 27

@@ -78,7 +78,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--best", action="store_true", help="evaluate best_model.zip instead of model.zip")
     p.add_argument("--seed", type=non_negative_int, help="evaluation seed (default: run seed + 20000)")
 
-    sub.add_parser("tasks", help="list every registered task")
+    p = sub.add_parser("tasks", help="list every registered task")
+    p.add_argument("--refresh", action="store_true", help="rebuild every env for its spaces, not the cache")
 
     p = sub.add_parser("record", help="roll a run's policy out into a Rerun .rrd file (no display needed)")
     p.add_argument("run", type=Path, help="run folder printed by `zoo train`")
@@ -171,7 +172,7 @@ def _eval(args: argparse.Namespace) -> int:
 def _tasks(args: argparse.Namespace) -> int:
     from zoo.table import task_table
 
-    print(task_table())
+    print(task_table(args.refresh))
     return 0
 
 
