@@ -34,6 +34,13 @@ from zoo.evaluate import EvalResult, load_model
 from zoo.model import build_model, check_action_space, check_compatible
 
 STATUS = "status.yml"  # finished | interrupted | diverged, with the step reached
+MAX_EVAL_ENVS = 10
+
+
+def eval_envs(hp: Hyperparams) -> int:
+    """Evaluation episodes run side by side, one policy forward pass for all of them: on
+    CartPole this makes an evaluation several times cheaper than one env at a time."""
+    return min(hp.eval_episodes, MAX_EVAL_ENVS)
 
 
 @dataclass(frozen=True)
@@ -98,7 +105,7 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     torch.set_num_threads(hp.torch_threads or default_threads(algo, hp))
     device = resolve_device(hp.device)
     env = make_vec_env(task, hp, seed)
-    eval_env = make_vec_env(task, hp, seed + 10_000, n_envs=1, training=False)
+    eval_env = make_vec_env(task, hp, seed + 10_000, n_envs=eval_envs(hp), training=False)
     try:
         check_compatible(task, hp, env)
         model = build_model(algo, hp, env, seed, device)
@@ -126,7 +133,7 @@ def resume(run: Path, quiet: bool = False) -> TrainResult:
     stats = ckpt / runs.VECNORMALIZE if ckpt is not None and hp.normalize else None
     step = int(ckpt.name.split("-")[1]) if ckpt is not None else 0
     env = make_vec_env(task, hp, spec.seed + step, stats=stats, training=True)
-    eval_env = make_vec_env(task, hp, spec.seed + 10_000, n_envs=1, training=False)
+    eval_env = make_vec_env(task, hp, spec.seed + 10_000, n_envs=eval_envs(hp), training=False)
     try:
         if ckpt is None:
             model, state = build_model(algo, hp, env, spec.seed, device), {}

@@ -1,0 +1,103 @@
+"""Off-policy gradient updates per second: SB3's default SAC against the levers this suite can pull,
+at the same network (256x256) and batch size (256) and one update per env step.
+
+For each env (HalfCheetah-v5 with ``MlpPolicy``; FetchReach-v4 with ``MultiInputPolicy`` and HER)
+it trains ``--steps`` env steps after ``learning_starts`` and counts SAC's updates per second of
+wall-clock time, in one process per variant so thread settings do not leak:
+
+- ``sb3-default``: ``SAC(policy, env)``, torch's default thread count;
+- ``threads-1`` / ``threads-2``: the same with ``torch.set_num_threads``;
+- ``chunked-64``: ``train_freq=64, gradient_steps=64`` (same update-to-data ratio, fewer calls);
+- ``sbx``: SBX 0.28's JAX SAC, in its own virtual environment (``make-venv.sh``, so JAX never
+  enters the suite's), with the same torch-free 256x256 network.
+
+Writes ``benchmarks/results/update_rate.csv``. ``python -m benchmarks.update_rate``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from benchmarks.common import write_csv
+
+ENVS = {"half-cheetah": "HalfCheetah-v5", "fetch-reach": "FetchReach-v4"}
+VARIANTS = ("sb3-default", "threads-1", "threads-2", "chunked-64", "sbx")
+LEARNING_STARTS = 256
+ROOT = Path(__file__).resolve().parent.parent
+SBX_VENV = ROOT / "benchmarks" / "venvs" / "sbx"
+
+
+def measure(env_name: str, variant: str, steps: int) -> dict:
+    """In this process: build the variant's SAC, fill ``learning_starts``, time ``steps`` more."""
+    import gymnasium as gym
+    import torch
+
+    if env_name.startswith("Fetch"):
+        import gymnasium_robotics
+
+        gym.register_envs(gymnasium_robotics)
+    env = gym.make(env_name)
+    goal = isinstance(env.observation_space, gym.spaces.Dict)
+    kwargs: dict = {"learning_starts": LEARNING_STARTS, "batch_size": 256, "seed": 0, "verbose": 0}
+    if variant == "sbx":
+        from sbx import SAC
+        from stable_baselines3 import HerReplayBuffer
+    else:
+        from stable_baselines3 import SAC, HerReplayBuffer
+    kwargs["policy_kwargs"] = {"net_arch": [256, 256]}
+    if variant.startswith("threads-"):
+        torch.set_num_threads(int(variant.split("-")[1]))
+    if variant == "chunked-64":
+        kwargs.update(train_freq=64, gradient_steps=64)
+    if goal:
+        kwargs["replay_buffer_class"] = HerReplayBuffer
+    model = SAC("MultiInputPolicy" if goal else "MlpPolicy", env, **kwargs)
+    model.learn(LEARNING_STARTS + 64)  # warm-up: buffer filled, first updates (JIT compile for SBX)
+    before = model._n_updates if hasattr(model, "_n_updates") else model.num_timesteps
+    start = time.perf_counter()
+    model.learn(steps, reset_num_timesteps=False)
+    wall = time.perf_counter() - start
+    after = model._n_updates if hasattr(model, "_n_updates") else model.num_timesteps
+    return {"env": env_name, "variant": variant, "env_steps": steps, "updates": after - before,
+            "wall_s": round(wall, 2), "updates_per_s": round((after - before) / wall, 1),
+            "env_steps_per_s": round(steps / wall, 1), "torch_threads": torch.get_num_threads(),
+            "net_arch": "256x256", "batch_size": 256}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=2_000, help="timed env steps per variant (default 2000)")
+    parser.add_argument("--envs", nargs="*", default=list(ENVS), choices=list(ENVS))
+    parser.add_argument("--variants", nargs="*", default=list(VARIANTS), choices=list(VARIANTS))
+    parser.add_argument("--one", nargs=2, metavar=("ENV", "VARIANT"), help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.one:  # the child process: print one JSON row
+        print(json.dumps(measure(args.one[0], args.one[1], args.steps)))
+        return
+    if "sbx" in args.variants:
+        subprocess.run(["bash", str(ROOT / "benchmarks/make-venv.sh"), str(SBX_VENV), "sbx-rl==0.28.0"],
+                       check=True)
+    rows = []
+    for name in args.envs:
+        for variant in args.variants:
+            python = str(SBX_VENV / "bin/python") if variant == "sbx" else sys.executable
+            out = subprocess.run([python, "-m", "benchmarks.update_rate", "--one", ENVS[name], variant,
+                                  "--steps", str(args.steps)], cwd=ROOT, capture_output=True, text=True)
+            if out.returncode != 0:
+                raise SystemExit(f"{variant} on {name} failed: {out.stderr.strip().splitlines()[-1]}")
+            row = json.loads(out.stdout.strip().splitlines()[-1])
+            rows.append({"task": name, **row})
+            print(rows[-1], flush=True)
+    for row in rows:  # each variant against SB3's default on the same env
+        base = next(r for r in rows if r["task"] == row["task"] and r["variant"] == "sb3-default")
+        row["vs_sb3_default"] = round(row["updates_per_s"] / base["updates_per_s"], 2)
+    write_csv("update_rate.csv", rows)
+
+
+if __name__ == "__main__":
+    main()
