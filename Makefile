@@ -21,7 +21,7 @@ RESUME ?=
 
 export MUJOCO_GL ?= egl
 
-.PHONY: install train eval tasks show record replay tune dashboard test bench clean
+.PHONY: install train eval tasks show record replay tune dashboard test bench bench-versus clean
 
 install: $(STAMP)
 
@@ -77,6 +77,14 @@ bench: install
 	$(BIN)/python -m benchmarks.throughput
 	$(BIN)/python -m benchmarks.tune_storage
 	$(BIN)/python -m benchmarks.record_overhead
+	$(BIN)/python -m benchmarks.machinery
+	$(BIN)/python -m benchmarks.update_rate
+	$(BIN)/python -m benchmarks.versus
+
+# time to solve against RL Zoo 2.9 and plain SB3 alone (about 40 minutes at 3 seeds)
+bench-versus: install
+	@scripts/system-deps.sh
+	$(BIN)/python -m benchmarks.versus $(ARGS)
 
 clean:
 	rm -rf runs .pytest_cache

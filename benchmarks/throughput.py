@@ -1,10 +1,9 @@
-"""Training throughput per task family, and CartPole's time to solve, with the shipped configs.
+"""Training throughput per task family with the shipped configs.
 
 Trains each family's representative task for a short budget and writes
-``benchmarks/results/throughput.csv``: env steps/s of training (updates included) beside the raw
-simulator rate with random actions. Then trains CartPole with its shipped PPO config on three seeds
-and writes ``benchmarks/results/time_to_solve.csv``: the steps and wall-clock seconds until the
-periodic deterministic 10-episode evaluation first reaches 500. Run with ``make bench``.
+``benchmarks/results/throughput.csv``: env steps/s and gradient updates/s of training beside the
+raw simulator rate with random actions, so the cost of learning is visible. (Time to solve, against
+RL Zoo and plain SB3, is ``versus.py``.) Run with ``make bench``.
 """
 
 from __future__ import annotations
@@ -32,7 +31,6 @@ CASES = [  # (task, algo, steps)
     ("adroit-door", "sac", 3_000),
     ("pong", "ppo", 4_096),
 ]
-SOLVE_SEEDS = (0, 1, 2)
 
 
 def raw_rate(task_name: str, seconds: float = 3.0) -> float:
@@ -51,21 +49,9 @@ def raw_rate(task_name: str, seconds: float = 3.0) -> float:
     return n / (time.perf_counter() - start)
 
 
-def time_to_solve(seed: int, threshold: float = 500.0) -> dict:
-    """Steps and seconds until CartPole's periodic evaluation first reaches ``threshold``."""
-    with tempfile.TemporaryDirectory() as tmp:
-        result = train("cartpole", "ppo", seed=seed, runs_dir=Path(tmp), quiet=True)
-        with (result.run / "evaluations.csv").open() as fh:
-            solved = next((r for r in csv.DictReader(fh) if float(r["mean_return"]) >= threshold), None)
-    return {"task": "cartpole", "algo": "ppo", "seed": seed, "threshold": threshold,
-            "solved_at_steps": solved["timesteps"] if solved else "",
-            "solved_at_wall_s": solved["wall_s"] if solved else ""}
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--only", nargs="*", help="measure only these tasks' throughput (merged into the CSV)")
-    parser.add_argument("--skip-solve", action="store_true", help="skip CartPole's time to solve")
     args = parser.parse_args()
     rows = []
     for task, algo, steps in CASES:
@@ -82,6 +68,7 @@ def main() -> None:
         row = {"task": task, "family": tasks.get(task).family, "algo": algo,
                "steps": result.steps, "wall_s": round(wall, 1),
                "train_steps_per_s": round(result.steps / wall, 1),
+               "updates_per_s": round(result.updates / wall, 1),
                "raw_env_steps_per_s": round(raw_rate(task)), "torch_threads": torch.get_num_threads()}
         torch.set_num_threads(threads)
         rows.append(row)
@@ -93,12 +80,6 @@ def main() -> None:
         rows = sorted(kept + rows, key=lambda r: order.index(r["task"]))
     if rows:
         write_csv("throughput.csv", rows)
-    if args.skip_solve:
-        return
-    solves = [time_to_solve(seed) for seed in SOLVE_SEEDS]
-    for row in solves:
-        print(row, flush=True)
-    write_csv("time_to_solve.csv", solves)
 
 
 if __name__ == "__main__":

@@ -8,8 +8,10 @@ wall-clock time, in one process per variant so thread settings do not leak:
 - ``sb3-default``: ``SAC(policy, env)``, torch's default thread count;
 - ``threads-1`` / ``threads-2``: the same with ``torch.set_num_threads``;
 - ``chunked-64``: ``train_freq=64, gradient_steps=64`` (same update-to-data ratio, fewer calls);
-- ``sbx``: SBX 0.28's JAX SAC, in its own virtual environment (``make-venv.sh``, so JAX never
-  enters the suite's), with the same torch-free 256x256 network.
+- ``sbx``: SBX 0.28's JAX SAC (the suite's ``backend: sbx``), the same 256x256 network;
+- ``sbx-xla-1-thread``: the same with XLA's CPU thread pool limited to one thread;
+- ``sbx-chunked-64``: SBX with ``train_freq=64, gradient_steps=64`` (its updates run in one
+  compiled loop).
 
 Writes ``benchmarks/results/update_rate.csv``. ``python -m benchmarks.update_rate``.
 """
@@ -18,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import subprocess
 import sys
 import time
@@ -26,10 +29,10 @@ from pathlib import Path
 from benchmarks.common import write_csv
 
 ENVS = {"half-cheetah": "HalfCheetah-v5", "fetch-reach": "FetchReach-v4"}
-VARIANTS = ("sb3-default", "threads-1", "threads-2", "chunked-64", "sbx")
+VARIANTS = ("sb3-default", "threads-1", "threads-2", "chunked-64", "sbx", "sbx-xla-1-thread", "sbx-chunked-64")
+XLA_ONE_THREAD = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"
 LEARNING_STARTS = 256
 ROOT = Path(__file__).resolve().parent.parent
-SBX_VENV = ROOT / "benchmarks" / "venvs" / "sbx"
 
 
 def measure(env_name: str, variant: str, steps: int) -> dict:
@@ -44,7 +47,7 @@ def measure(env_name: str, variant: str, steps: int) -> dict:
     env = gym.make(env_name)
     goal = isinstance(env.observation_space, gym.spaces.Dict)
     kwargs: dict = {"learning_starts": LEARNING_STARTS, "batch_size": 256, "seed": 0, "verbose": 0}
-    if variant == "sbx":
+    if variant.startswith("sbx"):
         from sbx import SAC
         from stable_baselines3 import HerReplayBuffer
     else:
@@ -52,7 +55,7 @@ def measure(env_name: str, variant: str, steps: int) -> dict:
     kwargs["policy_kwargs"] = {"net_arch": [256, 256]}
     if variant.startswith("threads-"):
         torch.set_num_threads(int(variant.split("-")[1]))
-    if variant == "chunked-64":
+    if variant.endswith("chunked-64"):
         kwargs.update(train_freq=64, gradient_steps=64)
     if goal:
         kwargs["replay_buffer_class"] = HerReplayBuffer
@@ -65,7 +68,9 @@ def measure(env_name: str, variant: str, steps: int) -> dict:
     after = model._n_updates if hasattr(model, "_n_updates") else model.num_timesteps
     return {"env": env_name, "variant": variant, "env_steps": steps, "updates": after - before,
             "wall_s": round(wall, 2), "updates_per_s": round((after - before) / wall, 1),
-            "env_steps_per_s": round(steps / wall, 1), "torch_threads": torch.get_num_threads(),
+            "env_steps_per_s": round(steps / wall, 1),
+            "threads": os.environ.get("XLA_FLAGS", "xla default") if variant.startswith("sbx")
+            else f"torch {torch.get_num_threads()}",
             "net_arch": "256x256", "batch_size": 256}
 
 
@@ -79,15 +84,13 @@ def main() -> None:
     if args.one:  # the child process: print one JSON row
         print(json.dumps(measure(args.one[0], args.one[1], args.steps)))
         return
-    if "sbx" in args.variants:
-        subprocess.run(["bash", str(ROOT / "benchmarks/make-venv.sh"), str(SBX_VENV), "sbx-rl==0.28.0"],
-                       check=True)
     rows = []
     for name in args.envs:
         for variant in args.variants:
-            python = str(SBX_VENV / "bin/python") if variant == "sbx" else sys.executable
-            out = subprocess.run([python, "-m", "benchmarks.update_rate", "--one", ENVS[name], variant,
-                                  "--steps", str(args.steps)], cwd=ROOT, capture_output=True, text=True)
+            env = {**os.environ, **({"XLA_FLAGS": XLA_ONE_THREAD} if variant == "sbx-xla-1-thread" else {})}
+            out = subprocess.run([sys.executable, "-m", "benchmarks.update_rate", "--one", ENVS[name], variant,
+                                  "--steps", str(args.steps)], cwd=ROOT, env=env, capture_output=True, text=True,
+                                 check=False)
             if out.returncode != 0:
                 raise SystemExit(f"{variant} on {name} failed: {out.stderr.strip().splitlines()[-1]}")
             row = json.loads(out.stdout.strip().splitlines()[-1])

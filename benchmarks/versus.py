@@ -69,7 +69,7 @@ SB3_SUCCESS = re.compile(r"Success rate: ([\d.]+)%")
 
 def command(system: str, task: str, case: Case, seed: int, tmp: Path) -> list[str]:
     if system == "suite":
-        return [str(ROOT / ".venv/bin/zoo"), "train", task, "--seed", str(seed), "--steps", str(case.max_steps),
+        return [sys.executable, "-m", "zoo.cli", "train", task, "--seed", str(seed), "--steps", str(case.max_steps),
                 "--runs-dir", str(tmp), "--set", f"eval_freq={case.eval_freq}",
                 "--set", f"eval_episodes={case.episodes}"]
     if system == "plain":

@@ -28,6 +28,34 @@ def _contrib() -> object:
     return sb3_contrib
 
 
+BACKENDS = ("sb3", "sbx")
+# SBX (JAX) re-implements these; its classes keep SB3's names and constructor arguments
+SBX_ALGOS = ("ppo", "dqn", "sac", "td3", "ddpg", "tqc", "crossq")
+
+
+def _jax_cache() -> None:
+    """Keep XLA's compiled programs across runs (``$XDG_CACHE_HOME/robot-zoo/jax``): compiling
+    SAC's update takes about 5 s on this CPU, more than a short run gains from JAX. A user's own
+    JAX_* settings win."""
+    import os
+    from pathlib import Path
+
+    root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "robot-zoo" / "jax"
+    os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(root))
+    os.environ.setdefault("JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS", "0")
+    os.environ.setdefault("JAX_PERSISTENT_CACHE_MIN_ENTRY_SIZE_BYTES", "-1")
+
+
+def _sbx() -> object:
+    _jax_cache()
+    try:
+        import sbx
+    except ImportError:
+        raise ZooError("backend: sbx needs the JAX backend installed: make install SBX=1 "
+                       "(pip install -e '.[sbx]'), or set backend: sb3") from None
+    return sbx
+
+
 @dataclass(frozen=True)
 class Algo:
     """An algorithm users can name: where its class lives and which action spaces it handles."""
@@ -38,9 +66,14 @@ class Algo:
     action_spaces: tuple[type[spaces.Space], ...]
     off_policy: bool
 
-    def load_class(self) -> type:
+    def load_class(self, backend: str = "sb3") -> type:
         """The algorithm class, imported lazily (torch and SB3 are slow to import) from the fixed
-        package of this table entry."""
+        package of this table entry, or from SBX for ``backend="sbx"``."""
+        if backend == "sbx":
+            if self.name not in SBX_ALGOS:
+                raise ZooError(f"SBX has no {self.name}; with backend: sbx use one of "
+                               f"{', '.join(SBX_ALGOS)}, or set backend: sb3")
+            return getattr(_sbx(), self.cls)
         return getattr(self.package(), self.cls)
 
     def accepts(self, action_space: spaces.Space) -> bool:
@@ -78,8 +111,12 @@ def get_algo(name: str) -> Algo:
                        f"choose one of: {', '.join(every)}") from None
 
 
-def activation(name: str) -> type:
-    """``policy_kwargs.activation_fn`` name -> torch module class."""
+def activation(name: str, backend: str = "sb3") -> object:
+    """``policy_kwargs.activation_fn`` name -> torch module class, or flax function for SBX."""
+    if backend == "sbx":
+        from flax import linen
+
+        return getattr(linen, name)  # name is one of ACTIVATIONS, each a flax.linen function
     from torch import nn
 
     return {"tanh": nn.Tanh, "relu": nn.ReLU, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU,

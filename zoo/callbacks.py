@@ -199,8 +199,13 @@ class Checkpoint(BaseCallback):
 
 
 class DivergenceGuard(BaseCallback):
-    """Stop on a NaN or inf action or reward (every step) or parameter (every rollout) instead of
-    training on garbage."""
+    """Stop on a NaN or inf action or reward (every step) or parameter (at the end of a rollout,
+    at most every ``param_every`` steps: off-policy rollouts end every step) instead of training on
+    garbage."""
+
+    def __init__(self, param_every: int = 1_000) -> None:
+        super().__init__()
+        self.param_every, self.checked = param_every, -param_every
 
     def _on_step(self) -> bool:
         for key in ("actions", "rewards"):
@@ -210,9 +215,19 @@ class DivergenceGuard(BaseCallback):
         return True
 
     def _on_rollout_end(self) -> None:
+        if self.num_timesteps - self.checked < self.param_every:
+            return
+        self.checked = self.num_timesteps
         for name, param in self.model.policy.named_parameters():
             if not torch.isfinite(param).all():
                 raise Diverged(f"non-finite parameter {name} at step {self.num_timesteps}")
+        for name, state in vars(self.model.policy).items():  # SBX: flax train states hold the weights
+            params = getattr(state, "params", None)
+            if params is not None:
+                from jax import tree_util
+
+                if not all(np.all(np.isfinite(np.asarray(leaf))) for leaf in tree_util.tree_leaves(params)):
+                    raise Diverged(f"non-finite parameter in {name} at step {self.num_timesteps}")
 
 
 class RecordEvery(BaseCallback):

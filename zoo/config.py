@@ -123,6 +123,7 @@ class Hyperparams(_Strict):
     record_every: NonNegInt = 0  # record an evaluation episode to Rerun every N steps; 0: never
     torch_threads: PositiveInt | None = None
     device: Literal["auto", "cpu", "cuda"] = "auto"
+    backend: Literal["sb3", "sbx"] = "sb3"  # sbx: the JAX re-implementation (pip install -e '.[sbx]')
     shaping: ShapingConfig | None = None
     # --- passed to the algorithm -------------------------------------------------------------
     learning_rate: float | str | None = None
@@ -186,7 +187,7 @@ class Hyperparams(_Strict):
 SUITE_KEYS = frozenset({
     "n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "noise_type",
     "noise_std", "vec_env", "eval_freq", "eval_episodes", "checkpoint_freq", "checkpoint_minutes", "record_every",
-    "torch_threads", "device", "shaping",
+    "torch_threads", "device", "backend", "shaping",
 })
 _NESTED = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,
            "normalize": NormalizeKwargs, "shaping": ShapingConfig}
@@ -250,12 +251,16 @@ def validate(block: Any, algo: Algo, where: str) -> Hyperparams:
         err = exc.errors()[0]
         loc = ".".join(str(p) for p in err["loc"] if not isinstance(p, int) or len(err["loc"]) == 1)
         raise ZooError(f"{where}: {loc}: {err['msg']} (got {err.get('input')!r})") from None
-    params = inspect.signature(algo.load_class().__init__).parameters
+    if hp.backend == "sbx" and hp.vec_env == "subproc":  # measured with SBX 0.28
+        raise ZooError(f"{where}: backend: sbx cannot use vec_env: subproc (forkserver workers fail once "
+                       f"JAX has started); use vec_env: dummy")
+    cls = algo.load_class(hp.backend)  # SBX's PPO has no MultiInputPolicy: the policy check says so
+    params = inspect.signature(cls.__init__).parameters
     for key in algo_kwargs(hp):
         if key not in params:
-            raise ZooError(f"{where}: {key!r} is not a parameter of {algo.cls}; remove it or "
+            raise ZooError(f"{where}: {key!r} is not a parameter of {hp.backend}'s {algo.cls}; remove it or "
                            f"choose an algorithm that has it")
-    policies = algo.load_class().policy_aliases
+    policies = cls.policy_aliases
     if hp.policy not in policies:
         raise ZooError(f"{where}: policy {hp.policy!r} is not one of {algo.cls}'s: "
                        f"{', '.join(policies)}{nearest(hp.policy, policies)}")

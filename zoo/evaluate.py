@@ -63,7 +63,7 @@ def load_model(spec: runs.RunSpec, env: VecEnv | None = None, which: str = runs.
     path = spec.path / which
     if not path.is_file():
         raise ZooError(f"{spec.path} has no {which}; the run may not have saved a model yet")
-    cls = get_algo(spec.algo).load_class()
+    cls = get_algo(spec.algo).load_class(spec.hyperparams.backend)  # the backend that trained it
     try:
         return cls.load(str(path), env=env, device="auto")
     except Exception as exc:  # SB3 raises zip, pickle, torch and key errors for bad files

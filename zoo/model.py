@@ -1,4 +1,4 @@
-"""Validated config + env -> an SB3 model, resolving every name through ``zoo.algos``."""
+"""Validated config + env -> an SB3 (or SBX) model, resolving every name through ``zoo.algos``."""
 
 from __future__ import annotations
 
@@ -63,7 +63,7 @@ def resolve_kwargs(hp: Hyperparams, env: VecEnv) -> dict[str, Any]:
         kwargs["train_freq"] = tuple(kwargs["train_freq"])
     policy_kwargs = hp.policy_kwargs.model_dump(exclude_none=True)
     if "activation_fn" in policy_kwargs:
-        policy_kwargs["activation_fn"] = activation(policy_kwargs["activation_fn"])
+        policy_kwargs["activation_fn"] = activation(policy_kwargs["activation_fn"], hp.backend)
     if policy_kwargs:
         kwargs["policy_kwargs"] = policy_kwargs
     if hp.noise_type is not None:
@@ -76,7 +76,7 @@ def resolve_kwargs(hp: Hyperparams, env: VecEnv) -> dict[str, Any]:
 def build_model(algo: Algo, hp: Hyperparams, env: VecEnv, seed: int, device: str,
                 tensorboard_log: str | None = None) -> BaseAlgorithm:
     """Construct the algorithm; SB3's own argument checks become one-line errors."""
-    cls = algo.load_class()
+    cls = algo.load_class(hp.backend)
     try:
         return cls(hp.policy, env, seed=seed, device=device, verbose=0,
                    tensorboard_log=tensorboard_log, **resolve_kwargs(hp, env))

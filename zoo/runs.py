@@ -33,7 +33,7 @@ BEST_MODEL = "best_model.zip"
 VECNORMALIZE = "vecnormalize.pkl"
 EVALUATIONS = "evaluations.csv"
 PACKAGES = ("robot-zoo", "stable-baselines3", "sb3-contrib", "torch", "gymnasium",
-            "gymnasium-robotics", "mujoco", "dm-control", "shimmy", "ale-py", "numpy")
+            "gymnasium-robotics", "mujoco", "dm-control", "shimmy", "ale-py", "numpy", "sbx-rl", "jax")
 
 
 @contextlib.contextmanager
@@ -111,7 +111,7 @@ def write_run_files(spec: RunSpec, device: str, argv: list[str] | None = None) -
                                     "hyperparams": hp})
     write_text(spec.path / "command.txt", shlex.join(argv if argv is not None else sys.argv) + "\n")
     write_yaml(spec.path / "meta.yml", {
-        "seed": spec.seed, "backend": "sb3", "device": device, "python": platform.python_version(),
+        "seed": spec.seed, "backend": spec.hyperparams.backend, "device": device, "python": platform.python_version(),
         "platform": platform.platform(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
         "packages": package_versions(),
     })

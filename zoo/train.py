@@ -53,6 +53,7 @@ class TrainResult:
     interrupted: bool
     evaluations: tuple[tuple[int, EvalResult], ...] = ()
     record_seconds: float = 0.0  # wall time spent recording Rerun episodes during training
+    updates: int = 0  # gradient updates (SB3's ``_n_updates``; minibatch steps for PPO)
 
 
 def default_threads(algo: Algo, hp: Hyperparams) -> int:
@@ -202,4 +203,5 @@ def _learn(spec: runs.RunSpec, model, eval_env, quiet: bool,
         runs.write_yaml(run / STATUS, {"status": status, "steps": model.num_timesteps})
     return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest,
                        interrupted=status == "interrupted", evaluations=tuple(evaluation.history),
-                       record_seconds=recorder.seconds if recorder else 0.0)
+                       record_seconds=recorder.seconds if recorder else 0.0,
+                       updates=int(getattr(model, "_n_updates", 0)))

@@ -1,0 +1,50 @@
+"""The benchmarks run on a tiny budget and write their CSVs with the expected columns (the figures
+themselves are measured with ``make bench`` and reported in README.md, not asserted here)."""
+
+from __future__ import annotations
+
+import csv
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+from tests.conftest import ROOT
+
+
+def bench(module: str, *args: str, results: Path, timeout: float = 900) -> subprocess.CompletedProcess:
+    env = {**os.environ, "BENCH_RESULTS": str(results), "PYTHONUNBUFFERED": "1"}
+    result = subprocess.run([sys.executable, "-m", f"benchmarks.{module}", *args], cwd=ROOT, env=env,
+                            capture_output=True, text=True, timeout=timeout, check=False)
+    assert result.returncode == 0, result.stderr[-3000:]
+    return result
+
+
+def rows(path: Path) -> list[dict]:
+    with path.open() as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_time_to_solve_against_rl_zoo_and_plain_sb3(tmp_path: Path) -> None:
+    # builds RL Zoo's own virtual environment on first use (benchmarks/venvs/rlzoo)
+    bench("versus", "--tasks", "cartpole", "--seeds", "1", "--max-steps", "1000", "--out", "tiny",
+          results=tmp_path)
+    runs = rows(tmp_path / "tiny.csv")
+    assert [r["system"] for r in runs] == ["suite", "rlzoo", "plain"]
+    assert set(runs[0]) >= {"task", "system", "seed", "threshold", "solved", "seconds", "steps"}
+    assert all(int(r["steps"]) >= 1000 and float(r["seconds"]) > 0 for r in runs)  # each reached an evaluation
+    summary = rows(tmp_path / "tiny_summary.csv")
+    assert set(summary[0]) >= {"median_s", "min_s", "max_s", "ratio_vs_rlzoo", "ratio_vs_plain"}
+    assert "| cartpole | return ≥ 500 | rlzoo |" in (tmp_path / "tiny.md").read_text()
+
+
+def test_update_rate_and_machinery(tmp_path: Path) -> None:
+    bench("update_rate", "--steps", "64", "--envs", "half-cheetah", "--variants", "sb3-default", "chunked-64",
+          results=tmp_path)
+    rates = rows(tmp_path / "update_rate.csv")
+    assert [r["variant"] for r in rates] == ["sb3-default", "chunked-64"]
+    assert all(float(r["updates_per_s"]) > 0 for r in rates) and rates[0]["vs_sb3_default"] == "1.0"
+    bench("machinery", "--scale", "0.02", results=tmp_path)
+    overheads = rows(tmp_path / "machinery.csv")
+    assert {r["machinery"] for r in overheads} >= {"bare", "progress bar", "evaluation (shipped cadence)"}
+    assert all(set(r) >= {"task", "wall_s", "overhead_pct"} for r in overheads)

@@ -1,0 +1,41 @@
+"""The optional JAX backend (``backend: sbx``): it learns, its run folders say which backend
+trained them, every loader picks the right one, and its known limits are one-line errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from tests.conftest import assert_one_line_error, run_zoo
+
+
+def test_sbx_sac_her_learns_fetch_reach_and_its_run_loads_back(tmp_path: Path) -> None:
+    result = run_zoo("train", "fetch-reach", "--steps", "4000", "--set", "backend=sbx",
+                     "--runs-dir", str(tmp_path), "--quiet")
+    assert result.returncode == 0, result.stderr
+    run = Path(result.stdout.strip().splitlines()[-1])
+    assert yaml.safe_load((run / "meta.yml").read_text())["backend"] == "sbx"
+    assert yaml.safe_load((run / "config.yml").read_text())["hyperparams"]["backend"] == "sbx"
+    evaluated = run_zoo("eval", str(run), "--episodes", "20", "--seed", "12345")  # SBX's loader, from the folder
+    assert evaluated.returncode == 0, evaluated.stderr
+    success = float(evaluated.stdout.split("success ")[1])
+    assert success >= 0.9, evaluated.stdout
+
+
+PPO_ON_FETCH = "fetch-reach: {n_timesteps: 1000, policy: MultiInputPolicy}\n"
+
+
+@pytest.mark.parametrize(("task", "overrides", "expected"), [
+    ("fetch-reach", ["--algo", "ppo", "--config", "ppo.yml"], "policy 'MultiInputPolicy' is not one of PPO's"),
+    ("cartpole", ["--algo", "a2c"], "SBX has no a2c"),
+    ("cartpole", ["--set", "vec_env=subproc"], "cannot use vec_env: subproc"),
+])
+def test_sbx_limits_are_clear_errors(task: str, overrides: list[str], expected: str, tmp_path: Path) -> None:
+    (tmp_path / "ppo.yml").write_text(PPO_ON_FETCH)
+    runs = tmp_path / "runs"
+    result = run_zoo("train", task, *overrides, "--set", "backend=sbx", "--steps", "100",
+                     "--runs-dir", str(runs), "--quiet", cwd=tmp_path)
+    assert_one_line_error(result, expected)
+    assert not runs.exists() or not any(runs.iterdir())  # nothing half-written
