@@ -3,7 +3,8 @@ progress bar (periodic Rerun recording is ``record_overhead.py``).
 
 Trains each task with its shipped config for a fixed budget, once bare (no evaluation before the
 end, no checkpoint, no bar) and once with one piece of machinery switched on at a stated cadence,
-and reports the extra wall time as a percentage of the bare run. Writes
+and reports the extra wall time as a percentage of the bare run (after one warm-up run, the
+fastest of ``--repeats`` runs each, so first-run costs and noise do not pose as machinery). Writes
 ``benchmarks/results/machinery.csv``.
 """
 
@@ -45,13 +46,16 @@ def timed(task: str, algo: str, steps: int, overrides: list[str], bar: bool) -> 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scale", type=float, default=1.0, help="multiply every budget (a smoke run: 0.05)")
+    parser.add_argument("--repeats", type=int, default=2, help="runs per variant; the fastest counts (default 2)")
     args = parser.parse_args()
     rows = []
     for task, algo, steps in CASES:
         steps = max(int(steps * args.scale), 200)
         bare = None
-        for name, (overrides, bar) in pieces(steps).items():
-            wall = timed(task, algo, steps, overrides, bar)
+        variants = pieces(steps)
+        timed(task, algo, steps, *variants["bare"])  # warm-up: first-run import and allocation costs
+        for name, (overrides, bar) in variants.items():
+            wall = min(timed(task, algo, steps, overrides, bar) for _ in range(args.repeats))
             bare = wall if bare is None else bare
             rows.append({"task": task, "algo": algo, "steps": steps, "machinery": name, "wall_s": round(wall, 2),
                          "overhead_pct": round(100 * (wall - bare) / bare, 1)})

@@ -9,7 +9,9 @@ cartpole:
   batch_size: 256
   gae_lambda: 0.8
   gamma: 0.98
-  n_epochs: 20
+  # RL Zoo's 20 epochs halved: as many steps to 500 and half the gradient work, so about half the
+  # wall time (median 5.6 s against 10.7 s over seeds 0-2, benchmarks/versus.py cadence)
+  n_epochs: 10
   ent_coef: 0.0
   learning_rate: lin_0.001
   clip_range: lin_0.2

@@ -8,15 +8,19 @@ inverted-pendulum:
   learning_starts: 1000
   eval_freq: 5000
 
-half-cheetah: &mujoco
+hopper: &mujoco
   n_timesteps: !!float 1e6
   policy: MlpPolicy
   learning_starts: 10000
   eval_freq: 25000
 
-hopper: *mujoco
 walker: *mujoco
 ant: *mujoco
+
+# The JAX backend: 1.65x SB3's updates/s at this 256x256 network on this CPU (benchmarks/update_rate.py)
+half-cheetah:
+  <<: *mujoco
+  backend: sbx
 
 humanoid:
   <<: *mujoco
