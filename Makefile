@@ -21,7 +21,7 @@ RESUME ?=
 
 export MUJOCO_GL ?= egl
 
-.PHONY: install train eval tasks show record replay tune dashboard test bench bench-versus clean
+.PHONY: install train eval tasks show record replay tune dashboard test bench bench-versus bench-learn clean
 
 install: $(STAMP)
 
@@ -78,8 +78,15 @@ bench: install
 	$(BIN)/python -m benchmarks.tune_storage
 	$(BIN)/python -m benchmarks.record_overhead
 	$(BIN)/python -m benchmarks.machinery
+	$(BIN)/python -m benchmarks.startup
 	$(BIN)/python -m benchmarks.update_rate
 	$(BIN)/python -m benchmarks.versus
+
+# a validation record of one shipped config: make bench-learn TASK=cartpole ALGO=ppo [SEEDS=3] [STEPS=N]
+SEEDS ?= 3
+bench-learn: install
+	@scripts/system-deps.sh
+	$(BIN)/python -m benchmarks.learn $(TASK) $(ALGO) --seeds $(SEEDS) $(if $(STEPS),--steps $(STEPS)) $(ARGS)
 
 # time to solve against RL Zoo 2.9 and plain SB3 alone (about 40 minutes at 3 seeds)
 bench-versus: install

@@ -19,6 +19,7 @@ import torch
 
 import tasks
 from benchmarks.common import RESULTS, write_csv
+from zoo import config
 from zoo.train import train
 
 CASES = [  # (task, algo, steps)
@@ -49,6 +50,14 @@ def raw_rate(task_name: str, seconds: float = 3.0) -> float:
     return n / (time.perf_counter() - start)
 
 
+def gradient_steps(task: str, algo: str, n_updates: int) -> int:
+    """SB3 counts epochs for PPO; each epoch takes ``n_steps * n_envs / batch_size`` minibatch steps."""
+    hp = config.load(task, algo)
+    if algo != "ppo":
+        return n_updates
+    return n_updates * max((hp.n_steps or 2048) * hp.n_envs // (hp.batch_size or 64), 1)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--only", nargs="*", help="measure only these tasks' throughput (merged into the CSV)")
@@ -68,7 +77,7 @@ def main() -> None:
         row = {"task": task, "family": tasks.get(task).family, "algo": algo,
                "steps": result.steps, "wall_s": round(wall, 1),
                "train_steps_per_s": round(result.steps / wall, 1),
-               "updates_per_s": round(result.updates / wall, 1),
+               "updates_per_s": round(gradient_steps(task, algo, result.updates) / wall, 1),
                "raw_env_steps_per_s": round(raw_rate(task)), "torch_threads": torch.get_num_threads()}
         torch.set_num_threads(threads)
         rows.append(row)

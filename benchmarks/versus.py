@@ -20,6 +20,7 @@ README.md). ``make bench-versus``; ``--tasks``, ``--seeds``, ``--systems`` narro
 from __future__ import annotations
 
 import argparse
+import csv
 import math
 import os
 import re
@@ -210,10 +211,16 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", nargs="*", default=list(CASES), choices=list(CASES))
     parser.add_argument("--systems", nargs="*", default=list(SYSTEMS), choices=list(SYSTEMS))
-    parser.add_argument("--seeds", type=int, default=3, help="seeds 0..N-1 (default 3)")
+    parser.add_argument("--seeds", type=int, default=3, help="how many seeds (default 3)")
+    parser.add_argument("--first-seed", type=int, default=0, help="seeds FIRST..FIRST+N-1 (default 0)")
     parser.add_argument("--max-steps", type=int, help="cap every run at this many steps (a smoke run)")
     parser.add_argument("--out", default="time_to_solve", help="results file stem (default time_to_solve)")
+    parser.add_argument("--combine", nargs="*", metavar="STEM",
+                        help="run nothing: merge earlier results/<STEM>.csv files into --out")
     args = parser.parse_args()
+    if args.combine:
+        rows = [_typed(r) for stem in args.combine for r in _read(RESULTS / f"{stem}.csv")]
+        return _write(rows, args.out)
     if "rlzoo" in args.systems:
         subprocess.run(["bash", str(ROOT / "benchmarks/make-venv.sh"), str(RLZOO_VENV), "rl-zoo3==2.9.0"],
                        check=True)
@@ -224,16 +231,31 @@ def main() -> None:
                                   "eval_freq": min(c.eval_freq, args.max_steps)})
     rows = []
     for task in args.tasks:
-        for seed in range(args.seeds):
+        for seed in range(args.first_seed, args.first_seed + args.seeds):
             for system in args.systems:  # interleaved, so drift in the machine hits every system alike
                 row = solve(system, task, seed)
                 print(row, flush=True)
                 rows.append(row)
-    write_csv(f"{args.out}.csv", rows)
+    _write(rows, args.out)
+
+
+def _read(path: Path) -> list[dict]:
+    with path.open() as fh:
+        return list(csv.DictReader(fh))
+
+
+def _typed(row: dict) -> dict:
+    """A row read back from CSV, with the types ``solve`` gave it."""
+    return {**row, "solved": row["solved"] == "True", "seconds": float(row["seconds"]),
+            "threshold": float(row["threshold"]), "seed": int(row["seed"])}
+
+
+def _write(rows: list[dict], stem: str) -> None:
+    write_csv(f"{stem}.csv", rows)
     summary = summarise(rows)
-    write_csv(f"{args.out}_summary.csv", summary)
+    write_csv(f"{stem}_summary.csv", summary)
     machine = f"{os.cpu_count()} CPU cores, {sys.platform}, no GPU used"
-    (RESULTS / f"{args.out}.md").write_text(markdown(summary, machine))
+    (RESULTS / f"{stem}.md").write_text(markdown(summary, machine))
     print(markdown(summary, machine))
 
 

@@ -9,6 +9,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
+import torch
 
 from tests.conftest import assert_one_line_error, run_zoo
 from tests.postgres import PASSWORD
@@ -38,6 +39,10 @@ def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
         (["train", "cartpole", "--steps", "abc"], "expected a positive whole number, got 'abc'"),
         (["train", "cartpole", "--steps", "1.5"], "expected a positive whole number, got '1.5'"),
         (["train", "cartpole", "--seed", "-1"], "expected a whole number >= 0, got '-1'"),
+        *([(["train", "cartpole", "--device", "cuda"], "no CUDA GPU is available; use device: auto")]
+          if not torch.cuda.is_available() else []),
+        (["train", "cartpole", "--algo", "a2c", "--backend", "sbx"], "SBX has no a2c"),
+        (["train", "cartpole", "--resume", str(run), "--backend", "sbx"], "--resume continues a run as it was"),
         (["train", "cartpole", "--set", "n_step=8"], "unknown key 'n_step' (did you mean: n_steps"),
         (["train", "cartpole", "--set", "learning_rate"], "expected key=value"),
         (["train", "cartpole", "--set", "n_steps=many"], "n_steps: Input should be a valid integer"),

@@ -48,3 +48,10 @@ def test_update_rate_and_machinery(tmp_path: Path) -> None:
     overheads = rows(tmp_path / "machinery.csv")
     assert {r["machinery"] for r in overheads} >= {"bare", "progress bar", "evaluation (shipped cadence)"}
     assert all(set(r) >= {"task", "wall_s", "overhead_pct"} for r in overheads)
+
+
+def test_startup(tmp_path: Path) -> None:
+    bench("startup", "--repeats", "1", results=tmp_path)
+    timings = rows(tmp_path / "startup.csv")
+    assert [r["command"] for r in timings] == ["zoo --help", "zoo tasks (cold cache)", "zoo tasks (warm cache)"]
+    assert all(float(r["median_s"]) > 0 for r in timings)

@@ -70,6 +70,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--record-every", type=non_negative_int, metavar="N",
                    help="record one evaluation episode to <run>/rollouts/ every N steps (0: never; "
                         "default: the config's record_every, 0)")
+    p.add_argument("--device", choices=("auto", "cpu", "cuda"),
+                   help="where the networks train (default: the config's device, auto: CUDA when present)")
+    p.add_argument("--backend", choices=("sb3", "sbx"),
+                   help="sb3 (torch) or sbx (JAX) (default: the config's backend)")
     p.add_argument("--quiet", action="store_true", help="no progress bar and no evaluation lines")
 
     p = sub.add_parser("eval", help="evaluate a run's saved model on fresh episodes")
@@ -141,7 +145,8 @@ def _train(args: argparse.Namespace) -> int:
     from zoo.train import resume, train
 
     if args.resume is not None:
-        extra = [f for f in ("task", "algo", "steps", "config", "record_every") if getattr(args, f)]
+        extra = [f for f in ("task", "algo", "steps", "config", "record_every", "device", "backend")
+                 if getattr(args, f)]
         if extra or args.overrides:
             raise ZooError(f"--resume continues a run as it was configured; drop {', '.join(extra) or '--set'}")
         result = resume(args.resume, quiet=args.quiet)
@@ -152,6 +157,7 @@ def _train(args: argparse.Namespace) -> int:
     if not args.task:
         raise ZooError("give a TASK to train (see zoo tasks), or --resume RUN")
     overrides = args.overrides + ([f"record_every={args.record_every}"] if args.record_every is not None else [])
+    overrides += [f"{key}={getattr(args, key)}" for key in ("device", "backend") if getattr(args, key)]
     result = train(args.task, args.algo, args.steps, args.seed, args.runs_dir, overrides,
                    quiet=args.quiet, argv=["zoo", *sys.argv[1:]], config_file=args.config)
     if result.final is not None:

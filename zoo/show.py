@@ -28,9 +28,9 @@ def _curve(ax, run: Path) -> None:
     std = np.array([float(r["std_return"]) for r in rows])
     ax.plot(steps, mean, marker="o", label="true return (evaluation)")
     ax.fill_between(steps, mean - std, mean + std, alpha=0.2)
-    if rows[0].get("shaped_return"):
-        ax.plot(steps, [float(r["shaped_return"]) for r in rows], marker=".", linestyle="--",
-                label="shaped return (training)")
+    shaped = [(float(r["timesteps"]), float(r["shaped_return"])) for r in rows if r.get("shaped_return")]
+    if shaped:  # rows before the first training episode ended have none
+        ax.plot(*zip(*shaped), marker=".", linestyle="--", label="shaped return (training)")
     if rows[0].get("success_rate"):
         twin = ax.twinx()
         twin.plot(steps, [float(r["success_rate"]) for r in rows], color="tab:green", label="success")

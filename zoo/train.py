@@ -53,7 +53,7 @@ class TrainResult:
     interrupted: bool
     evaluations: tuple[tuple[int, EvalResult], ...] = ()
     record_seconds: float = 0.0  # wall time spent recording Rerun episodes during training
-    updates: int = 0  # gradient updates (SB3's ``_n_updates``; minibatch steps for PPO)
+    updates: int = 0  # SB3's ``_n_updates``: gradient steps off-policy, epochs for PPO/A2C-style
 
 
 def default_threads(algo: Algo, hp: Hyperparams) -> int:
