@@ -29,7 +29,7 @@ def test_run_folder_anatomy(tiny_run: Path) -> None:
         assert (tiny_run / name).is_file(), name
     assert any((tiny_run / "tb").rglob("events.out.tfevents.*"))
     header, *rows = (tiny_run / "evaluations.csv").read_text().splitlines()
-    assert header == "timesteps,mean_return,std_return,success_rate,episodes,wall_s"
+    assert header == "timesteps,mean_return,std_return,success_rate,episodes,wall_s,shaped_return"
     assert rows and rows[-1].startswith("512,")
     assert "zoo train cartpole --steps 512" in (tiny_run / "command.txt").read_text()
     assert not list(tiny_run.rglob(".*.tmp*")), "temporary files left behind"
