@@ -258,7 +258,8 @@ def validate(block: Any, algo: Algo, where: str) -> Hyperparams:
     params = inspect.signature(cls.__init__).parameters
     for key in algo_kwargs(hp):
         if key not in params:
-            raise ZooError(f"{where}: {key!r} is not a parameter of {hp.backend}'s {algo.cls}; remove it or "
+            owner = algo.cls if hp.backend == "sb3" else f"SBX's {algo.cls}"
+            raise ZooError(f"{where}: {key!r} is not a parameter of {owner}; remove it or "
                            f"choose an algorithm that has it")
     policies = cls.policy_aliases
     if hp.policy not in policies:
