@@ -1,0 +1,81 @@
+task: cartpole
+algo: dqn
+command: make bench-learn TASK=cartpole ALGO=dqn SEEDS=3
+seeds:
+- 0
+- 1
+- 2
+budget_steps: 50000
+full_budget: true
+wall_s:
+  mean: 62.7333
+  std: 1.2684
+  min: 61.0
+  max: 64.0
+  per_seed:
+  - 64.0
+  - 63.2
+  - 61.0
+fresh_evaluation:
+  episodes: 20
+  seeds: 100000 + training seed
+  deterministic: true
+  return:
+    mean: 500.0
+    std: 0.0
+    min: 500.0
+    max: 500.0
+    per_seed:
+    - 500.0
+    - 500.0
+    - 500.0
+machine:
+  cpus: 2
+  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  python: 3.11.7
+  gpu: none used
+  packages:
+    robot-zoo: 0.1.0
+    stable-baselines3: 2.9.2
+    sb3-contrib: 2.9.2
+    torch: 2.13.0+cpu
+    gymnasium: 1.4.0
+    gymnasium-robotics: 1.4.2
+    mujoco: 3.11.0
+    dm-control: 1.0.44
+    shimmy: 2.0.1
+    ale-py: 0.12.1
+    numpy: 2.4.6
+    sbx-rl: 0.28.0
+    jax: 0.10.2
+date: '2026-12-13'
+config_sha: c7fe93764145d858
+config:
+  n_timesteps: 50000
+  policy: MlpPolicy
+  n_envs: 1
+  normalize: false
+  policy_kwargs:
+    net_arch:
+    - 256
+    - 256
+  env_kwargs: {}
+  noise_std: 0.1
+  vec_env: dummy
+  eval_freq: 5000
+  eval_episodes: 10
+  checkpoint_freq: 100000
+  checkpoint_minutes: 10.0
+  record_every: 0
+  device: auto
+  backend: sb3
+  learning_rate: 0.0023
+  batch_size: 64
+  gamma: 0.99
+  buffer_size: 100000
+  learning_starts: 1000
+  train_freq: 256
+  gradient_steps: 128
+  target_update_interval: 10
+  exploration_fraction: 0.16
+  exploration_final_eps: 0.04
