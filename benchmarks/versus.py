@@ -193,7 +193,6 @@ def markdown(summary: list[dict], machine: str) -> str:
              "|---|---|---|---|---|---|---|"]
     for row in summary:
         case = CASES[row["task"]]
-        ratio = ""
         if row["system"] == "suite":
             ratio = "—"
         else:

@@ -89,18 +89,6 @@ def test_sb3_reaches_the_optimal_true_return_on_mine_field(algo: str, tmp_path: 
     assert evaluated.stdout.startswith(f"return {_optimal_return('mine-field'):.2f} ± 0.00")
 
 
-def test_the_hacking_alarm_fires_in_an_sb3_run(tmp_path: Path) -> None:
-    result = run_zoo("train", "coin-loop", "--algo", "dqn", "--steps", "6000",
-                     "--set", "shaping={bonuses: {coin: 0.5}}", "--runs-dir", str(tmp_path), "--quiet")
-    assert result.returncode == 0, result.stderr
-    run = Path(result.stdout.strip().splitlines()[-1])
-    assert "warning: reward hacking?" in result.stderr
-    assert (run / "alerts.csv").read_text().startswith("timesteps,shaped_return,true_return,message\n")
-    rows = (run / "evaluations.csv").read_text().splitlines()
-    assert rows[0].endswith(",shaped_return") and all(r.split(",")[-1] for r in rows[2:])
-    assert "final: return 0.00" in result.stdout  # the true return: the flag is never reached
-
-
 @pytest.mark.parametrize("world", sorted(WORLDS))
 def test_potential_based_shaping_keeps_the_optimal_policy(world: str) -> None:
     mdp = mdp_of(world)
@@ -127,14 +115,18 @@ def test_a_coin_bonus_turns_the_optimal_policy_into_the_loop() -> None:
     assert rollout_return(TabularEnv(mdp), pi_coin) == (0.0, mdp.max_steps)
 
 
-def test_the_hacking_alarm_fires_on_the_coin_loop(tmp_path: Path) -> None:
-    result = run_zoo("train", "coin-loop", "--algo", "q-learning", "--steps", "8000",
+@pytest.mark.parametrize(("algo", "steps"), [("q-learning", "8000"), ("dqn", "6000")])
+def test_the_hacking_alarm_fires_on_the_coin_loop(algo: str, steps: str, tmp_path: Path) -> None:
+    """Tabular and SB3 runs alike: a coin bonus makes the shaped return rise while the true one doesn't."""
+    result = run_zoo("train", "coin-loop", "--algo", algo, "--steps", steps,
                      "--set", "shaping={bonuses: {coin: 0.5}}", "--runs-dir", str(tmp_path), "--quiet")
     assert result.returncode == 0, result.stderr
     run = Path(result.stdout.strip().splitlines()[-1])
     assert "warning: reward hacking?" in result.stderr
     header, *rows = (run / "alerts.csv").read_text().splitlines()
     assert header == "timesteps,shaped_return,true_return,message" and rows
+    evaluations = (run / "evaluations.csv").read_text().splitlines()
+    assert evaluations[0].endswith(",shaped_return") and all(r.split(",")[-1] for r in evaluations[2:])
     assert "final: return 0.00" in result.stdout  # the true return: the flag is never reached
 
 

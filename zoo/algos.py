@@ -6,11 +6,13 @@ import of a dotted path taken from user input.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 from dataclasses import dataclass
 
 from gymnasium import spaces
 
+from zoo.cache import cache_dir
 from zoo.errors import ZooError, nearest
 
 _ON_POLICY_SPACES = (spaces.Box, spaces.Discrete, spaces.MultiDiscrete, spaces.MultiBinary)
@@ -37,11 +39,7 @@ def _jax_cache() -> None:
     """Keep XLA's compiled programs across runs (``$XDG_CACHE_HOME/robot-zoo/jax``): compiling
     SAC's update takes about 5 s on this CPU, more than a short run gains from JAX. A user's own
     JAX_* settings win."""
-    import os
-    from pathlib import Path
-
-    root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "robot-zoo" / "jax"
-    os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(root))
+    os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(cache_dir("jax")))
     os.environ.setdefault("JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS", "0")
     os.environ.setdefault("JAX_PERSISTENT_CACHE_MIN_ENTRY_SIZE_BYTES", "-1")
 

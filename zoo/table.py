@@ -7,7 +7,6 @@ from __future__ import annotations
 import hashlib
 import io
 import json
-import os
 import warnings
 from importlib import metadata
 from pathlib import Path
@@ -18,6 +17,7 @@ from rich.table import Table
 
 import tasks
 from zoo import runs
+from zoo.cache import cache_dir
 
 # the distributions whose versions can change a task's spaces
 SIMULATORS = ("gymnasium", "gymnasium-robotics", "mujoco", "dm-control", "shimmy", "ale-py",
@@ -52,8 +52,7 @@ def _cache_file() -> Path:
             digest.update(f"{dist}={metadata.version(dist)}".encode())
         except metadata.PackageNotFoundError:
             digest.update(f"{dist}=none".encode())
-    root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "robot-zoo"
-    return root / f"task-spaces-{digest.hexdigest()[:16]}.json"
+    return cache_dir(f"task-spaces-{digest.hexdigest()[:16]}.json")
 
 
 def _build_spaces() -> dict[str, list[str]]:
