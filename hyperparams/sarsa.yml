@@ -12,9 +12,10 @@ grid-2x2:
   <<: *grid
   n_timesteps: 2000
   eval_freq: 200
-chain:
+chain:  # gamma 0.99, not the world's 1: undiscounted, "stay" ties with "go" and greedy never arrives
   <<: *grid
   n_timesteps: 2000
+  gamma: 0.99
   eval_freq: 200
 coin-loop:
   <<: *grid

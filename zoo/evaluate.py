@@ -79,7 +79,7 @@ def evaluate_run(path: Path, episodes: int, which: str = runs.MODEL, seed: int |
         from zoo.tabular_run import evaluate_table, load_table
 
         return evaluate_table(spec.task, load_table(path), episodes,
-                              seed if seed is not None else spec.seed + 20_000)[0]
+                              seed if seed is not None else spec.seed + 20_000, spec.algo)[0]
     stats = path / runs.VECNORMALIZE
     if spec.hyperparams.normalize and not stats.is_file():
         raise ZooError(f"{path} normalises observations but has no {runs.VECNORMALIZE}; retrain it")

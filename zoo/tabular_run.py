@@ -23,7 +23,7 @@ from zoo.alarm import HackingAlarm
 from zoo.config import ShapingConfig, _Strict
 from zoo.errors import ZooError, nearest
 from zoo.evaluate import EvalResult
-from zoo.tabular import LEARNERS, SOLVERS, TABULAR, Exploration, Learner, greedy, q_values
+from zoo.tabular import LEARNERS, SOLVERS, TABULAR, Exploration, Learner, greedy, optimal_policy, q_values
 
 Q_TABLE = "q_table.npy"
 
@@ -55,7 +55,7 @@ def is_tabular(algo: str | None) -> bool:
 
 
 def load_config(task: str, algo: str, overrides: list[str], file: Path | None = None) -> TabularHyperparams:
-    path = file or config.HYPERPARAMS_DIR / f"{algo}.yml"
+    path = file or config.block_path(task, algo)
     blocks = config.read_yaml(path) if path.exists() else {}
     if not isinstance(blocks, dict) or task not in blocks:
         raise ZooError(f"no {algo} config for task {task!r} in {path}; tabular algorithms run on the "
@@ -87,10 +87,15 @@ def make_env(task: str, hp: TabularHyperparams, gamma: float):
     return env
 
 
-def evaluate_table(task: str, Q: np.ndarray, episodes: int, seed: int) -> tuple[EvalResult, float]:
-    """Greedy rollouts on the unshaped env: true returns; and the mean shaped return if shaped."""
+def evaluate_table(task: str, Q: np.ndarray, episodes: int, seed: int,
+                   algo: str | None = None) -> tuple[EvalResult, float]:
+    """Greedy rollouts on the unshaped env: true returns; and the mean shaped return if shaped.
+
+    A solver's table is exact, so its ties are real: the policy breaks them toward finishing
+    (``optimal_policy``; on the chain, "stay" and "go" are worth the same at gamma 1). A learner's
+    table is evaluated with the plain greedy argmax, without the model."""
     env = tasks.get(task).make()
-    pi = greedy(Q)
+    pi = optimal_policy(mdp_of(task), Q) if algo in SOLVERS else greedy(Q)
     returns, lengths = [], []
     for k in range(episodes):
         s, _ = env.reset(seed=seed + k)
@@ -126,7 +131,7 @@ def train_tabular(task_name: str, algo: str, steps: int | None, seed: int, runs_
     training_returns: list[float] = []
 
     def record(step: int, Q: np.ndarray) -> None:
-        result, _ = evaluate_table(task.name, Q, hp.eval_episodes, seed + 20_000)
+        result, _ = evaluate_table(task.name, Q, hp.eval_episodes, seed + 20_000, algo)
         shaped = float(np.mean(training_returns[-20:])) if training_returns else float("nan")
         rows.append({"timesteps": step, "mean_return": result.mean, "std_return": result.std,
                      "success_rate": "", "episodes": len(result.returns),
@@ -167,7 +172,7 @@ def train_tabular(task_name: str, algo: str, steps: int | None, seed: int, runs_
     writer.writerows(rows)
     runs.write_text(run / runs.EVALUATIONS, buf.getvalue())
     runs.write_yaml(run / STATUS, {"status": "finished", "steps": rows[-1]["timesteps"]})
-    final, _ = evaluate_table(task.name, Q, hp.eval_episodes, seed + 20_000)
+    final, _ = evaluate_table(task.name, Q, hp.eval_episodes, seed + 20_000, algo)
     return TrainResult(run=run, steps=int(rows[-1]["timesteps"]), final=final, interrupted=False)
 
 
