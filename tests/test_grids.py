@@ -65,6 +65,17 @@ def test_learners_reach_the_optimal_true_return(algo: str, world: str) -> None:
     assert rollout_return(TabularEnv(mdp), greedy(Q))[0] == _optimal_return(world)
 
 
+def test_a_solvers_run_finishes_where_stay_ties_go(tmp_path: Path) -> None:
+    """On the chain (gamma 1, free moves) "stay" is worth as much as "go"; the saved table must
+    still be evaluated as the policy that arrives: 7, not 0."""
+    result = run_zoo("train", "chain", "--algo", "value-iteration", "--runs-dir", str(tmp_path), "--quiet")
+    assert result.returncode == 0, result.stderr
+    evaluated = run_zoo("eval", result.stdout.strip().splitlines()[-1], "--episodes", "3")
+    assert evaluated.returncode == 0, evaluated.stderr
+    assert evaluated.stdout.startswith(f"return {_optimal_return('chain'):.2f} ± 0.00")
+    assert _optimal_return("chain") == 7.0
+
+
 def test_q_learning_through_the_cli_and_show(tmp_path: Path) -> None:
     result = run_zoo("train", "mine-field", "--algo", "q-learning", "--runs-dir", str(tmp_path), "--quiet")
     assert result.returncode == 0, result.stderr
@@ -156,6 +167,6 @@ def test_shaped_mujoco_env_keeps_the_true_reward_in_info() -> None:
 def test_every_tabular_config_validates() -> None:
     for algo in ["q-learning", "sarsa", "sarsa-lambda", "n-step-sarsa", "mc-control", "value-iteration",
                  "policy-iteration"]:
-        for world in yaml.safe_load((config.HYPERPARAMS_DIR / f"{algo}.yml").read_text()):
+        for world in yaml.safe_load(config.config_path(algo).read_text()):
             assert world in WORLDS
             load_config(world, algo, [])
