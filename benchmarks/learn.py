@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import datetime
 import hashlib
 import io
 import json
@@ -29,9 +30,11 @@ import numpy as np
 
 import tasks
 from zoo import config, runs
-from zoo.errors import KNOWN_ERRORS
+from zoo.algos import TABULAR_NAMES
+from zoo.errors import KNOWN_ERRORS, ZooError
 from zoo.evaluate import evaluate_run
-from zoo.train import train
+from zoo.tabular_run import load_config as load_tabular
+from zoo.train import STATUS, train
 
 ROOT = Path(__file__).resolve().parent.parent
 RECORDS = Path(os.environ.get("RECORDS_DIR") or ROOT / "hyperparams" / "records")
@@ -40,8 +43,36 @@ EVAL_SEED = 100_000  # fresh episodes: none of training's or its periodic evalua
 
 def config_hash(task: str, algo: str) -> tuple[dict, str]:
     """The shipped config as data, and a hash of it that changes when any setting does."""
-    data = runs.resolved(config.load(task, algo))
+    if algo in TABULAR_NAMES:
+        data = load_tabular(task, algo, []).model_dump(mode="json", exclude_none=True)
+    else:
+        data = runs.resolved(config.load(task, algo))
     return data, hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def check_run(run: Path, task: str, algo: str, data: dict, budget: int) -> int:
+    """A finished run of exactly the shipped config at ``budget`` steps: its seed, or a ZooError."""
+    spec = runs.load_run(run)
+    trained = config.read_yaml(run / runs.CONFIG)["hyperparams"]
+    if (spec.task, spec.algo) != (task, algo):
+        raise ZooError(f"{run} is a {spec.task}/{spec.algo} run, not {task}/{algo}")
+    if {**trained, "n_timesteps": budget} != {**data, "n_timesteps": budget}:
+        raise ZooError(f"{run} was not trained with the shipped {algo} config for {task}; retrain it")
+    status = config.read_yaml(run / STATUS) if (run / STATUS).is_file() else {}
+    if not isinstance(status, dict) or status.get("status") != "finished" or trained["n_timesteps"] != budget:
+        raise ZooError(f"{run} did not finish a {budget}-step run (status: {status or 'none'}); "
+                       f"pass --steps with the budget it was trained for, or resume it")
+    return spec.seed
+
+
+def run_wall_s(run: Path) -> float:
+    """Start of the run (meta.yml) to its status file: the wall-clock of a run trained elsewhere."""
+    meta = config.read_yaml(run / "meta.yml") if (run / "meta.yml").is_file() else {}
+    if isinstance(meta, dict) and "started" in meta:
+        started = datetime.datetime.strptime(str(meta["started"]), "%Y-%m-%dT%H:%M:%S%z").timestamp()
+    else:  # tabular runs write no meta.yml: their config file is written at the start
+        started = (run / runs.CONFIG).stat().st_mtime
+    return (run / STATUS).stat().st_mtime - started
 
 
 def spread(values: list[float]) -> dict:
@@ -79,29 +110,47 @@ def main() -> None:
     parser.add_argument("--steps", type=int, help="budget (default: the config's n_timesteps)")
     parser.add_argument("--episodes", type=int, default=20, help="fresh evaluation episodes per seed")
     parser.add_argument("--runs-dir", type=Path, default=ROOT / "runs" / "bench-learn")
+    parser.add_argument("--from-runs", type=Path, nargs="+", metavar="RUN",
+                        help="make the record from these finished runs of the shipped config (one per "
+                             "seed, trained side by side, say) instead of training")
     args = parser.parse_args()
     task = tasks.get(args.task)
     args.algo = args.algo or task.default_algo
     data, digest = config_hash(task.name, args.algo)
     budget = args.steps or data["n_timesteps"]
+    if args.from_runs:
+        seeds = [check_run(run, task.name, args.algo, data, budget) for run in args.from_runs]
+        if len(set(seeds)) != len(seeds):
+            raise ZooError(f"--from-runs: two runs share a seed ({sorted(seeds)}); pass one run per seed")
+        folders = list(args.from_runs)
+    else:
+        seeds, folders = list(range(args.seeds)), []
     walls, returns, successes, curves = [], [], [], []
-    for seed in range(args.seeds):
-        start = time.perf_counter()
-        result = train(task.name, args.algo, steps=budget, seed=seed, runs_dir=args.runs_dir, quiet=True)
-        walls.append(time.perf_counter() - start)
-        fresh = evaluate_run(result.run, args.episodes, seed=EVAL_SEED + seed)
+    for k, seed in enumerate(seeds):
+        if args.from_runs:
+            run, wall = folders[k], run_wall_s(folders[k])
+        else:
+            start = time.perf_counter()
+            run = train(task.name, args.algo, steps=budget, seed=seed, runs_dir=args.runs_dir, quiet=True).run
+            wall = time.perf_counter() - start
+        walls.append(wall)
+        fresh = evaluate_run(run, args.episodes, seed=EVAL_SEED + seed)
         returns.append(fresh.mean)
         if fresh.successes:
             successes.append(fresh.success_rate)
-        with (result.run / runs.EVALUATIONS).open() as fh:
+        with (run / runs.EVALUATIONS).open() as fh:
             curves += [{"seed": seed, **row} for row in csv.DictReader(fh)]
         print(f"seed {seed}: {fresh.line()} ({walls[-1]:.0f} s)", flush=True)
+    args.seeds = len(seeds)
     command = f"make bench-learn TASK={task.name} ALGO={args.algo} SEEDS={args.seeds}"
     record = {
         "task": task.name, "algo": args.algo, "command": command + (f" STEPS={args.steps}" if args.steps else ""),
-        "seeds": list(range(args.seeds)), "budget_steps": budget,
+        "seeds": seeds, "budget_steps": budget,
         "full_budget": budget >= data["n_timesteps"],
         "wall_s": spread([round(w, 1) for w in walls]),
+        "trained": ("from finished runs (" + ", ".join(f.name for f in folders) + "); wall-clock from each run's "
+                    "start to its end, with other jobs possibly sharing the cores") if folders
+                   else "by this command, one seed after another",
         "fresh_evaluation": {"episodes": args.episodes, "seeds": f"{EVAL_SEED} + training seed",
                              "deterministic": True, "return": spread(returns),
                              **({"success_rate": spread(successes)} if successes else {})},
@@ -119,7 +168,7 @@ def main() -> None:
     writer.writerows(curves)
     runs.write_text(RECORDS / f"{stem}.csv", buf.getvalue())
     metric = "success_rate" if successes else "mean_return"
-    plot(curves, RECORDS / f"{stem}.png", f"{task.name} · {args.algo} · seeds 0–{args.seeds - 1}", metric)
+    plot(curves, RECORDS / f"{stem}.png", f"{task.name} · {args.algo} · seeds {', '.join(map(str, seeds))}", metric)
     runs.write_yaml(RECORDS / f"{stem}.yml", record)
     print(RECORDS / f"{stem}.yml")
 

@@ -17,6 +17,7 @@ mine-field:
 grid-2x2:
   <<: *grid
   n_timesteps: 2000
+  exploration: {kind: decay, epsilon: 1.0, epsilon_final: 0.0, decay_fraction: 0.7}
   eval_freq: 200
 chain:  # gamma 0.9, not the world's 1: undiscounted, "stay" ties with "go"
   <<: *grid
