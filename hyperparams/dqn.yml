@@ -16,24 +16,6 @@ cartpole:
   policy_kwargs: {net_arch: [256, 256]}
   eval_freq: 5000
 
-pong: &atari
-  n_timesteps: !!float 1e7
-  policy: CnnPolicy
-  buffer_size: 100000
-  learning_rate: !!float 1e-4
-  batch_size: 32
-  learning_starts: 100000
-  target_update_interval: 1000
-  train_freq: 4
-  gradient_steps: 1
-  exploration_fraction: 0.1
-  exploration_final_eps: 0.01
-  optimize_memory_usage: false
-  eval_freq: 100000
-  eval_episodes: 5
-
-breakout: *atari
-
 # The grid worlds of the course notes: one-hot states (SB3 encodes Discrete observations).
 mine-field: &grid
   n_timesteps: !!float 5e4

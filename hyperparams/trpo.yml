@@ -21,20 +21,3 @@ inverted-pendulum:
   n_steps: 1024
   batch_size: 128
   eval_freq: 10000
-
-half-cheetah: &mujoco
-  n_timesteps: !!float 1e6
-  policy: MlpPolicy
-  normalize: true
-  n_envs: 2
-  n_steps: 1024
-  batch_size: 128
-  gamma: 0.99
-  gae_lambda: 0.95
-  sub_sampling_factor: 1
-  n_critic_updates: 20
-  learning_rate: !!float 1e-3
-  eval_freq: 25000
-
-hopper: *mujoco
-walker: *mujoco

@@ -12,7 +12,8 @@ from zoo import config
 from zoo.algos import ALGOS
 from zoo.errors import ZooError
 
-SHIPPED = [(path.stem, task) for path in sorted(config.HYPERPARAMS_DIR.glob("*.yml"))
+SHIPPED = [(path.stem, task) for folder in (config.HYPERPARAMS_DIR, config.HYPERPARAMS_DIR / config.UNVALIDATED)
+           for path in sorted(folder.glob("*.yml"))
            for task in yaml.safe_load(path.read_text()) if path.stem in ALGOS]  # tabular: test_grids
 
 

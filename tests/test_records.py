@@ -1,11 +1,13 @@
-"""Validation records (``hyperparams/records/``): every record names a shipped config that still
-loads, was made from that config as it is now (same hash), and carries its curve; and
-``benchmarks/learn.py`` writes a complete record on a tiny budget."""
+"""Validation records (``hyperparams/records/``): every shipped config (``hyperparams/<algo>.yml``) has
+one and every record names a shipped config that still loads, was made from that config as it is
+now (same hash), and carries its curve; configs without a record live in ``hyperparams/unvalidated/``;
+and ``benchmarks/learn.py`` writes a complete record on a tiny budget, by training or from runs."""
 
 from __future__ import annotations
 
 import csv
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -14,9 +16,34 @@ import pytest
 import yaml
 
 from benchmarks.learn import RECORDS, config_hash
-from tests.conftest import ROOT
+from tests.conftest import ROOT, run_zoo
+from zoo import config
 
 RECORD_FILES = sorted(RECORDS.glob("*.yml"))
+RECORDED = {tuple(p.stem.split(".", 1)) for p in RECORD_FILES}  # (task, algo)
+SHIPPED = sorted((task, algo) for task, algos in config.tasks_with_config(unvalidated=False).items()
+                 for algo in algos)
+UNVALIDATED = sorted((task, algo) for task, algos in config.tasks_with_config().items() for algo in algos
+                     if (task, algo) not in SHIPPED)
+
+
+@pytest.mark.parametrize(("task", "algo"), SHIPPED, ids=[f"{t}.{a}" for t, a in SHIPPED])
+def test_every_shipped_config_has_a_record(task: str, algo: str) -> None:
+    assert (task, algo) in RECORDED, (f"hyperparams/{algo}.yml ships {task} without a record: run "
+                                      f"make bench-learn TASK={task} ALGO={algo}, or move it to "
+                                      f"hyperparams/{config.UNVALIDATED}/{algo}.yml")
+
+
+def test_unvalidated_configs_have_no_record_and_live_in_one_place() -> None:
+    assert UNVALIDATED, "hyperparams/unvalidated/ is expected to hold the configs not yet run"
+    assert not RECORDED & set(UNVALIDATED), "a recorded config belongs in hyperparams/, not unvalidated/"
+    for task, algo in UNVALIDATED:
+        assert not config.is_validated(task, algo)
+    for task, algo in SHIPPED:
+        blocks = yaml.safe_load(config.config_path(algo, config.HYPERPARAMS_DIR / config.UNVALIDATED)
+                                .read_text()) if config.config_path(
+            algo, config.HYPERPARAMS_DIR / config.UNVALIDATED).is_file() else {}
+        assert task not in (blocks or {}), f"{task}/{algo} is both validated and unvalidated"
 
 
 @pytest.mark.parametrize("path", RECORD_FILES, ids=[p.stem for p in RECORD_FILES])
@@ -26,6 +53,14 @@ def test_each_record_matches_a_shipped_config(path: Path) -> None:
     assert record["config_sha"] == digest, f"{path.name} is stale: rerun {record['command']}"
     assert (path.parent / f"{path.stem}.csv").is_file() and (path.parent / f"{path.stem}.png").is_file()
     assert len(record["fresh_evaluation"]["return"]["per_seed"]) == len(record["seeds"])
+
+
+def test_a_searchs_trials_sit_beside_a_record() -> None:
+    for trials in RECORDS.glob("*.trials.csv"):  # an Optuna study's trials.csv (zoo tune)
+        assert (RECORDS / trials.name.replace(".trials.csv", ".yml")).is_file(), trials.name
+        with trials.open() as fh:
+            rows = list(csv.DictReader(fh))
+        assert rows and {"number", "state", "value"} <= set(rows[0]), trials.name
 
 
 def test_bench_learn_writes_a_complete_record(tmp_path: Path) -> None:
@@ -42,3 +77,62 @@ def test_bench_learn_writes_a_complete_record(tmp_path: Path) -> None:
         rows = list(csv.DictReader(fh))
     assert {r["seed"] for r in rows} == {"0", "1"} and "mean_return" in rows[0]
     assert (tmp_path / "records" / "cartpole.ppo.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def _bench_learn(tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
+    env = {**os.environ, "RECORDS_DIR": str(tmp_path / "records")}
+    return subprocess.run([sys.executable, "-m", "benchmarks.learn", *args], cwd=ROOT, env=env,
+                          capture_output=True, text=True, timeout=600, check=False)
+
+
+def test_bench_learn_makes_a_record_from_finished_runs(tmp_path: Path) -> None:
+    """Seeds trained side by side (here: one after another by `zoo train`) make one record; a run of
+    another config, an unfinished one or two runs of one seed are refused in one line."""
+    folders = []
+    for seed in (3, 5):
+        out = run_zoo("train", "chain", "--algo", "q-learning", "--seed", str(seed), "--runs-dir",
+                      str(tmp_path / "runs"))
+        assert out.returncode == 0, out.stderr[-2000:]
+        folders.append(out.stdout.strip().splitlines()[-1].split()[-1])
+    assert all(Path(f).is_dir() for f in folders), folders
+    result = _bench_learn(tmp_path, "chain", "q-learning", "--from-runs", *folders, "--episodes", "3")
+    assert result.returncode == 0, result.stderr[-2000:]
+    record = yaml.safe_load((tmp_path / "records" / "chain.q-learning.yml").read_text())
+    assert record["seeds"] == [3, 5] and record["trained"].startswith("from finished runs")
+    assert record["fresh_evaluation"]["return"]["per_seed"] == [7.0, 7.0]  # the chain's optimum
+    assert record["wall_s"]["min"] >= 0 and record["config_sha"] == config_hash("chain", "q-learning")[1]
+
+    other = run_zoo("train", "chain", "--algo", "q-learning", "--seed", "4", "--set", "alpha=0.25",
+                    "--runs-dir", str(tmp_path / "other"))
+    changed = other.stdout.strip().splitlines()[-1].split()[-1]
+    unfinished = tmp_path / "unfinished"
+    shutil.copytree(folders[0], unfinished)
+    (unfinished / "status.yml").unlink()
+    for args, message in [((changed,), "was not trained with the shipped q-learning config"),
+                          ((str(unfinished),), "did not finish a 2000-step run"),
+                          ((folders[0], folders[0]), "two runs share a seed"),
+                          ((folders[0],), "is a chain/q-learning run, not maze/q-learning")]:
+        task = "maze" if "maze" in message else "chain"
+        result = _bench_learn(tmp_path, task, "q-learning", "--from-runs", *args)
+        assert result.returncode != 0 and message in result.stderr, result.stderr[-500:]
+        assert len(result.stderr.strip().splitlines()) == 1
+
+
+def test_training_an_unvalidated_config_says_so(tmp_path: Path) -> None:
+    task, algo = "hopper", "sac"  # RL Zoo's settings, not yet run here (about 3 hours a seed on 2 cores)
+    assert (task, algo) in UNVALIDATED
+    result = run_zoo("train", task, "--algo", algo, "--steps", "200", "--runs-dir", str(tmp_path))
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert f"the {algo} config for {task} is not validated yet" in result.stderr
+    validated = run_zoo("train", "chain", "--algo", "q-learning", "--runs-dir", str(tmp_path))
+    assert validated.returncode == 0 and "not validated" not in validated.stderr
+
+
+def test_readme_results_table_is_the_records() -> None:
+    from benchmarks import records_table
+
+    assert records_table.readme_table((ROOT / "README.md").read_text()) == records_table.table(), (
+        "README.md's results table is stale: run python -m benchmarks.records_table --write")
+    published = yaml.safe_load(records_table.PUBLISHED.read_text())["references"]
+    for key in published:  # every reference names a recorded config, or a grid world's optimum
+        assert key in {f"{t}.{a}" for t, a in RECORDED} or key in {t for t, _ in RECORDED}, key

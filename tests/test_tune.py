@@ -34,7 +34,7 @@ BASE_TASK = {"ppo": "cartpole", "a2c": "cartpole", "trpo": "cartpole", "dqn": "c
 def test_every_search_space_samples_valid_configs(algo: str) -> None:
     task = BASE_TASK[algo]
     goal = task.startswith("fetch")
-    block = yaml.safe_load((config.HYPERPARAMS_DIR / f"{algo}.yml").read_text())[task]
+    block = yaml.safe_load(config.block_path(task, algo).read_text())[task]
     study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=0))
     described = {line.split(":")[0] for line in spaces.describe(algo, goal)}
     for _ in range(30):

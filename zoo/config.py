@@ -19,6 +19,9 @@ from zoo.algos import ACTIVATIONS, NOISE_TYPES, REPLAY_BUFFERS, Algo, get_algo
 from zoo.errors import ZooError, nearest
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent.parent / "hyperparams"
+# Configs not yet run on this suite (RL Zoo's or CleanRL's settings, adapted): they train, with a note
+# saying so; a config moves up to hyperparams/ with its validation record (hyperparams/records/).
+UNVALIDATED = "unvalidated"
 
 PositiveInt = Annotated[int, Field(gt=0)]
 NonNegInt = Annotated[int, Field(ge=0)]
@@ -202,6 +205,20 @@ def config_path(algo: str, directory: Path = HYPERPARAMS_DIR) -> Path:
     return directory / f"{algo}.yml"
 
 
+def block_path(task: str, algo: str, directory: Path = HYPERPARAMS_DIR) -> Path:
+    """The file that holds ``task``'s block for ``algo``: ``<algo>.yml`` (validated), else
+    ``unvalidated/<algo>.yml`` if that has it, else ``<algo>.yml`` (for the error message)."""
+    for path in (config_path(algo, directory), config_path(algo, directory / UNVALIDATED)):
+        blocks = read_yaml(path) if path.is_file() else None
+        if isinstance(blocks, dict) and task in blocks:
+            return path
+    return config_path(algo, directory)
+
+
+def is_validated(task: str, algo: str, directory: Path = HYPERPARAMS_DIR) -> bool:
+    return block_path(task, algo, directory).parent == directory
+
+
 def read_yaml(path: Path) -> Any:
     """Read a YAML file with ``yaml.safe_load``: tags that would build Python objects are refused."""
     try:
@@ -215,10 +232,11 @@ def read_yaml(path: Path) -> Any:
         raise ZooError(f"{path}: not valid YAML{where}: {problem}") from None
 
 
-def tasks_with_config(directory: Path = HYPERPARAMS_DIR) -> dict[str, list[str]]:
-    """Task name -> algorithms that ship a config for it."""
+def tasks_with_config(directory: Path = HYPERPARAMS_DIR, unvalidated: bool = True) -> dict[str, list[str]]:
+    """Task name -> algorithms that ship a config for it (validated first, then unvalidated ones)."""
     found: dict[str, list[str]] = {}
-    for path in sorted(directory.glob("*.yml")):
+    folders = [directory, directory / UNVALIDATED] if unvalidated else [directory]
+    for path in [p for folder in folders for p in sorted(folder.glob("*.yml"))]:
         for task in read_yaml(path) or {}:
             found.setdefault(task, []).append(path.stem)
     return found
@@ -322,7 +340,7 @@ def load(task: str, algo_name: str, overrides: list[str] | None = None,
         (an exported tuning result, say).
     """
     algo = get_algo(algo_name)
-    path = file or config_path(algo.name, directory)
+    path = file or block_path(task, algo.name, directory)
     if file is not None and not file.is_file():
         raise ZooError(f"config file {str(file)!r} does not exist")
     blocks = read_yaml(path) if path.exists() else {}
@@ -332,7 +350,8 @@ def load(task: str, algo_name: str, overrides: list[str] | None = None,
                            f"{', '.join(map(str, blocks)) if isinstance(blocks, dict) else 'none'}")
         have = tasks_with_config(directory).get(task, [])
         choice = f"algorithms with a config for it: {', '.join(have)}" if have else "no algorithm has one"
-        raise ZooError(f"no {algo.name} config for task {task!r} in {path}; {choice}")
+        raise ZooError(f"no {algo.name} config for task {task!r} in {path} or "
+                       f"{config_path(algo.name, directory / UNVALIDATED)}; {choice}")
     block = blocks[task] or {}
     if not isinstance(block, dict):
         raise ZooError(f"{path.name}: {task}: expected a mapping of hyperparameters")

@@ -16,7 +16,7 @@ from rich.console import Console
 from rich.table import Table
 
 import tasks
-from zoo import runs
+from zoo import config, runs
 from zoo.cache import cache_dir
 
 # the distributions whose versions can change a task's spaces
@@ -90,12 +90,14 @@ def task_spaces(refresh: bool = False) -> dict[str, list[str]]:
 
 def task_table(refresh: bool = False) -> str:
     table = Table("task", "family", "source env", "observation", "action", "success", "default algo",
-                  box=None, pad_edge=False)
+                  "validated configs", box=None, pad_edge=False)
     spaces_of = task_spaces(refresh)
+    validated = config.tasks_with_config(unvalidated=False)  # the configs with a record
     for task in tasks.all_tasks():
         obs, act = spaces_of[task.name]
         table.add_row(task.name, task.family, task.env_id, obs, act,
-                      "yes" if task.success else "no", task.default_algo)
+                      "yes" if task.success else "no", task.default_algo,
+                      ", ".join(validated.get(task.name, [])) or "none yet")
     out = io.StringIO()
-    Console(file=out, width=220, no_color=True).print(table)
+    Console(file=out, width=300, no_color=True).print(table)
     return "\n".join(line.rstrip() for line in out.getvalue().splitlines())

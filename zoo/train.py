@@ -101,6 +101,10 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     algo = get_algo(algo_name or task.default_algo)
     check_action_space(task, algo)
     hp = config.load(task.name, algo.name, list(overrides), updates=updates, file=config_file)
+    if config_file is None and not quiet and not config.is_validated(task.name, algo.name):
+        print(f"note: the {algo.name} config for {task.name} is not validated yet (hyperparams/"
+              f"{config.UNVALIDATED}/{algo.name}.yml): it has no record of a run on this suite",
+              file=sys.stderr)
     if steps is not None:
         hp = hp.model_copy(update={"n_timesteps": steps})
     torch.set_num_threads(hp.torch_threads or default_threads(algo, hp))

@@ -1,3 +1,5 @@
+# NOT YET VALIDATED: no run of these configs is recorded on this suite (README: "Not validated yet").
+# A config moves up to hyperparams/tqc.yml with its record (make bench-learn).
 # TQC (sb3-contrib). Sources: RL Zoo hyperparams/tqc.yml (MuJoCo, Fetch and Shadow hand with HER).
 # hand-manipulate is sized for a 2-core CPU: RL Zoo's 3x512 nets and 2048 batches run about
 # 4x slower per step here; 3x256 nets, 512 batches and two envs per gradient step (an update-to-data

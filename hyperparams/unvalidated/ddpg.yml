@@ -1,3 +1,5 @@
+# NOT YET VALIDATED: no run of these configs is recorded on this suite (README: "Not validated yet").
+# A config moves up to hyperparams/ddpg.yml with its record (make bench-learn).
 # DDPG (stable-baselines3) with HER for the Fetch arm. Sources: RL Zoo hyperparams/ddpg.yml,
 # Plappert et al. 2018 (DDPG + HER on Fetch and the Shadow hand).
 

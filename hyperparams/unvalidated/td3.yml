@@ -1,3 +1,5 @@
+# NOT YET VALIDATED: no run of these configs is recorded on this suite (README: "Not validated yet").
+# A config moves up to hyperparams/td3.yml with its record (make bench-learn).
 # TD3 (stable-baselines3). Sources: RL Zoo hyperparams/td3.yml (MuJoCo).
 
 half-cheetah: &mujoco

@@ -1,3 +1,5 @@
+# NOT YET VALIDATED: no run of these configs is recorded on this suite (README: "Not validated yet").
+# A config moves up to hyperparams/a2c.yml with its record (make bench-learn).
 # A2C (stable-baselines3). Sources: RL Zoo hyperparams/a2c.yml (CartPole-v1, Atari).
 
 cartpole:

@@ -1,3 +1,5 @@
+# NOT YET VALIDATED: no run of these configs is recorded on this suite (README: "Not validated yet").
+# A config moves up to hyperparams/qrdqn.yml with its record (make bench-learn).
 # QR-DQN (sb3-contrib). Sources: RL Zoo hyperparams/qrdqn.yml (CartPole-v1, Atari).
 
 cartpole:

@@ -1,3 +1,5 @@
+# NOT YET VALIDATED: no run of these configs is recorded on this suite (README: "Not validated yet").
+# A config moves up to hyperparams/crossq.yml with its record (make bench-learn).
 # CrossQ (sb3-contrib; Bhatt et al. 2024: batch-normalised critics, no target network).
 # Sources: RL Zoo hyperparams/crossq.yml (MuJoCo).
 

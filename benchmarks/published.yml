@@ -1,0 +1,28 @@
+# Published results beside which README.md's results table puts each validation record.
+# Each entry: what was reported, at how many steps, and where. Only numbers read from the source
+# itself are written as numbers; "≈" marks a value read off a figure. For the grid worlds the
+# reference is the exact optimum (value iteration on the known model), not a publication.
+#
+# Sources (README.md explains each, with its link, under the table)
+rlzoo: &rlzoo "RL Zoo"
+cleanrl: &cleanrl "CleanRL"
+sac-paper: &sacpaper "Haarnoja et al. 2018"
+curl: &curl "CURL README"
+plappert: &plappert "Plappert et al. 2018, read off Fig. 2"
+optimum: &optimum "optimum"
+
+references:
+  cartpole.ppo: [{value: "500.0 at 100k", source: *rlzoo}]
+  cartpole.dqn: [{value: "500.0 at 50k", source: *rlzoo}]
+  cartpole.trpo: [{value: "500.0 at 100k", source: *rlzoo}]
+  inverted-pendulum.ppo: [{value: "1,000 maximum", source: "Gymnasium"}]
+  inverted-pendulum.trpo: [{value: "1,000 maximum", source: "Gymnasium"}]
+  cartpole-swingup.sac: [{value: "≈ 845 maximum", source: *curl}]
+  fetch-reach.sac:
+    - {value: "return −1.66 at 20k (TQC, FetchReach-v1)", source: *rlzoo}
+    - {value: "success ≈ 1.0", source: *plappert}
+  mine-field: [{value: "93", source: *optimum}]
+  maze: [{value: "−8", source: *optimum}]
+  grid-2x2: [{value: "1", source: *optimum}]
+  chain: [{value: "7", source: *optimum}]
+  coin-loop: [{value: "1 (true return; the coin is worth nothing)", source: *optimum}]

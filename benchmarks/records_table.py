@@ -1,0 +1,85 @@
+"""README.md's results table, generated from the validation records and ``published.yml``.
+
+``python -m benchmarks.records_table`` prints it; ``--write`` replaces the table between the
+``<!-- records-table -->`` markers in README.md (the tests fail when README's copy is stale).
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import statistics
+from pathlib import Path
+
+import yaml
+
+from benchmarks.learn import RECORDS, ROOT
+
+PUBLISHED = Path(__file__).resolve().parent / "published.yml"
+README = ROOT / "README.md"
+START, END = "<!-- records-table -->", "<!-- /records-table -->"
+
+
+def _number(x: float) -> str:
+    return f"{x:,.2f}" if abs(x) < 10 else f"{x:,.0f}"
+
+
+def _spread(s: dict) -> str:
+    if s["min"] == s["max"]:
+        return f"{_number(s['mean'])} on every seed"
+    return f"{_number(s['mean'])} ({_number(s['min'])} – {_number(s['max'])})"
+
+
+def _steps(n: int) -> str:
+    return f"{n // 1_000_000}M" if n >= 1_000_000 and n % 1_000_000 == 0 else (
+        f"{n // 1000}k" if n >= 1000 and n % 1000 == 0 else f"{n:,}")
+
+
+def rows(records: Path = RECORDS) -> list[str]:
+    refs = yaml.safe_load(PUBLISHED.read_text())["references"]
+    out = []
+    for path in sorted(records.glob("*.yml"), key=lambda p: p.stem):
+        r = yaml.safe_load(path.read_text())
+        budget = _steps(r["budget_steps"])
+        if not r["full_budget"]:
+            budget += f" of {_steps(r['config']['n_timesteps'])}"
+        fresh = r["fresh_evaluation"]
+        success = _spread(fresh["success_rate"]) if "success_rate" in fresh else "—"
+        ref = refs.get(f"{r['task']}.{r['algo']}") or refs.get(r["task"]) or []
+        published = "; ".join(f"{x['value']} ({x['source']})" for x in ref) or "—"
+        wall = statistics.median(r["wall_s"]["per_seed"])
+        out.append(f"| {r['task']} | {r['algo']} | {budget} | {len(r['seeds'])} | {wall:,.0f} s | "
+                   f"{_spread(fresh['return'])} | {success} | {published} |")
+    return out
+
+
+def table(records: Path = RECORDS) -> str:
+    head = ("| task | algorithm | steps | seeds | wall per seed (median) | fresh return, mean (min – max) "
+            "| success | published / reference |\n|---|---|---|---:|---:|---|---|---|")
+    return "\n".join([head, *rows(records)])
+
+
+BLOCK = re.compile(re.escape(START) + r"\n(.*?)" + re.escape(END), re.S)
+
+
+def readme_table(text: str) -> str | None:
+    m = BLOCK.search(text)
+    return m.group(1).rstrip("\n") if m else None
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--write", action="store_true", help="replace the table in README.md")
+    args = parser.parse_args()
+    new = table()
+    if not args.write:
+        print(new)
+        return
+    text = README.read_text()
+    if readme_table(text) is None:
+        raise SystemExit(f"records_table: error: README.md has no {START} … {END} block to replace")
+    README.write_text(BLOCK.sub(lambda _: f"{START}\n{new}\n{END}", text, count=1))
+
+
+if __name__ == "__main__":
+    main()

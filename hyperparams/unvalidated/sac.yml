@@ -1,0 +1,84 @@
+# NOT YET VALIDATED: no run of these configs is recorded on this suite (README: "Not validated yet").
+# A config moves up to hyperparams/sac.yml with its record (make bench-learn).
+# SAC (stable-baselines3). Sources: RL Zoo hyperparams/sac.yml (MuJoCo, robotics with HER).
+# Goal-conditioned tasks (Fetch, Shadow hand) learn from sparse rewards with HER, on observations
+# normalised by running statistics (as in Plappert et al. 2018).
+
+inverted-pendulum:
+  n_timesteps: !!float 5e4
+  policy: MlpPolicy
+  learning_starts: 1000
+  eval_freq: 5000
+
+hopper: &mujoco
+  n_timesteps: !!float 1e6
+  policy: MlpPolicy
+  learning_starts: 10000
+  eval_freq: 25000
+
+walker: *mujoco
+ant: *mujoco
+
+humanoid:
+  <<: *mujoco
+  n_timesteps: !!float 2e6
+
+walker-walk:
+  policy: MlpPolicy
+  learning_starts: 5000
+  batch_size: 256
+  eval_freq: 10000
+  backend: sbx
+  n_timesteps: !!float 1e6
+
+cheetah-run:
+  policy: MlpPolicy
+  learning_starts: 5000
+  batch_size: 256
+  eval_freq: 10000
+  backend: sbx
+  n_timesteps: !!float 1e6
+
+fetch-push: &fetch
+  n_timesteps: !!float 1e6
+  policy: MultiInputPolicy
+  normalize: {norm_obs: true, norm_reward: false}
+  buffer_size: 1000000
+  batch_size: 512
+  gamma: 0.95
+  learning_rate: !!float 1e-3
+  learning_starts: 1000
+  tau: 0.05
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: {n_sampled_goal: 4, goal_selection_strategy: future}
+  policy_kwargs: {net_arch: [256, 256, 256]}
+  eval_freq: 20000
+
+fetch-slide: *fetch
+fetch-pick-place: *fetch
+
+hand-reach:
+  <<: *fetch
+  n_timesteps: !!float 3e5
+
+hand-manipulate: *fetch
+
+adroit-door: &adroit
+  n_timesteps: !!float 1e6
+  policy: MlpPolicy
+  learning_starts: 10000
+  batch_size: 256
+  policy_kwargs: {net_arch: [256, 256]}
+  eval_freq: 25000
+
+adroit-hammer: *adroit
+adroit-pen: *adroit
+adroit-relocate: *adroit
+
+# The JAX backend: 1.65x SB3's updates/s at this 256x256 network on this CPU (benchmarks/update_rate.py)
+half-cheetah:
+  n_timesteps: !!float 1e6
+  policy: MlpPolicy
+  learning_starts: 10000
+  eval_freq: 25000
+  backend: sbx
