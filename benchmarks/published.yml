@@ -17,6 +17,10 @@ references:
   cartpole.trpo: [{value: "500.0 at 100k", source: *rlzoo}]
   inverted-pendulum.ppo: [{value: "1,000 maximum", source: "Gymnasium"}]
   inverted-pendulum.trpo: [{value: "1,000 maximum", source: "Gymnasium"}]
+  half-cheetah.sac:
+    - {value: "9,535 at 1M (HalfCheetah-v3)", source: *rlzoo}
+    - {value: "9,635 ± 1,424 at 1M (HalfCheetah-v2)", source: *cleanrl}
+    - {value: "≈ 11,250 at 1M", source: *sacpaper}
   cartpole-swingup.sac: [{value: "≈ 845 maximum", source: *curl}]
   fetch-reach.sac:
     - {value: "return −1.66 at 20k (TQC, FetchReach-v1)", source: *rlzoo}

@@ -2,6 +2,14 @@
 # Goal-conditioned tasks (Fetch, Shadow hand) learn from sparse rewards with HER, on observations
 # normalised by running statistics (as in Plappert et al. 2018).
 
+# The JAX backend: 1.65x SB3's updates/s at this 256x256 network on this CPU (benchmarks/update_rate.py)
+half-cheetah:
+  n_timesteps: !!float 1e6
+  policy: MlpPolicy
+  learning_starts: 10000
+  eval_freq: 25000
+  backend: sbx
+
 # dm_control on the JAX backend (SBX), as half-cheetah
 cartpole-swingup:
   n_timesteps: !!float 1e5

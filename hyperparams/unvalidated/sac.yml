@@ -74,11 +74,3 @@ adroit-door: &adroit
 adroit-hammer: *adroit
 adroit-pen: *adroit
 adroit-relocate: *adroit
-
-# The JAX backend: 1.65x SB3's updates/s at this 256x256 network on this CPU (benchmarks/update_rate.py)
-half-cheetah:
-  n_timesteps: !!float 1e6
-  policy: MlpPolicy
-  learning_starts: 10000
-  eval_freq: 25000
-  backend: sbx
