@@ -59,7 +59,7 @@ def table(records: Path = RECORDS) -> str:
     return "\n".join([head, *rows(records)])
 
 
-BLOCK = re.compile(re.escape(START) + r"\n(.*?)" + re.escape(END), re.S)
+BLOCK = re.compile(re.escape(START) + r"\n(.*?)" + re.escape(END), re.DOTALL)
 
 
 def readme_table(text: str) -> str | None:

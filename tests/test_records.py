@@ -39,11 +39,9 @@ def test_unvalidated_configs_have_no_record_and_live_in_one_place() -> None:
     assert not RECORDED & set(UNVALIDATED), "a recorded config belongs in hyperparams/, not unvalidated/"
     for task, algo in UNVALIDATED:
         assert not config.is_validated(task, algo)
-    for task, algo in SHIPPED:
-        blocks = yaml.safe_load(config.config_path(algo, config.HYPERPARAMS_DIR / config.UNVALIDATED)
-                                .read_text()) if config.config_path(
-            algo, config.HYPERPARAMS_DIR / config.UNVALIDATED).is_file() else {}
-        assert task not in (blocks or {}), f"{task}/{algo} is both validated and unvalidated"
+    for task, algos in config.tasks_with_config().items():  # lists an algorithm once per file
+        both = sorted({a for a in algos if algos.count(a) > 1})
+        assert not both, f"{task}: {both} both validated and unvalidated"
 
 
 @pytest.mark.parametrize("path", RECORD_FILES, ids=[p.stem for p in RECORD_FILES])
@@ -63,11 +61,15 @@ def test_a_searchs_trials_sit_beside_a_record() -> None:
         assert rows and {"number", "state", "value"} <= set(rows[0]), trials.name
 
 
-def test_bench_learn_writes_a_complete_record(tmp_path: Path) -> None:
+def _bench_learn(tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
     env = {**os.environ, "RECORDS_DIR": str(tmp_path / "records")}
-    result = subprocess.run([sys.executable, "-m", "benchmarks.learn", "cartpole", "ppo", "--seeds", "2",
-                             "--steps", "1024", "--episodes", "2", "--runs-dir", str(tmp_path / "runs")],
-                            cwd=ROOT, env=env, capture_output=True, text=True, timeout=600, check=False)
+    return subprocess.run([sys.executable, "-m", "benchmarks.learn", *args], cwd=ROOT, env=env,
+                          capture_output=True, text=True, timeout=600, check=False)
+
+
+def test_bench_learn_writes_a_complete_record(tmp_path: Path) -> None:
+    result = _bench_learn(tmp_path, "cartpole", "ppo", "--seeds", "2", "--steps", "1024", "--episodes", "2",
+                          "--runs-dir", str(tmp_path / "runs"))
     assert result.returncode == 0, result.stderr[-2000:]
     record = yaml.safe_load((tmp_path / "records" / "cartpole.ppo.yml").read_text())
     assert record["seeds"] == [0, 1] and record["budget_steps"] == 1024 and record["full_budget"] is False
@@ -77,12 +79,6 @@ def test_bench_learn_writes_a_complete_record(tmp_path: Path) -> None:
         rows = list(csv.DictReader(fh))
     assert {r["seed"] for r in rows} == {"0", "1"} and "mean_return" in rows[0]
     assert (tmp_path / "records" / "cartpole.ppo.png").read_bytes()[:4] == b"\x89PNG"
-
-
-def _bench_learn(tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
-    env = {**os.environ, "RECORDS_DIR": str(tmp_path / "records")}
-    return subprocess.run([sys.executable, "-m", "benchmarks.learn", *args], cwd=ROOT, env=env,
-                          capture_output=True, text=True, timeout=600, check=False)
 
 
 def test_bench_learn_makes_a_record_from_finished_runs(tmp_path: Path) -> None:

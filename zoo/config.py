@@ -205,14 +205,21 @@ def config_path(algo: str, directory: Path = HYPERPARAMS_DIR) -> Path:
     return directory / f"{algo}.yml"
 
 
+def find_blocks(task: str, algo: str, directory: Path = HYPERPARAMS_DIR) -> tuple[Path, Any]:
+    """The file that holds ``task``'s block for ``algo`` and its blocks, each file read once:
+    ``<algo>.yml`` (validated), else ``unvalidated/<algo>.yml`` if that has it, else ``<algo>.yml``
+    (for the error message) with its blocks, ``{}`` when it does not exist."""
+    path = config_path(algo, directory)
+    blocks = read_yaml(path) if path.is_file() else {}
+    if isinstance(blocks, dict) and task in blocks:
+        return path, blocks
+    other = config_path(algo, directory / UNVALIDATED)
+    more = read_yaml(other) if other.is_file() else {}
+    return (other, more) if isinstance(more, dict) and task in more else (path, blocks)
+
+
 def block_path(task: str, algo: str, directory: Path = HYPERPARAMS_DIR) -> Path:
-    """The file that holds ``task``'s block for ``algo``: ``<algo>.yml`` (validated), else
-    ``unvalidated/<algo>.yml`` if that has it, else ``<algo>.yml`` (for the error message)."""
-    for path in (config_path(algo, directory), config_path(algo, directory / UNVALIDATED)):
-        blocks = read_yaml(path) if path.is_file() else None
-        if isinstance(blocks, dict) and task in blocks:
-            return path
-    return config_path(algo, directory)
+    return find_blocks(task, algo, directory)[0]
 
 
 def is_validated(task: str, algo: str, directory: Path = HYPERPARAMS_DIR) -> bool:
@@ -340,10 +347,9 @@ def load(task: str, algo_name: str, overrides: list[str] | None = None,
         (an exported tuning result, say).
     """
     algo = get_algo(algo_name)
-    path = file or block_path(task, algo.name, directory)
     if file is not None and not file.is_file():
         raise ZooError(f"config file {str(file)!r} does not exist")
-    blocks = read_yaml(path) if path.exists() else {}
+    path, blocks = (file, read_yaml(file)) if file is not None else find_blocks(task, algo.name, directory)
     if not isinstance(blocks, dict) or task not in blocks:
         if file is not None:
             raise ZooError(f"{file} has no block for task {task!r}; its tasks: "

@@ -55,8 +55,10 @@ def is_tabular(algo: str | None) -> bool:
 
 
 def load_config(task: str, algo: str, overrides: list[str], file: Path | None = None) -> TabularHyperparams:
-    path = file or config.block_path(task, algo)
-    blocks = config.read_yaml(path) if path.exists() else {}
+    if file is None:
+        path, blocks = config.find_blocks(task, algo)
+    else:
+        path, blocks = file, config.read_yaml(file) if file.exists() else {}
     if not isinstance(blocks, dict) or task not in blocks:
         raise ZooError(f"no {algo} config for task {task!r} in {path}; tabular algorithms run on the "
                        f"grid worlds: {', '.join(t.name for t in tasks.all_tasks() if t.family == 'grid')}")
