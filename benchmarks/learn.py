@@ -17,9 +17,7 @@ from __future__ import annotations
 import argparse
 import csv
 import datetime
-import hashlib
 import io
-import json
 import os
 import platform
 import statistics
@@ -29,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 import tasks
-from zoo import config, runs
+from zoo import config, records, runs
 from zoo.algos import TABULAR_NAMES
 from zoo.errors import KNOWN_ERRORS, ZooError
 from zoo.evaluate import evaluate_run
@@ -37,7 +35,7 @@ from zoo.tabular_run import load_config as load_tabular
 from zoo.train import STATUS, train
 
 ROOT = Path(__file__).resolve().parent.parent
-RECORDS = Path(os.environ.get("RECORDS_DIR") or ROOT / "hyperparams" / "records")
+RECORDS = Path(os.environ.get("RECORDS_DIR") or records.RECORDS_DIR)
 EVAL_SEED = 100_000  # fresh episodes: none of training's or its periodic evaluations' seeds
 
 
@@ -47,7 +45,17 @@ def config_hash(task: str, algo: str) -> tuple[dict, str]:
         data = load_tabular(task, algo, []).model_dump(mode="json", exclude_none=True)
     else:
         data = runs.resolved(config.load(task, algo))
-    return data, hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
+    return data, records.digest(data)
+
+
+def comparable(data: dict) -> dict:
+    """A resolved config with its update cadence in SB3's terms, so that ``updates_per_step: 0.05``
+    with 4 envs and ``train_freq: 5, gradient_steps: 1`` (the same training) compare equal."""
+    data = dict(data)
+    ratio = data.pop("updates_per_step", None)
+    if ratio is not None:
+        data["train_freq"], data["gradient_steps"] = config.cadence(ratio, data.get("n_envs", 1))
+    return data
 
 
 def check_run(run: Path, task: str, algo: str, data: dict, budget: int) -> int:
@@ -56,7 +64,7 @@ def check_run(run: Path, task: str, algo: str, data: dict, budget: int) -> int:
     trained = config.read_yaml(run / runs.CONFIG)["hyperparams"]
     if (spec.task, spec.algo) != (task, algo):
         raise ZooError(f"{run} is a {spec.task}/{spec.algo} run, not {task}/{algo}")
-    if {**trained, "n_timesteps": budget} != {**data, "n_timesteps": budget}:
+    if comparable({**trained, "n_timesteps": budget}) != comparable({**data, "n_timesteps": budget}):
         raise ZooError(f"{run} was not trained with the shipped {algo} config for {task}; retrain it")
     status = config.read_yaml(run / STATUS) if (run / STATUS).is_file() else {}
     if not isinstance(status, dict) or status.get("status") != "finished" or trained["n_timesteps"] != budget:
@@ -102,17 +110,40 @@ def plot(curves: list[dict], path: Path, title: str, metric: str) -> None:
     plt.close(fig)
 
 
+def earlier_record(stem: str, digest: str, budget: int, episodes: int, seeds: list[int]) -> tuple[dict, list[dict]]:
+    """The record (and its curves) that ``--add`` extends; it must be of the same config, budget and
+    evaluation, and hold none of ``seeds``."""
+    path = RECORDS / f"{stem}.yml"
+    if not path.is_file():
+        raise ZooError(f"--add: there is no record {path} to add to; leave out --add to make one")
+    old = config.read_yaml(path)
+    if old.get("config_sha") != digest or old.get("budget_steps") != budget:
+        raise ZooError(f"--add: {path} is of another config or budget ({old.get('config_sha')}, "
+                       f"{old.get('budget_steps')} steps); leave out --add to replace it")
+    if old["fresh_evaluation"]["episodes"] != episodes:
+        raise ZooError(f"--add: {path} evaluated {old['fresh_evaluation']['episodes']} episodes per seed; "
+                       f"pass --episodes {old['fresh_evaluation']['episodes']}")
+    if set(old["seeds"]) & set(seeds):
+        raise ZooError(f"--add: {path} already has seed(s) {sorted(set(old['seeds']) & set(seeds))}")
+    with (RECORDS / f"{stem}.csv").open() as fh:
+        return old, list(csv.DictReader(fh))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("task")
     parser.add_argument("algo", nargs="?", help="default: the task's default algorithm")
     parser.add_argument("--seeds", type=int, default=3)
+    parser.add_argument("--first-seed", type=int, default=0, help="train seeds from this one (default 0)")
     parser.add_argument("--steps", type=int, help="budget (default: the config's n_timesteps)")
     parser.add_argument("--episodes", type=int, default=20, help="fresh evaluation episodes per seed")
     parser.add_argument("--runs-dir", type=Path, default=ROOT / "runs" / "bench-learn")
     parser.add_argument("--from-runs", type=Path, nargs="+", metavar="RUN",
                         help="make the record from these finished runs of the shipped config (one per "
                              "seed, trained side by side, say) instead of training")
+    parser.add_argument("--add", action="store_true",
+                        help="add these seeds to the existing record of the same config and budget "
+                             "(seeds gathered over several sessions) instead of replacing it")
     args = parser.parse_args()
     task = tasks.get(args.task)
     args.algo = args.algo or task.default_algo
@@ -124,7 +155,10 @@ def main() -> None:
             raise ZooError(f"--from-runs: two runs share a seed ({sorted(seeds)}); pass one run per seed")
         folders = list(args.from_runs)
     else:
-        seeds, folders = list(range(args.seeds)), []
+        seeds, folders = list(range(args.first_seed, args.first_seed + args.seeds)), []
+    stem = f"{task.name}.{args.algo}"
+    if args.add:  # before any training: a record that cannot take these seeds is said at once
+        old, old_curves = earlier_record(stem, digest, budget, args.episodes, seeds)
     walls, returns, successes, curves = [], [], [], []
     for k, seed in enumerate(seeds):
         if args.from_runs:
@@ -141,6 +175,17 @@ def main() -> None:
         with (run / runs.EVALUATIONS).open() as fh:
             curves += [{"seed": seed, **row} for row in csv.DictReader(fh)]
         print(f"seed {seed}: {fresh.line()} ({walls[-1]:.0f} s)", flush=True)
+    trained = (("from finished runs (" + ", ".join(f.name for f in folders) + "); wall-clock from each run's "
+                "start to its end, with other jobs possibly sharing the cores") if folders
+               else "by this command, one seed after another")
+    if args.add:
+        seeds = [*old["seeds"], *seeds]
+        walls = [*old["wall_s"]["per_seed"], *walls]
+        returns = [*old["fresh_evaluation"]["return"]["per_seed"], *returns]
+        if successes:
+            successes = [*old["fresh_evaluation"]["success_rate"]["per_seed"], *successes]
+        curves = [*old_curves, *curves]
+        trained = f"{old['trained']}; then seeds {', '.join(map(str, seeds[len(old['seeds']):]))} {trained}"
     args.seeds = len(seeds)
     command = f"make bench-learn TASK={task.name} ALGO={args.algo} SEEDS={args.seeds}"
     record = {
@@ -148,9 +193,7 @@ def main() -> None:
         "seeds": seeds, "budget_steps": budget,
         "full_budget": budget >= data["n_timesteps"],
         "wall_s": spread([round(w, 1) for w in walls]),
-        "trained": ("from finished runs (" + ", ".join(f.name for f in folders) + "); wall-clock from each run's "
-                    "start to its end, with other jobs possibly sharing the cores") if folders
-                   else "by this command, one seed after another",
+        "trained": trained,
         "fresh_evaluation": {"episodes": args.episodes, "seeds": f"{EVAL_SEED} + training seed",
                              "deterministic": True, "return": spread(returns),
                              **({"success_rate": spread(successes)} if successes else {})},
@@ -161,7 +204,6 @@ def main() -> None:
         "config_sha": digest, "config": data,
     }
     RECORDS.mkdir(parents=True, exist_ok=True)
-    stem = f"{task.name}.{args.algo}"
     buf = io.StringIO()
     writer = csv.DictWriter(buf, fieldnames=list(curves[0]))
     writer.writeheader()

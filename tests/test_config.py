@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -99,3 +100,28 @@ def test_overrides_apply_and_nest() -> None:
 def test_unknown_override_key_suggests_nearest() -> None:
     with pytest.raises(ZooError, match=r"--set 'n_step=64': unknown key 'n_step' \(did you mean: n_steps"):
         config.load("cartpole", "ppo", ["n_step=64"])
+
+
+@pytest.mark.parametrize(("ratio", "n_envs", "sb3"), [(0.05, 4, (5, 1)), (0.05, 1, (20, 1)), (0.05, 3, (20, 3)),
+                                                      (0.5, 8, (1, 4)), (2.5, 1, (2, 5))])
+def test_updates_per_step_means_the_same_for_any_n_envs(ratio: float, n_envs: int, sb3: tuple) -> None:
+    """SB3 counts train_freq per vectorised step: the ratio fixes updates per env step over all envs."""
+    from zoo.model import resolve_kwargs
+
+    hp = config.load("fetch-push", "tqc", [f"updates_per_step={ratio}", f"n_envs={n_envs}"])
+    kwargs = resolve_kwargs(hp, env=None)
+    assert (kwargs["train_freq"], kwargs["gradient_steps"]) == sb3
+    assert kwargs["gradient_steps"] / (kwargs["train_freq"] * n_envs) == pytest.approx(ratio)
+    assert "updates_per_step" not in kwargs  # a suite key: SB3 never sees it
+
+
+@pytest.mark.parametrize(("task", "algo", "sets", "message"), [
+    ("fetch-push", "tqc", ["updates_per_step=0.1", "gradient_steps=2"],
+     "set updates_per_step or gradient_steps, not both"),
+    ("fetch-push", "tqc", ["updates_per_step=0.00001"], "is below 1/2000 per env step with n_envs 2"),
+    ("cartpole", "ppo", ["updates_per_step=0.1"], "updates_per_step is for off-policy algorithms"),
+    ("fetch-push", "tqc", ["updates_per_step=0"], "updates_per_step: Input should be greater than 0"),
+])
+def test_bad_update_cadence_is_one_line(task: str, algo: str, sets: list[str], message: str) -> None:
+    with pytest.raises(ZooError, match=re.escape(message)):
+        config.load(task, algo, sets)

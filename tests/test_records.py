@@ -113,6 +113,39 @@ def test_bench_learn_makes_a_record_from_finished_runs(tmp_path: Path) -> None:
         assert result.returncode != 0 and message in result.stderr, result.stderr[-500:]
         assert len(result.stderr.strip().splitlines()) == 1
 
+    # --add: a later session's seed joins the record; a seed it has already is refused
+    out = run_zoo("train", "chain", "--algo", "q-learning", "--seed", "6", "--runs-dir", str(tmp_path / "later"))
+    later = out.stdout.strip().splitlines()[-1].split()[-1]
+    result = _bench_learn(tmp_path, "chain", "q-learning", "--from-runs", later, "--episodes", "3", "--add")
+    assert result.returncode == 0, result.stderr[-2000:]
+    merged = yaml.safe_load((tmp_path / "records" / "chain.q-learning.yml").read_text())
+    assert merged["seeds"] == [3, 5, 6] and len(merged["wall_s"]["per_seed"]) == 3
+    assert merged["fresh_evaluation"]["return"]["per_seed"] == [7.0, 7.0, 7.0]
+    with (tmp_path / "records" / "chain.q-learning.csv").open() as fh:
+        assert {r["seed"] for r in csv.DictReader(fh)} == {"3", "5", "6"}
+    again = _bench_learn(tmp_path, "chain", "q-learning", "--from-runs", folders[0], "--episodes", "3", "--add")
+    assert again.returncode != 0 and "already has seed(s) [3]" in again.stderr, again.stderr[-500:]
+
+
+def test_a_run_of_the_same_cadence_in_sb3_terms_matches_the_shipped_config() -> None:
+    """A run made with train_freq/gradient_steps counts for a config that says updates_per_step."""
+    from benchmarks.learn import comparable
+
+    shipped = {"n_envs": 4, "updates_per_step": 0.05, "batch_size": 1024}
+    assert comparable(shipped) == comparable({"n_envs": 4, "train_freq": 5, "gradient_steps": 1, "batch_size": 1024})
+    assert comparable(shipped) != comparable({"n_envs": 2, "train_freq": 5, "gradient_steps": 1, "batch_size": 1024})
+
+
+def test_zoo_train_says_what_the_record_reached() -> None:
+    from zoo import records, runs
+
+    record = records.read("cartpole", "ppo")
+    line = records.expectation(record, runs.resolved(config.load("cartpole", "ppo")))
+    assert line is not None and line.startswith("validated: return 500 on fresh episodes, 3 seeds, at 100,000")
+    assert records.expectation(record, runs.resolved(config.load("cartpole", "ppo", ["n_epochs=3"]))) is None
+    budgeted = records.expectation(record, runs.resolved(config.load("cartpole", "ppo", ["n_timesteps=512"])))
+    assert budgeted is not None and budgeted.endswith("this run is 512 steps")
+
 
 def test_training_an_unvalidated_config_says_so(tmp_path: Path) -> None:
     task, algo = "hopper", "sac"  # RL Zoo's settings, not yet run here (about 3 hours a seed on 2 cores)
@@ -122,6 +155,8 @@ def test_training_an_unvalidated_config_says_so(tmp_path: Path) -> None:
     assert f"the {algo} config for {task} is not validated yet" in result.stderr
     validated = run_zoo("train", "chain", "--algo", "q-learning", "--runs-dir", str(tmp_path))
     assert validated.returncode == 0 and "not validated" not in validated.stderr
+    deep = run_zoo("train", "cartpole", "--steps", "256", "--runs-dir", str(tmp_path))
+    assert deep.returncode == 0 and "validated: return 500" in deep.stderr, deep.stderr[-2000:]
 
 
 def test_readme_results_table_is_the_records() -> None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import inspect
 import re
+from fractions import Fraction
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -127,6 +128,10 @@ class Hyperparams(_Strict):
     torch_threads: PositiveInt | None = None
     device: Literal["auto", "cpu", "cuda"] = "auto"
     backend: Literal["sb3", "sbx"] = "sb3"  # sbx: the JAX re-implementation (pip install -e '.[sbx]')
+    # Off-policy update cadence that means the same for any n_envs: gradient updates per environment
+    # step, counted over all envs (the update-to-data ratio). 0.05 with n_envs 4 is SB3's
+    # train_freq 5, gradient_steps 1. Set it, or train_freq and gradient_steps, not both.
+    updates_per_step: Annotated[float, Field(gt=0, le=64)] | None = None
     shaping: ShapingConfig | None = None
     # --- passed to the algorithm -------------------------------------------------------------
     learning_rate: float | str | None = None
@@ -190,8 +195,9 @@ class Hyperparams(_Strict):
 SUITE_KEYS = frozenset({
     "n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "noise_type",
     "noise_std", "vec_env", "eval_freq", "eval_episodes", "checkpoint_freq", "checkpoint_minutes", "record_every",
-    "torch_threads", "device", "backend", "shaping",
+    "torch_threads", "device", "backend", "updates_per_step", "shaping",
 })
+MAX_TRAIN_FREQ = 1000  # updates_per_step down to 1/1000 per env step
 _NESTED = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,
            "normalize": NormalizeKwargs, "shaping": ShapingConfig}
 
@@ -199,6 +205,15 @@ _NESTED = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,
 def algo_kwargs(hp: Hyperparams) -> dict[str, Any]:
     """The keys of a block that go to the algorithm's constructor, as set in the file."""
     return {k: getattr(hp, k) for k in hp.model_fields_set if k not in SUITE_KEYS}
+
+
+def cadence(updates_per_step: float, n_envs: int) -> tuple[int, int]:
+    """SB3's ``(train_freq, gradient_steps)`` for ``updates_per_step`` with ``n_envs`` envs.
+
+    SB3 counts ``train_freq`` in steps of the vectorised env (``n_envs`` env steps each) and runs
+    ``gradient_steps`` updates each time, so their ratio is ``updates_per_step * n_envs``."""
+    ratio = Fraction(updates_per_step * n_envs).limit_denominator(MAX_TRAIN_FREQ)
+    return ratio.denominator, ratio.numerator
 
 
 def config_path(algo: str, directory: Path = HYPERPARAMS_DIR) -> Path:
@@ -276,6 +291,8 @@ def validate(block: Any, algo: Algo, where: str) -> Hyperparams:
         err = exc.errors()[0]
         loc = ".".join(str(p) for p in err["loc"] if not isinstance(p, int) or len(err["loc"]) == 1)
         raise ZooError(f"{where}: {loc}: {err['msg']} (got {err.get('input')!r})") from None
+    if hp.updates_per_step is not None:
+        _check_cadence(hp, algo, where)
     if hp.backend == "sbx" and hp.vec_env == "subproc":  # measured with SBX 0.28
         raise ZooError(f"{where}: backend: sbx cannot use vec_env: subproc (forkserver workers fail once "
                        f"JAX has started); use vec_env: dummy")
@@ -293,6 +310,20 @@ def validate(block: Any, algo: Algo, where: str) -> Hyperparams:
     if hp.replay_buffer_kwargs is not None and hp.replay_buffer_class is None:
         raise ZooError(f"{where}: replay_buffer_kwargs needs replay_buffer_class: HerReplayBuffer")
     return hp
+
+
+def _check_cadence(hp: Hyperparams, algo: Algo, where: str) -> None:
+    if not algo.off_policy:
+        raise ZooError(f"{where}: updates_per_step is for off-policy algorithms; {algo.name} updates "
+                       f"once per rollout (set n_steps and n_epochs instead)")
+    both = sorted({"train_freq", "gradient_steps"} & hp.model_fields_set)
+    if both:
+        raise ZooError(f"{where}: set updates_per_step or {' and '.join(both)}, not both "
+                       f"(updates_per_step is the same cadence, counted per env step)")
+    train_freq, gradient_steps = cadence(hp.updates_per_step, hp.n_envs)
+    if abs(gradient_steps / (train_freq * hp.n_envs) - hp.updates_per_step) > 0.01 * hp.updates_per_step:
+        raise ZooError(f"{where}: updates_per_step {hp.updates_per_step:g} is below "
+                       f"1/{MAX_TRAIN_FREQ * hp.n_envs} per env step with n_envs {hp.n_envs}; raise it")
 
 
 def parse_override(item: str) -> tuple[list[str], Any]:

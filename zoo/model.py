@@ -16,7 +16,7 @@ from stable_baselines3.common.vec_env import VecEnv
 
 from tasks import Task
 from zoo.algos import Algo, activation, replay_buffer
-from zoo.config import Hyperparams, algo_kwargs
+from zoo.config import Hyperparams, algo_kwargs, cadence
 from zoo.errors import ZooError
 
 SCHEDULES = ("learning_rate", "clip_range", "clip_range_vf")
@@ -59,6 +59,8 @@ def resolve_kwargs(hp: Hyperparams, env: VecEnv) -> dict[str, Any]:
         kwargs["replay_buffer_class"] = replay_buffer(kwargs["replay_buffer_class"])
     if kwargs.get("replay_buffer_kwargs") is not None:
         kwargs["replay_buffer_kwargs"] = kwargs["replay_buffer_kwargs"].model_dump(exclude_none=True)
+    if hp.updates_per_step is not None:
+        kwargs["train_freq"], kwargs["gradient_steps"] = cadence(hp.updates_per_step, hp.n_envs)
     if isinstance(kwargs.get("train_freq"), tuple):
         kwargs["train_freq"] = tuple(kwargs["train_freq"])
     policy_kwargs = hp.policy_kwargs.model_dump(exclude_none=True)

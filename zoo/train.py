@@ -15,7 +15,7 @@ from typing import Any
 import torch
 
 import tasks
-from zoo import checkpoint, config, runs
+from zoo import checkpoint, config, records, runs
 from zoo.alarm import HackingAlarm
 from zoo.algos import TABULAR_NAMES, Algo, get_algo
 from zoo.callbacks import (
@@ -73,6 +73,14 @@ def resolve_device(requested: str) -> str:
     return requested
 
 
+def _say_what_to_expect(task: str, algo: str, hp: Hyperparams) -> None:
+    """The validation record's result for this exact config, before the hours of training start."""
+    record = records.read(task, algo)
+    line = records.expectation(record, runs.resolved(hp)) if record else None
+    if line:
+        print(f"{line} (hyperparams/records/{task}.{algo}.yml)", file=sys.stderr, flush=True)
+
+
 def _raise_interrupt(signum: int, frame: FrameType | None) -> None:
     raise KeyboardInterrupt
 
@@ -107,6 +115,8 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
               file=sys.stderr)
     if steps is not None:
         hp = hp.model_copy(update={"n_timesteps": steps})
+    if config_file is None and not quiet:
+        _say_what_to_expect(task.name, algo.name, hp)
     torch.set_num_threads(hp.torch_threads or default_threads(algo, hp))
     device = resolve_device(hp.device)
     env = make_vec_env(task, hp, seed)

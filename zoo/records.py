@@ -1,0 +1,57 @@
+"""Validation records (``hyperparams/records/<task>.<algo>.yml``, written by ``make bench-learn``):
+the hash that ties a record to the config it measured, and the line ``zoo train`` prints from it."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import statistics
+from pathlib import Path
+from typing import Any
+
+from zoo.config import HYPERPARAMS_DIR, read_yaml
+
+RECORDS_DIR = HYPERPARAMS_DIR / "records"
+
+
+def digest(data: dict[str, Any]) -> str:
+    """A hash of a resolved config that changes when any setting does."""
+    return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def read(task: str, algo: str, directory: Path = RECORDS_DIR) -> dict[str, Any] | None:
+    path = directory / f"{task}.{algo}.yml"
+    record = read_yaml(path) if path.is_file() else None
+    return record if isinstance(record, dict) else None
+
+
+def _duration(seconds: float) -> str:
+    if seconds < 90:
+        return f"{seconds:.0f} s"
+    minutes = round(seconds / 60)
+    return f"{minutes} min" if minutes < 60 else f"{minutes // 60} h {minutes % 60:02d} min"
+
+
+def _spread(stats: dict[str, Any], fmt: str) -> str:
+    if stats["min"] == stats["max"]:
+        return format(stats["mean"], fmt)
+    return f"{stats['mean']:{fmt}} ({stats['min']:{fmt}}-{stats['max']:{fmt}})"
+
+
+def expectation(record: dict[str, Any], config: dict[str, Any]) -> str | None:
+    """What the record of ``config`` (a resolved config) says a run will reach, in one line; None
+    when the record measured other settings (its hash differs, the step count aside)."""
+    budget, shipped = record.get("budget_steps"), record.get("config", {}).get("n_timesteps")
+    if record.get("config_sha") != digest({**config, "n_timesteps": shipped}):
+        return None
+    fresh = record["fresh_evaluation"]
+    measure = (f"success {_spread(fresh['success_rate'], '.2f')}" if "success_rate" in fresh
+               else f"return {_spread(fresh['return'], '.0f')}")
+    line = (f"validated: {measure} on fresh episodes, {len(record['seeds'])} seed{'s' if len(record['seeds']) > 1 else ''}, at {budget:,d} steps, "
+            f"about {_duration(statistics.median(record['wall_s']['per_seed']))} a seed on a"
+            f" {record['machine']['cpus']}-core CPU")
+    if shipped != budget:
+        line += f" (of the config's {shipped:,d})"
+    if config["n_timesteps"] != budget:
+        line += f"; this run is {config['n_timesteps']:,d} steps"
+    return line
