@@ -90,6 +90,8 @@ def spread(values: list[float]) -> dict:
 
 
 def plot(curves: list[dict], path: Path, title: str, metric: str) -> None:
+    """Two panels: the mean over seeds with the min-max band against environment steps, and each
+    seed against wall-clock minutes (what a user waits for)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -98,12 +100,19 @@ def plot(curves: list[dict], path: Path, title: str, metric: str) -> None:
     steps = sorted({int(r["timesteps"]) for r in curves})
     by_step = [[float(r[metric]) for r in curves if int(r["timesteps"]) == s and r[metric] != ""] for s in steps]
     keep = [(s, v) for s, v in zip(steps, by_step) if v]
-    fig, ax = plt.subplots(figsize=(6, 3.5))
+    fig, (ax, wall) = plt.subplots(1, 2, figsize=(10, 3.5), sharey=True)
     xs = [s for s, _ in keep]
     ax.plot(xs, [np.mean(v) for _, v in keep], marker="o")
     ax.fill_between(xs, [min(v) for _, v in keep], [max(v) for _, v in keep], alpha=0.25)
     ax.set(xlabel="environment steps", ylabel=metric.replace("_", " "), title=title)
-    ax.grid(alpha=0.3)
+    for seed in sorted({r["seed"] for r in curves}, key=str):
+        rows = [r for r in curves if r["seed"] == seed and r[metric] != "" and r.get("wall_s", "") != ""]
+        wall.plot([float(r["wall_s"]) / 60 for r in rows], [float(r[metric]) for r in rows], marker=".",
+                  label=f"seed {seed}")
+    wall.set(xlabel="wall-clock minutes (this machine)", title="against wall-clock")
+    wall.legend(fontsize=8)
+    for a in (ax, wall):
+        a.grid(alpha=0.3)
     fig.tight_layout()
     with runs.atomic_path(path) as tmp:
         fig.savefig(tmp, format="png", dpi=110)

@@ -115,9 +115,19 @@ def test_updates_per_step_means_the_same_for_any_n_envs(ratio: float, n_envs: in
     assert "updates_per_step" not in kwargs  # a suite key: SB3 never sees it
 
 
+def test_a_cadence_set_one_way_replaces_the_other(tmp_path: Path) -> None:
+    """--set updates_per_step over a block with train_freq replaces it (and back); in one block,
+    both at once is refused."""
+    hp = config.load("fetch-push", "tqc", ["train_freq=4", "gradient_steps=2", "updates_per_step=0.1"])
+    assert hp.updates_per_step == 0.1 and hp.train_freq is None and hp.gradient_steps is None
+    assert config.load("fetch-push", "tqc", ["updates_per_step=0.1", "train_freq=8"]).updates_per_step is None
+    d = _write(tmp_path, "fetch-push:\n  n_timesteps: 1000\n  policy: MultiInputPolicy\n  updates_per_step: 0.1\n"
+                         "  gradient_steps: 2\n", algo="tqc")
+    with pytest.raises(ZooError, match="tqc.yml: fetch-push: set updates_per_step or gradient_steps, not both"):
+        config.load("fetch-push", "tqc", directory=d)
+
+
 @pytest.mark.parametrize(("task", "algo", "sets", "message"), [
-    ("fetch-push", "tqc", ["updates_per_step=0.1", "gradient_steps=2"],
-     "set updates_per_step or gradient_steps, not both"),
     ("fetch-push", "tqc", ["updates_per_step=0.00001"], "is below 1/2000 per env step with n_envs 2"),
     ("cartpole", "ppo", ["updates_per_step=0.1"], "updates_per_step is for off-policy algorithms"),
     ("fetch-push", "tqc", ["updates_per_step=0"], "updates_per_step: Input should be greater than 0"),

@@ -347,12 +347,18 @@ def merge(block: dict[str, Any], updates: dict[str, Any], source: str = "update"
     for key, value in updates.items():
         if key not in fields:
             raise ZooError(f"{source}: unknown key {key!r}{nearest(key, fields)}")
+        for other in _OTHER_CADENCE.get(key, ()):  # a cadence set one way replaces the other way
+            merged.pop(other, None)
         inner = merged.get(key)
         if isinstance(value, dict) and isinstance(inner, dict):
             merged[key] = {**inner, **value}
         else:
             merged[key] = value
     return merged
+
+
+_OTHER_CADENCE = {"updates_per_step": ("train_freq", "gradient_steps"),
+                  "train_freq": ("updates_per_step",), "gradient_steps": ("updates_per_step",)}
 
 
 def apply_overrides(block: dict[str, Any], items: list[str],

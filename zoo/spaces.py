@@ -90,7 +90,6 @@ def qrdqn(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides
 
 
 def _off_policy(trial: optuna.Trial, goal: bool) -> Overrides:
-    train_freq = trial.suggest_categorical("train_freq", [1, 4, 8, 16, 32, 64])
     params: Overrides = {
         "learning_rate": trial.suggest_float("learning_rate", 1e-5, 3e-3, log=True),
         "batch_size": 2 ** trial.suggest_int("batch_size_pow", 5, 11),
@@ -98,8 +97,8 @@ def _off_policy(trial: optuna.Trial, goal: bool) -> Overrides:
         "learning_starts": trial.suggest_categorical("learning_starts", [1000, 5000, 10_000]),
         "gamma": _gamma(trial),
         "tau": trial.suggest_categorical("tau", [0.001, 0.005, 0.01, 0.02, 0.05]),
-        "train_freq": train_freq,
-        "gradient_steps": train_freq,
+        # updates per env step over all envs: the knob that sets wall-clock (fewer, larger updates)
+        "updates_per_step": trial.suggest_float("updates_per_step", 1 / 64, 1.0, log=True),
         "policy_kwargs": {"net_arch": _net(trial, ("small", "medium", "big", "large"))},
     }
     if goal:  # HER variants: how many virtual goals per real one, and where they come from
