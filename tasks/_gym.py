@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
+import sys
 from typing import Any, SupportsFloat
 
 import gymnasium as gym
@@ -19,10 +22,19 @@ def _shimmy():
     return shimmy
 
 
-def _robotics():
-    import gymnasium_robotics
+_notices: dict[str, str] = {}  # what a plug-in printed when imported, shown only where it applies
 
-    return gymnasium_robotics
+
+def _robotics():
+    """Gymnasium-Robotics prints a notice about its Adroit dense rewards on import (through
+    farama-notifications); it is kept here and shown for the Adroit tasks only, not for every Fetch
+    and Shadow-hand run."""
+    if "gymnasium_robotics" not in sys.modules:
+        printed = io.StringIO()
+        with contextlib.redirect_stderr(printed):
+            import gymnasium_robotics  # noqa: F401
+        _notices["Adroit"] = printed.getvalue()
+    return sys.modules["gymnasium_robotics"]
 
 
 # env-id prefix -> the package that registers it (imported explicitly, never by a name from input)
@@ -42,6 +54,8 @@ def make(env_id: str, render_mode: str | None = None, render_size: tuple[int, in
     for prefix, plugin in _PLUGINS.items():
         if env_id.startswith(prefix):
             gym.register_envs(plugin())
+        if env_id.startswith(prefix) and _notices.get(prefix):
+            print(_notices.pop(prefix), end="", file=sys.stderr)  # once a process
     if render_mode and render_size and not env_id.startswith("ALE/"):
         width, height = render_size
         if env_id.startswith("dm_control/"):

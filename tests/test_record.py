@@ -92,7 +92,11 @@ def test_mujoco_scene_and_reward_terms(tmp_path: Path) -> None:
     assert np.allclose(total, scalars(found, "/reward/true"), atol=1e-6)
 
 
-def test_web_viewer_serves_on_loopback_and_stops_its_children(cartpole_run: Path) -> None:
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGKILL],
+                         ids=lambda s: s.name)
+def test_web_viewer_serves_on_loopback_and_stops_however_replay_ends(cartpole_run: Path, sig: signal.Signals) -> None:
+    """Ctrl-C, SIGTERM (timeout, a service manager), SIGHUP (a closed ssh session) and even SIGKILL of
+    zoo replay leave no viewer process behind and both ports free."""
     port, grpc = free_port(), free_port()
     proc = subprocess.Popen([sys.executable, "-m", "zoo.cli", "replay", str(cartpole_run), "--web",
                              "--port", str(port), "--grpc-port", str(grpc)], cwd=ROOT,
@@ -105,11 +109,12 @@ def test_web_viewer_serves_on_loopback_and_stops_its_children(cartpole_run: Path
         assert {f"127.0.0.1:{port}", f"127.0.0.1:{grpc}"} <= local
         assert not {f"0.0.0.0:{port}", f"[::]:{port}", f"*:{port}"} & local
     finally:
-        proc.send_signal(signal.SIGINT)
+        proc.send_signal(sig)
         out, _ = proc.communicate(timeout=30)
     assert f"http://127.0.0.1:{port}/" in out
     gone, alive = psutil.wait_procs(children, timeout=10)
-    assert not alive, f"left running: {alive}"
+    assert not alive, f"left running after {sig.name}: {alive}"
+    assert not {f"127.0.0.1:{port}", f"127.0.0.1:{grpc}"} & listening_addresses()
 
 
 def test_atari_records_the_screen_and_the_agents_stacked_frames(tmp_path: Path) -> None:

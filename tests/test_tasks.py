@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import itertools
+import os
+import subprocess
+import sys
 import warnings
 
 import gymnasium as gym
@@ -11,6 +14,7 @@ import pytest
 
 import tasks
 from tasks.hands import manipulate_env_id
+from tests.conftest import ROOT
 
 ALL = [t.name for t in tasks.all_tasks()]
 EXPECTED = {
@@ -98,3 +102,18 @@ def test_unknown_task_and_option_suggest_the_nearest() -> None:
         tasks.get("fetch-reach").make(dens=True)
     with pytest.raises(tasks.TaskError, match="target for the egg must be one of rotate-xyz, full"):
         tasks.get("hand-manipulate").make(object="egg")
+
+
+def test_the_adroit_reward_notice_shows_for_adroit_tasks_only() -> None:
+    """Gymnasium-Robotics prints a notice about its Adroit dense rewards on import; a Fetch or
+    Shadow-hand run does not show it, an Adroit run does, once."""
+    code = ("import sys, tasks\n"
+            "tasks.get('fetch-reach').make().close(); tasks.get('hand-reach').make().close()\n"
+            "print('ADROIT NEXT', file=sys.stderr, flush=True)\n"
+            "tasks.get('adroit-door').make().close(); tasks.get('adroit-pen').make().close()\n")
+    result = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120,
+                            env={**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")})
+    assert result.returncode == 0, result.stderr[-2000:]
+    before, _, after = result.stderr.partition("ADROIT NEXT")
+    assert "AdroitHandDoorDense" not in before, before
+    assert after.count("AdroitHandDoorDense") == 1, after

@@ -1,8 +1,10 @@
 """``zoo replay``: open recordings in the Rerun viewer: native where there is a display, else the
-web viewer served on 127.0.0.1 only, until Ctrl-C stops it and every child process with it."""
+web viewer served on 127.0.0.1 only, until Ctrl-C, SIGTERM or SIGHUP stops it and every child
+process with it. A viewer whose ``zoo replay`` was killed outright (SIGKILL) exits by itself."""
 
 from __future__ import annotations
 
+import ctypes
 import os
 import signal
 import socket
@@ -58,8 +60,17 @@ def _port_free(host: str, port: int) -> bool:
     return True
 
 
+def _viewer_binary() -> list[str]:
+    """The Rerun viewer itself, not ``python -m rerun`` (a wrapper that would run it as a
+    grandchild, out of reach of the parent-death signal below)."""
+    import rerun_cli
+
+    binary = Path(rerun_cli.__file__).with_name("rerun")
+    return [str(binary)] if binary.is_file() else [sys.executable, "-m", "rerun"]
+
+
 def viewer_command(files: list[Path], web: bool, host: str, port: int, grpc_port: int) -> list[str]:
-    cmd = [sys.executable, "-m", "rerun", *map(str, files)]
+    cmd = [*_viewer_binary(), *map(str, files)]
     if web:
         cmd += ["--web-viewer", "--bind", host, "--web-viewer-port", str(port), "--port", str(grpc_port)]
     return cmd
@@ -80,13 +91,36 @@ def replay(files: list[Path], web: bool | None = None, host: str = "127.0.0.1", 
         if host == "127.0.0.1":
             print(f"from a laptop: ssh -L {port}:127.0.0.1:{port} -L {grpc_port}:127.0.0.1:{grpc_port} "
                   f"<this server>, then open the same URL; Ctrl-C stops it", flush=True)
-    proc = subprocess.Popen(viewer_command(files, web, host, port, grpc_port), start_new_session=True)
+    parent = os.getpid()
+    # its own session, so that stop() can end the viewer's whole process group
+    proc = subprocess.Popen(viewer_command(files, web, host, port, grpc_port), start_new_session=True,
+                            preexec_fn=lambda: _die_with(parent))
+    previous = {sig: signal.signal(sig, _interrupt) for sig in (signal.SIGTERM, signal.SIGHUP)}
     try:
         return proc.wait()
     except KeyboardInterrupt:
         return 0
     finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
         stop(proc)
+
+
+def _interrupt(signum: int, frame: object) -> None:
+    """SIGTERM (``timeout``, a service manager) and SIGHUP (a closed ssh session) stop like Ctrl-C."""
+    raise KeyboardInterrupt
+
+
+_PR_SET_PDEATHSIG = 1
+
+
+def _die_with(parent: int) -> None:
+    """In the viewer, before it starts: on Linux, get SIGTERM when ``zoo replay`` dies, even by
+    SIGKILL, which leaves no chance to stop it; exit at once if the parent is already gone."""
+    if sys.platform.startswith("linux"):
+        ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
+    if os.getppid() != parent:
+        os._exit(1)
 
 
 def stop(proc: subprocess.Popen) -> None:
