@@ -66,13 +66,15 @@ def make(env_id: str, render_mode: str | None = None, render_size: tuple[int, in
     return gym.make(env_id, render_mode=render_mode, **kwargs)
 
 
-class SuccessInfo(gym.Wrapper):
+class SuccessInfo(gym.Wrapper, gym.utils.RecordConstructorArgs):
     """Report a task's own success flag under the standard ``info["is_success"]`` key.
 
     Adroit envs say ``info["success"]``; SB3's callbacks and our evaluation read ``is_success``.
+    Its arguments are recorded so that the env can be re-created from its spec.
     """
 
     def __init__(self, env: gym.Env, key: str) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, key=key)
         super().__init__(env)
         self._key = key
 
@@ -80,6 +82,24 @@ class SuccessInfo(gym.Wrapper):
         obs, reward, terminated, truncated, info = self.env.step(action)
         info["is_success"] = float(bool(info.get(self._key, False)))
         return obs, reward, terminated, truncated, info
+
+
+class GoalEnvInterface(gym.Wrapper, gym.utils.RecordConstructorArgs):
+    """The outermost wrapper of a goal-conditioned task: ``compute_reward`` (HER's relabelling)
+    reachable on the env itself. Gymnasium 1.x wrappers no longer forward attributes, so without it
+    only ``env.unwrapped.compute_reward`` works and SB3's ``check_env`` fails on every goal task.
+    The step reward comes out as a Python float (HandReach gives a NumPy float32)."""
+
+    def __init__(self, env: gym.Env) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self)
+        super().__init__(env)
+
+    def step(self, action: Any) -> tuple[Any, SupportsFloat, bool, bool, dict[str, Any]]:
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        return obs, float(reward), terminated, truncated, info
+
+    def compute_reward(self, achieved_goal: Any, desired_goal: Any, info: Any) -> Any:
+        return self.env.unwrapped.compute_reward(achieved_goal, desired_goal, info)
 
 
 class TrueReward(gym.Wrapper):

@@ -1,7 +1,7 @@
 """Pixel tasks on the Arcade Learning Environment (v5) with the usual Atari preprocessing.
 
 ``ALE/*-v5`` already repeats each action for 4 frames (with sticky actions), so SB3's
-``AtariWrapper`` is given ``frame_skip=1``: skipping again would act every 16 frames.
+``AtariWrapper`` chain is built without its frame skip: skipping again would act every 16 frames.
 The 4-frame stack is applied by the vectorised env (``Task.frame_stack``).
 """
 
@@ -17,9 +17,9 @@ from tasks.registry import Task, register
 
 def _preprocess(env: gym.Env) -> gym.Env:
     """84x84 grey frames, no-op starts, FIRE on reset, end of episode on a lost life, clipped reward."""
-    from stable_baselines3.common.atari_wrappers import AtariWrapper
+    from tasks._atari_wrappers import preprocess
 
-    return AtariWrapper(env, frame_skip=1)
+    return preprocess(env)
 
 
 for name, game, what in [

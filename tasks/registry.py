@@ -90,7 +90,13 @@ class Task:
                            **self.resolve_options(options))
         if monitor is not None:
             env = monitor(env)
-        return self.preprocess(env) if self.preprocess is not None else env
+        if self.preprocess is not None:
+            env = self.preprocess(env)
+        if self.goal_conditioned:
+            from tasks._gym import GoalEnvInterface
+
+            env = GoalEnvInterface(env)
+        return env
 
 
     def spaces(self) -> tuple[gym.Space, gym.Space]:

@@ -9,6 +9,8 @@ import sys
 import warnings
 
 import gymnasium as gym
+from gymnasium.utils.env_checker import check_env as gym_check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
 import numpy as np
 import pytest
 
@@ -56,7 +58,14 @@ def test_every_task_builds_resets_and_steps(name: str) -> None:
     if task.goal_conditioned:
         assert isinstance(env.observation_space, gym.spaces.Dict)
         assert {"achieved_goal", "desired_goal"} <= set(env.observation_space.spaces)
-        assert hasattr(env.unwrapped, "compute_reward")
+        assert hasattr(env, "compute_reward")  # on the env itself, as HER and SB3's checker call it
+    # The ecosystem's own checkers. Their warnings are opinions about the real envs, not failures:
+    # Gymnasium's is written for unwrapped envs and says so, and MuJoCo's observation spaces are
+    # unbounded (infinite Box limits) by design.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        gym_check_env(env, skip_render_check=True)  # reset/step determinism, spec re-creation
+        sb3_check_env(env, warn=False)  # includes compute_reward on single and batched goals
     env.close()
 
 
