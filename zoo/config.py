@@ -293,9 +293,6 @@ def validate(block: Any, algo: Algo, where: str) -> Hyperparams:
         raise ZooError(f"{where}: {loc}: {err['msg']} (got {err.get('input')!r})") from None
     if hp.updates_per_step is not None:
         _check_cadence(hp, algo, where)
-    if hp.backend == "sbx" and hp.vec_env == "subproc":  # measured with SBX 0.28
-        raise ZooError(f"{where}: backend: sbx cannot use vec_env: subproc (forkserver workers fail once "
-                       f"JAX has started); use vec_env: dummy")
     cls = algo.load_class(hp.backend)  # SBX's PPO has no MultiInputPolicy: the policy check says so
     params = inspect.signature(cls.__init__).parameters
     for key in algo_kwargs(hp):
