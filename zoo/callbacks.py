@@ -8,7 +8,7 @@ import math
 import subprocess
 import sys
 import time
-from collections import deque
+from collections import defaultdict, deque
 from collections.abc import Callable
 from pathlib import Path
 
@@ -82,6 +82,33 @@ class ShapedReturns(BaseCallback):
 
     def mean(self) -> float:
         return float(np.mean(self.returns)) if self.returns else math.nan
+
+
+class TrainingEpisodes(BaseCallback):
+    """TensorBoard for the training episodes as they end, matching what ``zoo show`` plots and what
+    Rerun recordings hold: every named reward term summed over the episode (``reward/<term>``:
+    ``reward/true``, the env's own terms such as ``reward/forward``, and the shaping terms), the
+    shaped return (``episode/shaped_return``) and, for tasks with a success signal, the success of
+    training episodes (``episode/success``). SB3 writes them with its own scalars at each log dump."""
+
+    def _on_training_start(self) -> None:
+        self.sums: list[defaultdict[str, float]] = [defaultdict(float) for _ in range(self.training_env.num_envs)]
+
+    def _on_step(self) -> bool:
+        for sums, done, info in zip(self.sums, self.locals["dones"], self.locals["infos"]):
+            for key, value in info.items():
+                if key.startswith("reward_") and np.isscalar(value):
+                    sums[key.removeprefix("reward_")] += float(value)
+            if not done:
+                continue
+            for term, total in sums.items():
+                self.logger.record_mean(f"reward/{term}", total)
+            sums.clear()
+            if "shaped_return" in info:
+                self.logger.record_mean("episode/shaped_return", float(info["shaped_return"]))
+            if "is_success" in info:
+                self.logger.record_mean("episode/success", float(info["is_success"]))
+        return True
 
 
 class Evaluation(BaseCallback):

@@ -25,6 +25,7 @@ from zoo.callbacks import (
     Progress,
     RecordEvery,
     ShapedReturns,
+    TrainingEpisodes,
     save_model,
 )
 from zoo.config import Hyperparams
@@ -177,7 +178,7 @@ def _learn(spec: runs.RunSpec, model, eval_env, quiet: bool,
                             shaped=shaped, alarm=alarm)
     evaluation.restore(state or {}, start)
     saver = Checkpoint(run, hp.checkpoint_freq, hp.checkpoint_minutes, evaluation, start)
-    callbacks = [progress, DivergenceGuard(), *([shaped] if shaped else []), evaluation, saver]
+    callbacks = [progress, DivergenceGuard(), TrainingEpisodes(), *([shaped] if shaped else []), evaluation, saver]
     recorder = RecordEvery(run, hp.record_every, spec.seed + 40_000) if hp.record_every else None
     if recorder is not None:
         recorder.last = start
