@@ -92,6 +92,28 @@ def test_mujoco_scene_and_reward_terms(tmp_path: Path) -> None:
     assert np.allclose(total, scalars(found, "/reward/true"), atol=1e-6)
 
 
+def test_fetch_arm_meshes_have_their_colours_and_normals() -> None:
+    """The Fetch arm's materials are white and its colours are on the geoms (MuJoCo's rule: a geom's
+    own rgba wins unless it is the default grey); its meshes carry per-vertex normals so the viewer
+    shades them. Before, the whole arm was drawn as one pale shape."""
+    import mujoco
+
+    import tasks
+    from zoo import scene
+
+    env = tasks.get("fetch-reach").make()
+    model = scene.mujoco_handles(env)[0]
+    geom = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "robot0:shoulder_lift_link")
+    assert scene._colour(model, geom) == [21, 129, 195, 255]  # Fetch blue, not the white material
+    floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "floor0")
+    assert scene._colour(model, floor) == [51, 51, 51, 255]  # default geom rgba: the material's colour
+    mesh = scene._shape(model, geom)
+    normals = np.asarray(mesh.vertex_normals.as_arrow_array().to_pylist())
+    assert len(normals) == len(np.asarray(mesh.vertex_positions.as_arrow_array().to_pylist()))
+    assert np.allclose(np.linalg.norm(normals, axis=1), 1.0, atol=1e-5)
+    env.close()
+
+
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGKILL],
                          ids=lambda s: s.name)
 def test_web_viewer_serves_on_loopback_and_stops_however_replay_ends(cartpole_run: Path, sig: signal.Signals) -> None:

@@ -42,10 +42,26 @@ def _xyzw(wxyz: np.ndarray) -> list[float]:
     return [float(wxyz[1]), float(wxyz[2]), float(wxyz[3]), float(wxyz[0])]
 
 
+_DEFAULT_RGBA = (0.5, 0.5, 0.5, 1.0)
+
+
 def _colour(model: Any, geom: int) -> list[int]:
-    mat = model.geom_matid[geom]
-    rgba = model.mat_rgba[mat] if mat >= 0 else model.geom_rgba[geom]
+    """MuJoCo's rule: a geom's own rgba wins over its material's unless it is the default grey
+    (the Fetch arm's materials are white; its blue and grey are on the geoms)."""
+    mat, own = model.geom_matid[geom], model.geom_rgba[geom]
+    rgba = model.mat_rgba[mat] if mat >= 0 and np.allclose(own, _DEFAULT_RGBA) else own
     return [int(255 * min(max(c, 0.0), 1.0)) for c in rgba]
+
+
+def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Unit normals per vertex (area-weighted over its faces), so the viewer shades a mesh's
+    shape instead of drawing it as one flat silhouette."""
+    tri = vertices[faces]
+    face_normals = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    normals = np.zeros_like(vertices)
+    for corner in range(3):
+        np.add.at(normals, faces[:, corner], face_normals)
+    return normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
 
 
 def _shape(model: Any, geom: int) -> Any | None:
@@ -70,8 +86,9 @@ def _shape(model: Any, geom: int) -> Any | None:
         mesh = model.geom_dataid[geom]
         v0, nv = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
         f0, nf = model.mesh_faceadr[mesh], model.mesh_facenum[mesh]
-        return rr.Mesh3D(vertex_positions=model.mesh_vert[v0:v0 + nv],
-                         triangle_indices=model.mesh_face[f0:f0 + nf], albedo_factor=colour[0])
+        vertices, faces = model.mesh_vert[v0:v0 + nv], model.mesh_face[f0:f0 + nf]
+        return rr.Mesh3D(vertex_positions=vertices, triangle_indices=faces,
+                         vertex_normals=vertex_normals(vertices, faces), albedo_factor=colour[0])
     return None
 
 
