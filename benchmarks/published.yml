@@ -10,6 +10,7 @@ sac-paper: &sacpaper "Haarnoja et al. 2018"
 curl: &curl "CURL README"
 plappert: &plappert "Plappert et al. 2018, read off Fig. 2"
 optimum: &optimum "optimum"
+mrl: &mrl "spitis/mrl README"
 
 references:
   cartpole.ppo: [{value: "500.0 at 100k", source: *rlzoo}]
@@ -25,6 +26,7 @@ references:
   fetch-reach.sac:
     - {value: "return −1.66 at 20k (TQC, FetchReach-v1)", source: *rlzoo}
     - {value: "success ≈ 1.0", source: *plappert}
+  hand-reach.sac: [{value: "none at 300k steps", source: "RL Zoo has no Shadow-hand config; Plappert et al. 2018 plot 19-worker epochs"}]
   mine-field: [{value: "93", source: *optimum}]
   maze: [{value: "−8", source: *optimum}]
   grid-2x2: [{value: "1", source: *optimum}]

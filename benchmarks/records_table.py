@@ -25,6 +25,8 @@ def _number(x: float) -> str:
 
 
 def _spread(s: dict) -> str:
+    if len(s["per_seed"]) == 1:
+        return _number(s["mean"])
     if s["min"] == s["max"]:
         return f"{_number(s['mean'])} on every seed"
     return f"{_number(s['mean'])} ({_number(s['min'])} – {_number(s['max'])})"

@@ -34,3 +34,26 @@ fetch-reach:
   policy_kwargs: {net_arch: [64, 64]}
   torch_threads: 1
   eval_freq: 1000
+
+# The HER recipe for this CPU: SBX (JAX), 4 envs, 2x256 nets, batches of 512 at a quarter update per
+# env step (updates_per_step: 0.25), where RL Zoo's TQC recipe makes one update of 2,048 per step on
+# 3x512 nets (about 30x the gradient work per env step). Plappert et al.'s HER settings otherwise:
+# lr 1e-3, tau 0.05, future strategy with k = 4; gamma 0.95 as RL Zoo's Fetch configs.
+hand-reach:
+  n_timesteps: 300000
+  policy: MultiInputPolicy
+  n_envs: 4
+  normalize: {norm_obs: true, norm_reward: false}
+  buffer_size: 1000000
+  batch_size: 512
+  updates_per_step: 0.25
+  gamma: 0.95
+  learning_rate: !!float 1e-3
+  learning_starts: 1000
+  tau: 0.05
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: {n_sampled_goal: 4, goal_selection_strategy: future}
+  policy_kwargs: {net_arch: [256, 256]}
+  eval_freq: 20000
+  eval_episodes: 20
+  backend: sbx

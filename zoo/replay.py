@@ -17,6 +17,11 @@ from zoo import runs
 from zoo.errors import ZooError
 
 
+# WebGPU under a software rasteriser (SwiftShader, headless Chromium) crashes the viewer
+# ("createBuffer failed ... too large"); its WebGL renderer draws every panel there
+SOFTWARE_RENDERER = "&renderer=webgl"
+
+
 def check_rrd(path: Path) -> None:
     """A readable, complete ``.rrd`` file, or a ZooError naming what is wrong with it."""
     if not path.is_file():
@@ -86,8 +91,9 @@ def replay(files: list[Path], web: bool | None = None, host: str = "127.0.0.1", 
         for p in (port, grpc_port):
             if not _port_free(host, p):
                 raise ZooError(f"port {p} on {host} is in use; pick others with --port/--grpc-port")
-        print(f"Rerun web viewer: http://{host}:{port}/?url=rerun%2Bhttp://{host}:{grpc_port}/proxy",
-              flush=True)
+        url = f"http://{host}:{port}/?url=rerun%2Bhttp://{host}:{grpc_port}/proxy"
+        print(f"Rerun web viewer: {url}", flush=True)
+        print(f"in a browser without a GPU (software rendering): {url}{SOFTWARE_RENDERER}", flush=True)
         if host == "127.0.0.1":
             print(f"from a laptop: ssh -L {port}:127.0.0.1:{port} -L {grpc_port}:127.0.0.1:{grpc_port} "
                   f"<this server>, then open the same URL; Ctrl-C stops it", flush=True)

@@ -57,10 +57,6 @@ fetch-push: &fetch
 fetch-slide: *fetch
 fetch-pick-place: *fetch
 
-hand-reach:
-  <<: *fetch
-  n_timesteps: !!float 3e5
-
 hand-manipulate: *fetch
 
 adroit-door: &adroit
