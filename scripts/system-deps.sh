@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# System packages the test suite needs beyond Python: Mesa's EGL for offscreen MuJoCo rendering
-# and a PostgreSQL server for the distributed Optuna tests. Installs what is missing (Debian's
+# System packages the test suite needs beyond Python: Mesa's EGL for offscreen MuJoCo rendering,
+# a PostgreSQL server for the distributed Optuna tests and Chromium for the web-viewer test. Installs what is missing (Debian's
 # packages, as root or through passwordless sudo); otherwise says what to install and fails.
 set -euo pipefail
 
@@ -8,6 +8,7 @@ need=()
 ldconfig -p 2>/dev/null | grep -q 'libEGL.so.1' || need+=(libegl1 libgl1-mesa-dri)
 compgen -G '/usr/lib/postgresql/*/bin/initdb' >/dev/null || need+=(postgresql)
 command -v runuser >/dev/null || need+=(util-linux)
+command -v chromium >/dev/null || need+=(chromium)
 [ ${#need[@]} -eq 0 ] && exit 0
 
 if [ "$(id -u)" -eq 0 ]; then sudo=(); elif sudo -n true 2>/dev/null; then sudo=(sudo -n); else
