@@ -135,3 +135,17 @@ def test_a_cadence_set_one_way_replaces_the_other(tmp_path: Path) -> None:
 def test_bad_update_cadence_is_one_line(task: str, algo: str, sets: list[str], message: str) -> None:
     with pytest.raises(ZooError, match=re.escape(message)):
         config.load(task, algo, sets)
+
+
+def test_a_her_recipe_resolves_for_a_bigger_machine_and_a_gpu() -> None:
+    """The knobs README gives for more cores and a GPU: more envs in subprocesses keep the shipped
+    update-to-data ratio (updates_per_step), on either backend, with the updates on CUDA."""
+    from zoo.model import resolve_kwargs
+
+    shipped = config.load("hand-reach", "sac")
+    for backend in ("sbx", "sb3"):
+        big = config.load("hand-reach", "sac", ["n_envs=16", "vec_env=subproc", f"backend={backend}",
+                                                "device=cuda", "batch_size=2048"])
+        kwargs = resolve_kwargs(big, env=None)
+        assert kwargs["gradient_steps"] / (kwargs["train_freq"] * 16) == pytest.approx(shipped.updates_per_step)
+        assert (big.vec_env, big.device, kwargs["batch_size"]) == ("subproc", "cuda", 2048)
