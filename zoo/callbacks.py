@@ -57,12 +57,13 @@ class Progress(BaseCallback):
 
 
 def save_model(model, run: Path, name: str = runs.MODEL) -> None:
-    """Save the model (and normalisation statistics) atomically."""
+    """Save the model and, beside it, the normalisation statistics it acts with, atomically: the best
+    model keeps those of the moment it was best (training goes on updating them)."""
     with runs.atomic_path(run / name) as tmp, tmp.open("wb") as fh:
         model.save(fh)
     venv = model.get_vec_normalize_env()
-    if venv is not None and name == runs.MODEL:
-        with runs.atomic_path(run / runs.VECNORMALIZE) as tmp:
+    if venv is not None:
+        with runs.atomic_path(runs.stats_file(run, name)) as tmp:
             venv.save(str(tmp))
 
 

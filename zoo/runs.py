@@ -2,7 +2,7 @@
 
 ``runs/<task>/<algo>/<timestamp>-s<seed>/`` holds ``config.yml`` (the resolved config),
 ``command.txt``, ``meta.yml`` (seed, package versions, device), ``model.zip``, ``best_model.zip``,
-``vecnormalize.pkl`` where used, ``checkpoints/``, ``evaluations.csv`` and ``tb/`` (TensorBoard).
+``vecnormalize.pkl`` and ``best_vecnormalize.pkl`` where used, ``checkpoints/``, ``evaluations.csv`` and ``tb/`` (TensorBoard).
 Every file is written under a temporary name and renamed into place, so a kill never leaves a
 half-written file.
 """
@@ -31,6 +31,7 @@ CONFIG = "config.yml"
 MODEL = "model.zip"
 BEST_MODEL = "best_model.zip"
 VECNORMALIZE = "vecnormalize.pkl"
+BEST_VECNORMALIZE = "best_vecnormalize.pkl"  # the statistics best_model.zip was evaluated with
 EVALUATIONS = "evaluations.csv"
 PACKAGES = ("robot-zoo", "stable-baselines3", "sb3-contrib", "torch", "gymnasium",
             "gymnasium-robotics", "mujoco", "dm-control", "shimmy", "ale-py", "numpy", "sbx-rl", "jax")
@@ -87,6 +88,11 @@ def new_run_dir(runs_dir: Path, task: str, algo: str, seed: int) -> Path:
         except FileExistsError:
             continue
     raise ZooError(f"could not create a new run folder under {base}")
+
+
+def stats_file(run: Path, model: str = MODEL) -> Path:
+    """The VecNormalize statistics that belong to ``model`` (``best_model.zip`` has its own)."""
+    return run / (BEST_VECNORMALIZE if model == BEST_MODEL else VECNORMALIZE)
 
 
 def package_versions() -> dict[str, str]:
