@@ -39,7 +39,7 @@ fetch-reach:
 # env step (updates_per_step: 0.25), where RL Zoo's TQC recipe makes one update of 2,048 per step on
 # 3x512 nets (about 30x the gradient work per env step). Plappert et al.'s HER settings otherwise:
 # lr 1e-3, tau 0.05, future strategy with k = 4; gamma 0.95 as RL Zoo's Fetch configs.
-hand-reach:
+hand-reach: &her-cpu
   n_timesteps: 300000
   policy: MultiInputPolicy
   n_envs: 4
@@ -57,3 +57,7 @@ hand-reach:
   eval_freq: 20000
   eval_episodes: 20
   backend: sbx
+
+fetch-push:
+  <<: *her-cpu
+  n_timesteps: 400000

@@ -39,23 +39,31 @@ cheetah-run:
   backend: sbx
   n_timesteps: !!float 1e6
 
-fetch-push: &fetch
-  n_timesteps: !!float 1e6
+# The recipe of hyperparams/sac.yml's hand-reach and fetch-push (SBX, 4 envs, 2x256, batch 512,
+# updates_per_step 0.25), not yet run on these tasks; budgets sized for the issue's targets on this
+# CPU (pick-and-place within 60 min, slide within 90 min, at about 150 env steps/s a core).
+fetch-pick-place: &fetch
+  n_timesteps: 500000
   policy: MultiInputPolicy
+  n_envs: 4
   normalize: {norm_obs: true, norm_reward: false}
   buffer_size: 1000000
   batch_size: 512
+  updates_per_step: 0.25
   gamma: 0.95
   learning_rate: !!float 1e-3
   learning_starts: 1000
   tau: 0.05
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: {n_sampled_goal: 4, goal_selection_strategy: future}
-  policy_kwargs: {net_arch: [256, 256, 256]}
+  policy_kwargs: {net_arch: [256, 256]}
   eval_freq: 20000
+  eval_episodes: 20
+  backend: sbx
 
-fetch-slide: *fetch
-fetch-pick-place: *fetch
+fetch-slide:
+  <<: *fetch
+  n_timesteps: 800000
 
 hand-manipulate: *fetch
 
