@@ -26,6 +26,7 @@ references:
   fetch-reach.sac:
     - {value: "return −1.66 at 20k (TQC, FetchReach-v1)", source: *rlzoo}
     - {value: "success ≈ 1.0", source: *plappert}
+  hand-manipulate.tqc: [{value: "no public curve for HandManipulateBlockRotateZ", source: "searched: RL Zoo, Plappert et al. 2018, mrl"}]
   hand-reach.sac: [{value: "none at 300k steps", source: "RL Zoo has no Shadow-hand config; Plappert et al. 2018 plot 19-worker epochs"}]
   fetch-push.sac:
     - {value: "success ≥ 0.8 after ≈ 0.22-0.25M steps (DDPG + HER, 512x3, one update of 2,000 per 2 steps)", source: *mrl}

@@ -34,6 +34,8 @@ def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
         (["train", "half-cheetah", "--algo", "dqn"], "dqn cannot act in half-cheetah's Box action space"),
         (["train", "cartpole", "--algo", "sac"], "sac cannot act in cartpole's Discrete action space"),
         (["train", "hand-manipulate", "--algo", "td3"], "no td3 config for task 'hand-manipulate'"),
+        (["train", "hand-manipulate", "--set", "learning_starts=200"],
+         "learning_starts 200 ends before every one of the 4 envs has finished an episode (100 steps)"),
         (["train", "cartpole", "--steps", "0"], "expected a positive whole number, got '0'"),
         (["train", "cartpole", "--steps", "-5"], "expected a positive whole number, got '-5'"),
         (["train", "cartpole", "--steps", "abc"], "expected a positive whole number, got 'abc'"),

@@ -84,7 +84,7 @@ def test_wrong_type_names_the_key(tmp_path: Path) -> None:
 
 
 def test_missing_config_lists_algorithms_that_have_one() -> None:
-    with pytest.raises(ZooError, match="no td3 config for task 'hand-manipulate'.*: sac, tqc"):
+    with pytest.raises(ZooError, match="no td3 config for task 'hand-manipulate'.*: tqc, sac"):
         config.load("hand-manipulate", "td3")
 
 

@@ -34,7 +34,7 @@ def test_fetch_reach_sac_her_succeeds(tmp_path: Path) -> None:
 
 def test_ctrl_c_stops_hand_manipulate_cleanly_and_saves(tmp_path: Path) -> None:
     cmd = [sys.executable, "-m", "zoo.cli", "train", "hand-manipulate", "--runs-dir", str(tmp_path),
-           "--set", "learning_starts=200", "--quiet"]
+           "--set", "learning_starts=400", "--quiet"]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             env={**os.environ, "PYTHONUNBUFFERED": "1"})
     deadline = time.monotonic() + 300  # a fresh venv compiles its bytecode on first import

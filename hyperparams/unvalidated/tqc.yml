@@ -1,11 +1,9 @@
 # NOT YET VALIDATED: no run of these configs is recorded on this suite (README: "Not validated yet").
 # A config moves up to hyperparams/tqc.yml with its record (make bench-learn).
 # TQC (sb3-contrib). Sources: RL Zoo hyperparams/tqc.yml (MuJoCo, Fetch and Shadow hand with HER).
-# hand-manipulate is sized for a 2-core CPU: RL Zoo's 3x512 nets and 2048 batches run about
-# 4x slower per step here; 3x256 nets, 512 batches and two envs per gradient step (an update-to-data
-# ratio of 0.5; Plappert et al. used 0.2 per worker) keep the recipe at a rate a CPU can sustain.
+# hand-manipulate's validated recipe is in hyperparams/tqc.yml; these blocks are not yet run here.
 
-hand-manipulate: &her
+hand-reach: &her
   n_timesteps: !!float 1e6
   policy: MultiInputPolicy
   n_envs: 2
@@ -22,7 +20,6 @@ hand-manipulate: &her
   eval_freq: 20000
   checkpoint_freq: 50000
 
-hand-reach: *her
 fetch-reach:
   <<: *her
   n_timesteps: !!float 1e4

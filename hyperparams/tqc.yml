@@ -1,0 +1,27 @@
+# TQC (sb3-contrib; here on SBX, the JAX backend). Validated configs: each has a record in
+# hyperparams/records/. The unvalidated starting points are in unvalidated/tqc.yml.
+
+# The Shadow hand rotating a block about z (HandManipulateBlockRotateZ-v1), sized for a 2-core CPU.
+# RL Zoo's TQC + HER recipe (3x512 nets, batches of 2,048, one update per env step) would take days
+# here; this one makes one update of 1,024 samples per 20 env steps (updates_per_step 0.05, as
+# OpenAI's HER baseline makes few large updates: about 0.01-0.02 per env step of about 4,900 samples)
+# on 3x256 nets, with 4 envs to collect. HER future strategy (k = 4), lr 1e-3, tau 0.05, gamma 0.95.
+hand-manipulate:
+  n_timesteps: 1000000
+  policy: MultiInputPolicy
+  n_envs: 4
+  normalize: {norm_obs: true, norm_reward: false}
+  buffer_size: 1000000
+  batch_size: 1024
+  updates_per_step: 0.05
+  gamma: 0.95
+  learning_rate: !!float 1e-3
+  learning_starts: 1000
+  tau: 0.05
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: {n_sampled_goal: 4, goal_selection_strategy: future}
+  policy_kwargs: {net_arch: [256, 256, 256], n_critics: 2}
+  eval_freq: 25000
+  eval_episodes: 20
+  checkpoint_freq: 50000
+  backend: sbx
