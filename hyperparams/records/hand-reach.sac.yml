@@ -1,37 +1,43 @@
 task: hand-reach
 algo: sac
-command: make bench-learn TASK=hand-reach ALGO=sac SEEDS=1
+command: make bench-learn TASK=hand-reach ALGO=sac SEEDS=2
 seeds:
 - 0
+- 1
 budget_steps: 300000
 full_budget: true
 wall_s:
-  mean: 2365.5
-  std: 0.0
-  min: 2365.5
+  mean: 2316.7
+  std: 48.8
+  min: 2267.9
   max: 2365.5
   per_seed:
   - 2365.5
+  - 2267.9
 trained: from finished runs (20261213-183630-s0); wall-clock from each run's start
-  to its end, with other jobs possibly sharing the cores
+  to its end, with other jobs possibly sharing the cores; then seeds 1 from finished
+  runs (20261213-200925-s1); wall-clock from each run's start to its end, with other
+  jobs possibly sharing the cores
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -12.5
-    std: 0.0
-    min: -12.5
+    mean: -15.0
+    std: 2.5
+    min: -17.5
     max: -12.5
     per_seed:
     - -12.5
+    - -17.5
   success_rate:
-    mean: 0.8
-    std: 0.0
-    min: 0.8
+    mean: 0.75
+    std: 0.05
+    min: 0.7
     max: 0.8
     per_seed:
     - 0.8
+    - 0.7
 machine:
   cpus: 2
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
