@@ -81,11 +81,10 @@ def evaluate_run(path: Path, episodes: int, which: str = runs.MODEL, seed: int |
         return evaluate_table(spec.task, load_table(path), episodes,
                               seed if seed is not None else spec.seed + 20_000, spec.algo)[0]
     stats = runs.stats_file(path, which)
-    if spec.hyperparams.normalize and not stats.is_file() and which == runs.BEST_MODEL:
-        raise ZooError(f"{path} normalises observations but has no {stats.name} (runs made before it was "
-                       f"saved with best_model.zip); evaluate model.zip instead (no --best), or retrain")
     if spec.hyperparams.normalize and not stats.is_file():
-        raise ZooError(f"{path} normalises observations but has no {runs.VECNORMALIZE}; retrain it")
+        todo = (" (runs made before it was saved with best_model.zip); evaluate model.zip instead (no --best), "
+                "or retrain" if which == runs.BEST_MODEL else "; retrain it")
+        raise ZooError(f"{path} normalises observations but has no {stats.name}{todo}")
     env = make_vec_env(task, spec.hyperparams, seed=seed if seed is not None else spec.seed + 20_000,
                        n_envs=1, training=False, stats=stats if spec.hyperparams.normalize else None)
     try:

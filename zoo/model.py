@@ -47,8 +47,8 @@ def check_compatible(task: Task, hp: Hyperparams, env: VecEnv) -> None:
         raise ZooError(f"{task.name} has dict observations: set policy: MultiInputPolicy")
     if hp.replay_buffer_class == "HerReplayBuffer" and not task.goal_conditioned:
         raise ZooError(f"HerReplayBuffer needs a goal-conditioned task; {task.name} is not one")
-    horizon = getattr(env.get_attr("spec")[0], "max_episode_steps", None)
-    if hp.replay_buffer_class == "HerReplayBuffer" and hp.learning_starts is not None and horizon:
+    if hp.replay_buffer_class == "HerReplayBuffer" and hp.learning_starts is not None:
+        horizon = getattr(env.get_attr("spec")[0], "max_episode_steps", None) or 0
         if hp.learning_starts < hp.n_envs * horizon:  # SB3 raises mid-run otherwise
             raise ZooError(f"learning_starts {hp.learning_starts} ends before every one of the {hp.n_envs} envs "
                            f"has finished an episode ({horizon} steps), and HER samples whole episodes: "
