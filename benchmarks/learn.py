@@ -27,24 +27,19 @@ from pathlib import Path
 import numpy as np
 
 import tasks
-from zoo import config, records, runs
-from zoo.algos import TABULAR_NAMES
+from zoo import config, records, runs, schema
 from zoo.errors import KNOWN_ERRORS, ZooError
-from zoo.evaluate import evaluate_run
-from zoo.tabular_run import load_config as load_tabular
-from zoo.train import STATUS, train
+from zoo.runs import STATUS
+from zoo.train import evaluate_run, train
 
 ROOT = Path(__file__).resolve().parent.parent
 RECORDS = Path(os.environ.get("RECORDS_DIR") or records.RECORDS_DIR)
-EVAL_SEED = 100_000  # fresh episodes: none of training's or its periodic evaluations' seeds
+EVAL_SEED = runs.RECORD_EVAL_SEED
 
 
 def config_hash(task: str, algo: str) -> tuple[dict, str]:
     """The shipped config as data, and a hash of it that changes when any setting does."""
-    if algo in TABULAR_NAMES:
-        data = load_tabular(task, algo, []).model_dump(mode="json", exclude_none=True)
-    else:
-        data = runs.resolved(config.load(task, algo))
+    data = runs.resolved(config.load(task, algo))
     return data, records.digest(data)
 
 
@@ -54,7 +49,7 @@ def comparable(data: dict) -> dict:
     data = dict(data)
     ratio = data.pop("updates_per_step", None)
     if ratio is not None:
-        data["train_freq"], data["gradient_steps"] = config.cadence(ratio, data.get("n_envs", 1))
+        data["train_freq"], data["gradient_steps"] = schema.cadence(ratio, data.get("n_envs", 1))
     return data
 
 
@@ -66,8 +61,8 @@ def check_run(run: Path, task: str, algo: str, data: dict, budget: int) -> int:
         raise ZooError(f"{run} is a {spec.task}/{spec.algo} run, not {task}/{algo}")
     if comparable({**trained, "n_timesteps": budget}) != comparable({**data, "n_timesteps": budget}):
         raise ZooError(f"{run} was not trained with the shipped {algo} config for {task}; retrain it")
-    status = config.read_yaml(run / STATUS) if (run / STATUS).is_file() else {}
-    if not isinstance(status, dict) or status.get("status") != "finished" or trained["n_timesteps"] != budget:
+    status = runs.read_status(run)
+    if status.get("status") != "finished" or trained["n_timesteps"] != budget:
         raise ZooError(f"{run} did not finish a {budget}-step run (status: {status or 'none'}); "
                        f"pass --steps with the budget it was trained for, or resume it")
     return spec.seed
@@ -78,7 +73,7 @@ def run_wall_s(run: Path) -> float:
     meta = config.read_yaml(run / "meta.yml") if (run / "meta.yml").is_file() else {}
     if isinstance(meta, dict) and "started" in meta:
         started = datetime.datetime.strptime(str(meta["started"]), "%Y-%m-%dT%H:%M:%S%z").timestamp()
-    else:  # tabular runs write no meta.yml: their config file is written at the start
+    else:  # tabular runs made before they wrote meta.yml: their config file is written at the start
         started = (run / runs.CONFIG).stat().st_mtime
     return (run / STATUS).stat().st_mtime - started
 

@@ -39,6 +39,8 @@ class Task:
         rewards or episode boundaries (Atari reward clipping, end of episode on a lost life), so
         that the monitor still sees the unclipped reward of whole games.
     :param description: one line shown in the task table.
+    :param mdp: ``mdp() -> MDP`` with the P and R tables (the grid worlds), which the tabular
+        learners and solvers need; None for every simulator task.
     """
 
     name: str
@@ -52,6 +54,7 @@ class Task:
     frame_stack: int = 0
     preprocess: Callable[[gym.Env], gym.Env] | None = None
     description: str = ""
+    mdp: Callable[[], Any] | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "options", MappingProxyType(dict(self.options)))

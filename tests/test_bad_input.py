@@ -76,6 +76,9 @@ def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
          "cannot open storage"),
         (["tune", "cartpole", "--resume", "--study", "never-made"], "no study 'never-made' to resume"),
         (["tune", "cartpole", "--metric", "success"], "cartpole has no success signal"),
+        (["tune", "mine-field", "--algo", "q-learning"], "zoo tune has no search space for q-learning (tabular)"),
+        (["train", "--resume", str(d / "tabular-killed")], "is a tabular run, which has no checkpoints"),
+        (["eval", str(d / "tabular-killed"), "--best"], "it keeps one table (q_table.npy), no best_model.zip"),
         (["tune", "--export", str(d / "nowhere")], "is neither a run folder, a study folder nor a study"),
         (["tune", "--describe", "ppx"], "unknown algorithm 'ppx'"),
         # record and replay
@@ -113,6 +116,10 @@ def broken(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
                          ("bad-config", lambda p: (p / "config.yml").write_text("task: [cartpole\n"))]:
         shutil.copytree(run, d / name)
         change(d / name)
+    tabular = run_zoo("train", "chain", "--algo", "value-iteration", "--runs-dir", str(d / "runs"), "--quiet")
+    assert tabular.returncode == 0, tabular.stderr
+    shutil.copytree(Path(tabular.stdout.strip().splitlines()[-1]), d / "tabular-killed")
+    (d / "tabular-killed" / "status.yml").unlink()  # as a killed run leaves it
     good = run_zoo("record", str(run), "--episodes", "1", "--out", str(d / "good.rrd"))
     assert good.returncode == 0, good.stderr
     (d / "corrupt.rrd").write_bytes(b"not a recording")

@@ -10,17 +10,17 @@ import yaml
 
 import tasks
 from zoo import config
-from zoo.algos import ALGOS
+from zoo.algos import get_algo
 from zoo.errors import ZooError
 
 SHIPPED = [(path.stem, task) for folder in (config.HYPERPARAMS_DIR, config.HYPERPARAMS_DIR / config.UNVALIDATED)
            for path in sorted(folder.glob("*.yml"))
-           for task in yaml.safe_load(path.read_text()) if path.stem in ALGOS]  # tabular: test_grids
+           for task in yaml.safe_load(path.read_text())]
 
 
 @pytest.mark.parametrize(("algo", "task"), SHIPPED, ids=[f"{a}-{t}" for a, t in SHIPPED])
 def test_every_shipped_config_validates(algo: str, task: str) -> None:
-    assert algo in ALGOS
+    get_algo(algo)  # every file is named for a registered algorithm
     tasks.get(task)  # keyed by a registered task name
     hp = config.load(task, algo)
     assert hp.n_timesteps > 0

@@ -10,7 +10,7 @@ import pytest
 
 from zoo import runs
 from zoo.errors import ZooError
-from zoo.evaluate import evaluate_run
+from zoo.train import evaluate_run
 from zoo.train import train
 
 

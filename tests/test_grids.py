@@ -6,15 +6,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
 from tasks.grids import WORLDS, TabularEnv, mdp_of
 from tasks.shaping import Shaping, shaped_rewards
 from tests.conftest import run_zoo
 from zoo import config
-from zoo.tabular import (LEARNERS, Exploration, Learner, discounted_return, greedy, policy_iteration,
-                         q_values, rollout_return, value_iteration)
-from zoo.tabular_run import load_config
+from zoo.algos import get_algo
+from zoo.tabular import (Exploration, Learner, discounted_return, greedy, policy_iteration, q_values,
+                         rollout_return, value_iteration)
 
 
 @pytest.mark.parametrize("world", sorted(WORLDS))
@@ -57,11 +56,11 @@ def _optimal_return(world: str) -> float:
 @pytest.mark.parametrize("world", ["mine-field", "maze"])
 def test_learners_reach_the_optimal_true_return(algo: str, world: str) -> None:
     mdp = mdp_of(world)
-    hp = load_config(world, algo, [])  # the shipped config
+    hp = config.load(world, algo)  # the shipped config
     e = hp.exploration
     learner = Learner(steps=hp.n_timesteps, alpha=hp.alpha, gamma=mdp.gamma, n=hp.n, lam=hp.lam,
                       explore=Exploration(e.kind, e.epsilon, e.epsilon_final, e.decay_fraction))
-    Q = LEARNERS[algo](TabularEnv(mdp), learner, seed=0)
+    Q = get_algo(algo).load_class()(TabularEnv(mdp), learner, seed=0)
     assert rollout_return(TabularEnv(mdp), greedy(Q))[0] == _optimal_return(world)
 
 
@@ -162,11 +161,3 @@ def test_shaped_mujoco_env_keeps_the_true_reward_in_info() -> None:
         assert info["reward_true"] == pytest.approx(r_plain)
         assert r_shaped == pytest.approx(r_plain + 2.0 * plain_info["reward_ctrl"] - 0.1)
         assert info["reward_shaping_time"] == -0.1
-
-
-def test_every_tabular_config_validates() -> None:
-    for algo in ["q-learning", "sarsa", "sarsa-lambda", "n-step-sarsa", "mc-control", "value-iteration",
-                 "policy-iteration"]:
-        for world in yaml.safe_load(config.config_path(algo).read_text()):
-            assert world in WORLDS
-            load_config(world, algo, [])

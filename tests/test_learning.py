@@ -14,7 +14,8 @@ import tasks
 from tests.conftest import ROOT
 from zoo import runs
 from zoo.envs import make_vec_env
-from zoo.evaluate import evaluate_run, load_model
+from zoo.evaluate import load_model
+from zoo.train import evaluate_run
 from zoo.train import train
 
 FETCH_REACH_STEPS = 4_000  # the shipped config solves FetchReach by ~3,000 steps

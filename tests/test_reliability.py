@@ -17,7 +17,7 @@ import pytest
 from tests.conftest import ROOT, assert_one_line_error, run_zoo
 from zoo import checkpoint
 from zoo.errors import ZooError
-from zoo.evaluate import evaluate_run
+from zoo.train import evaluate_run
 
 CARTPOLE = ["cartpole", "--steps", "16384", "--set", "checkpoint_freq=4096", "--set", "eval_freq=2048"]
 

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import csv
 import os
+import shlex
 import signal
 import subprocess
 import sys
@@ -17,8 +19,8 @@ from optuna.trial import TrialState
 
 from tests.conftest import ROOT, listening_addresses, run_zoo, wait_http
 from tests.postgres import PASSWORD, postgres_server
-from zoo import config, spaces
-from zoo.algos import get_algo
+from zoo import config, schema, spaces
+from zoo.algos import ALGOS, get_algo
 from zoo.tune import TuneSpec, open_study, tune
 
 # a PPO sample close to the shipped CartPole config, in the search space's own parameter names
@@ -30,17 +32,18 @@ BASE_TASK = {"ppo": "cartpole", "a2c": "cartpole", "trpo": "cartpole", "dqn": "c
              "td3": "half-cheetah", "crossq": "half-cheetah"}
 
 
-@pytest.mark.parametrize("algo", sorted(spaces.SPACES))
+@pytest.mark.parametrize("algo", sorted(a.name for a in ALGOS.values() if a.space))
 def test_every_search_space_samples_valid_configs(algo: str) -> None:
     task = BASE_TASK[algo]
     goal = task.startswith("fetch")
     block = yaml.safe_load(config.block_path(task, algo).read_text())[task]
     study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=0))
-    described = {line.split(":")[0] for line in spaces.describe(algo, goal)}
+    space = get_algo(algo).search_space()
+    described = {line.split(":")[0] for line in spaces.describe(space, goal)}
     for _ in range(30):
         trial = study.ask()
-        sampled = spaces.SPACES[algo](trial, block.get("n_envs", 1), goal)
-        config.validate(config.merge(block, sampled), get_algo(algo), f"{algo} sample")
+        sampled = space(trial, block.get("n_envs", 1), goal)
+        schema.validate(config.merge(block, sampled), get_algo(algo), f"{algo} sample")
         assert set(trial.params) <= described  # every sampled parameter is in the description
         study.tell(trial, 0.0)
 
@@ -65,6 +68,18 @@ def test_study_completes_resumes_and_exports_a_config_that_trains(tmp_path: Path
     rows = (folder / "trials.csv").read_text().splitlines()
     assert len(rows) == 1 + 3
 
+    # a trial's run folder names the zoo train command that retrains it, and that command does
+    trial_run = sorted((folder / "trials" / "cartpole" / "ppo").iterdir())[0]
+    command = shlex.split((trial_run / "command.txt").read_text())
+    assert command[:3] == ["zoo", "train", "cartpole"] and "--config" in command, command
+    retrained = run_zoo(*command[1:], "--quiet")
+    assert retrained.returncode == 0, retrained.stderr
+    rerun = Path(retrained.stdout.strip().splitlines()[-1])
+    assert rerun != trial_run
+    for name in ("config.yml", "evaluations.csv"):
+        first_rows, again_rows = (_without_wall_clock(r / name) for r in (trial_run, rerun))
+        assert first_rows == again_rows, name
+
     exported = run_zoo("tune", "--export", str(folder), "--out", str(tmp_path / "best.yml"))
     assert exported.returncode == 0, exported.stderr
     block = yaml.safe_load((tmp_path / "best.yml").read_text())["cartpole"]
@@ -76,6 +91,12 @@ def test_study_completes_resumes_and_exports_a_config_that_trains(tmp_path: Path
     saved = yaml.safe_load((run / "config.yml").read_text())["hyperparams"]
     assert {k: v for k, v in saved.items() if k != "n_timesteps"} == \
            {k: v for k, v in block.items() if k != "n_timesteps"}
+
+
+def _without_wall_clock(path: Path) -> object:
+    if path.suffix == ".yml":
+        return yaml.safe_load(path.read_text())["hyperparams"]
+    return [{k: v for k, v in row.items() if k != "wall_s"} for row in csv.DictReader(path.open())]
 
 
 def _study(tmp_path: Path, name: str, trials: int, evaluations: int = 4) -> tuple[TuneSpec, optuna.Study]:

@@ -3,8 +3,6 @@ falls or stays flat over a window of evaluations. Prints a warning and appends t
 
 from __future__ import annotations
 
-import csv
-import io
 import sys
 from pathlib import Path
 
@@ -35,11 +33,7 @@ class HackingAlarm:
                        f"{true_v[0]:.2f} -> {true_v[-1]:.2f}")
             self.alerts.append({"timesteps": step, "shaped_return": round(shaped, 4),
                                 "true_return": round(true, 4), "message": message})
-            buf = io.StringIO()
-            writer = csv.DictWriter(buf, fieldnames=list(self.alerts[0]))
-            writer.writeheader()
-            writer.writerows(self.alerts)
-            runs.write_text(self.run / ALERTS, buf.getvalue())
+            runs.write_csv(self.run / ALERTS, self.alerts)
             if len(self.alerts) == 1:  # one line on the terminal; every firing goes to alerts.csv
                 print(f"warning: {message} (step {step:,d}; further alerts in {self.run / ALERTS})",
                       file=sys.stderr, flush=True)

@@ -1,4 +1,5 @@
-"""Lookup tables from the names a config may use to the SB3 classes they mean.
+"""The one algorithm registry, and lookup tables from the names a config may use to the classes
+they mean.
 
 Configs are data: every name resolves through one of these tables, never through ``eval`` or an
 import of a dotted path taken from user input.
@@ -9,6 +10,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 from gymnasium import spaces
 
@@ -30,9 +32,14 @@ def _contrib() -> object:
     return sb3_contrib
 
 
+def _tabular() -> object:
+    from zoo import tabular
+
+    return tabular
+
+
 BACKENDS = ("sb3", "sbx")
-# SBX (JAX) re-implements these; its classes keep SB3's names and constructor arguments
-SBX_ALGOS = ("ppo", "dqn", "sac", "td3", "ddpg", "tqc", "crossq")
+DEEP, TABULAR = "deep", "tabular"
 
 
 def _jax_cache() -> None:
@@ -56,23 +63,50 @@ def _sbx() -> object:
 
 @dataclass(frozen=True)
 class Algo:
-    """An algorithm users can name: where its class lives and which action spaces it handles."""
+    """An algorithm users can name, and everything the suite asks about it.
+
+    :param kind: ``deep`` (an SB3 class, trained by ``zoo.learners.sb3``) or ``tabular`` (a NumPy
+        learner or solver of ``zoo.tabular``, trained by ``zoo.learners.tabular``).
+    :param package: where the class (``deep``) or the function (``tabular``) named ``cls`` lives.
+    :param backends: the ``backend:`` values it trains with (``sbx``: SBX re-implements it in JAX).
+    :param space: the Optuna search space, a function of ``zoo.spaces``; None: ``zoo tune`` has none.
+    :param solver: a tabular planner that reads the MDP's model instead of sampling episodes.
+    """
 
     name: str
+    kind: str
     package: Callable[[], object]
     cls: str
     action_spaces: tuple[type[spaces.Space], ...]
-    off_policy: bool
+    off_policy: bool = False
+    backends: tuple[str, ...] = ("sb3",)
+    space: str | None = None
+    solver: bool = False
 
-    def load_class(self, backend: str = "sb3") -> type:
-        """The algorithm class, imported lazily (torch and SB3 are slow to import) from the fixed
-        package of this table entry, or from SBX for ``backend="sbx"``."""
+    @property
+    def tabular(self) -> bool:
+        return self.kind == TABULAR
+
+    def load_class(self, backend: str = "sb3") -> Any:
+        """The class (a function for tabular algorithms), imported lazily (torch and SB3 are slow to
+        import) from the fixed package of this entry, or from SBX for ``backend="sbx"``."""
         if backend == "sbx":
-            if self.name not in SBX_ALGOS:
+            if "sbx" not in self.backends:
                 raise ZooError(f"SBX has no {self.name}; with backend: sbx use one of "
-                               f"{', '.join(SBX_ALGOS)}, or set backend: sb3")
+                               f"{', '.join(a.name for a in ALGOS.values() if 'sbx' in a.backends)}, "
+                               f"or set backend: sb3")
             return getattr(_sbx(), self.cls)
         return getattr(self.package(), self.cls)
+
+    def search_space(self) -> Callable[..., dict[str, Any]]:
+        """The Optuna sampling function of ``zoo.spaces`` for this algorithm."""
+        if self.space is None:
+            tunable = ", ".join(a.name for a in ALGOS.values() if a.space)
+            raise ZooError(f"zoo tune has no search space for {self.name} ({self.kind}); "
+                           f"it tunes: {tunable}")
+        from zoo import spaces as search
+
+        return getattr(search, self.space)
 
     def accepts(self, action_space: spaces.Space) -> bool:
         return isinstance(action_space, self.action_spaces)
@@ -80,33 +114,38 @@ class Algo:
 
 _CONTINUOUS = (spaces.Box,)
 _DISCRETE = (spaces.Discrete,)
+_BOTH = ("sb3", "sbx")
 
 ALGOS: dict[str, Algo] = {a.name: a for a in [
-    Algo("ppo", _sb3, "PPO", _ON_POLICY_SPACES, off_policy=False),
-    Algo("a2c", _sb3, "A2C", _ON_POLICY_SPACES, off_policy=False),
-    Algo("trpo", _contrib, "TRPO", _ON_POLICY_SPACES, off_policy=False),
-    Algo("dqn", _sb3, "DQN", _DISCRETE, off_policy=True),
-    Algo("qrdqn", _contrib, "QRDQN", _DISCRETE, off_policy=True),
-    Algo("sac", _sb3, "SAC", _CONTINUOUS, off_policy=True),
-    Algo("td3", _sb3, "TD3", _CONTINUOUS, off_policy=True),
-    Algo("ddpg", _sb3, "DDPG", _CONTINUOUS, off_policy=True),
-    Algo("tqc", _contrib, "TQC", _CONTINUOUS, off_policy=True),
-    Algo("crossq", _contrib, "CrossQ", _CONTINUOUS, off_policy=True),
+    Algo("ppo", DEEP, _sb3, "PPO", _ON_POLICY_SPACES, backends=_BOTH, space="ppo"),
+    Algo("a2c", DEEP, _sb3, "A2C", _ON_POLICY_SPACES, space="a2c"),
+    Algo("trpo", DEEP, _contrib, "TRPO", _ON_POLICY_SPACES, space="trpo"),
+    Algo("dqn", DEEP, _sb3, "DQN", _DISCRETE, off_policy=True, backends=_BOTH, space="dqn"),
+    Algo("qrdqn", DEEP, _contrib, "QRDQN", _DISCRETE, off_policy=True, space="qrdqn"),
+    Algo("sac", DEEP, _sb3, "SAC", _CONTINUOUS, off_policy=True, backends=_BOTH, space="sac"),
+    Algo("td3", DEEP, _sb3, "TD3", _CONTINUOUS, off_policy=True, backends=_BOTH, space="td3"),
+    Algo("ddpg", DEEP, _sb3, "DDPG", _CONTINUOUS, off_policy=True, backends=_BOTH, space="ddpg"),
+    Algo("tqc", DEEP, _contrib, "TQC", _CONTINUOUS, off_policy=True, backends=_BOTH, space="tqc"),
+    Algo("crossq", DEEP, _contrib, "CrossQ", _CONTINUOUS, off_policy=True, backends=_BOTH,
+         space="crossq"),
+    # the seeds' tabular methods, on the grid worlds (an MDP with P and R arrays)
+    Algo("value-iteration", TABULAR, _tabular, "value_iteration", _DISCRETE, backends=(), solver=True),
+    Algo("policy-iteration", TABULAR, _tabular, "policy_iteration", _DISCRETE, backends=(), solver=True),
+    Algo("q-learning", TABULAR, _tabular, "q_learning", _DISCRETE, backends=()),
+    Algo("sarsa", TABULAR, _tabular, "sarsa", _DISCRETE, backends=()),
+    Algo("sarsa-lambda", TABULAR, _tabular, "sarsa_lambda", _DISCRETE, backends=()),
+    Algo("n-step-sarsa", TABULAR, _tabular, "n_step_sarsa", _DISCRETE, backends=()),
+    Algo("mc-control", TABULAR, _tabular, "mc_control", _DISCRETE, backends=()),
 ]}
 
 
-TABULAR_NAMES = ("value-iteration", "policy-iteration", "q-learning", "sarsa", "sarsa-lambda",
-                 "n-step-sarsa", "mc-control")
-
-
 def get_algo(name: str) -> Algo:
-    """Look an SB3 algorithm up by its lower-case name."""
+    """Look an algorithm up by its lower-case name."""
     try:
         return ALGOS[name.lower()]
     except KeyError:
-        every = [*ALGOS, *TABULAR_NAMES]
-        raise ZooError(f"unknown algorithm {name!r}{nearest(name, every)}; "
-                       f"choose one of: {', '.join(every)}") from None
+        raise ZooError(f"unknown algorithm {name!r}{nearest(name, ALGOS)}; "
+                       f"choose one of: {', '.join(ALGOS)}") from None
 
 
 def activation(name: str, backend: str = "sb3") -> object:

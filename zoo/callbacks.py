@@ -3,10 +3,7 @@
 from __future__ import annotations
 
 import csv
-import io
 import math
-import subprocess
-import sys
 import time
 from collections import defaultdict, deque
 from collections.abc import Callable
@@ -18,10 +15,11 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecEnv, sync_envs_normalization
 from tqdm import tqdm
 
-from zoo import runs
+from zoo import checkpoint, runs
 from zoo.alarm import HackingAlarm
 from zoo.errors import Diverged
-from zoo.evaluate import EvalResult, evaluate
+from zoo.evaluate import evaluate
+from zoo.results import EvalResult
 
 EVAL_COLUMNS = ("timesteps", "mean_return", "std_return", "success_rate", "episodes", "wall_s",
                 "shaped_return")
@@ -54,17 +52,6 @@ class Progress(BaseCallback):
         """Print a line above the bar without breaking it (nothing when the bar is disabled)."""
         if not self.disable:
             tqdm.write(line)
-
-
-def save_model(model, run: Path, name: str = runs.MODEL) -> None:
-    """Save the model and, beside it, the normalisation statistics it acts with, atomically: the best
-    model keeps those of the moment it was best (training goes on updating them)."""
-    with runs.atomic_path(run / name) as tmp, tmp.open("wb") as fh:
-        model.save(fh)
-    venv = model.get_vec_normalize_env()
-    if venv is not None:
-        with runs.atomic_path(runs.stats_file(run, name)) as tmp:
-            venv.save(str(tmp))
 
 
 class ShapedReturns(BaseCallback):
@@ -182,7 +169,7 @@ class Evaluation(BaseCallback):
         score = (result.success_rate if has_success else 0.0, result.mean)
         if self.best is None or score > self.best:
             self.best = score
-            save_model(self.model, self.run, runs.BEST_MODEL)
+            checkpoint.save_model(self.model, self.run, runs.BEST_MODEL)
         self.logger.record("eval/mean_return", result.mean)
         if has_success:
             self.logger.record("eval/success_rate", result.success_rate)
@@ -193,11 +180,7 @@ class Evaluation(BaseCallback):
         return result
 
     def _write_csv(self) -> None:
-        buf = io.StringIO()
-        writer = csv.DictWriter(buf, fieldnames=EVAL_COLUMNS)
-        writer.writeheader()
-        writer.writerows(self.rows)
-        runs.write_text(self.run / runs.EVALUATIONS, buf.getvalue())
+        runs.write_csv(self.run / runs.EVALUATIONS, self.rows, EVAL_COLUMNS)
 
 
 class Checkpoint(BaseCallback):
@@ -218,11 +201,9 @@ class Checkpoint(BaseCallback):
         return True
 
     def save(self) -> Path:
-        from zoo import checkpoint
-
         self.last, self.last_time = self.num_timesteps, time.monotonic()
         path = checkpoint.save(self.run, self.model, self.evaluation.state())
-        save_model(self.model, self.run)
+        checkpoint.save_model(self.model, self.run)
         return path
 
 
@@ -256,63 +237,3 @@ class DivergenceGuard(BaseCallback):
 
                 if not all(np.all(np.isfinite(np.asarray(leaf))) for leaf in tree_util.tree_leaves(params)):
                     raise Diverged(f"non-finite parameter in {name} at step {self.num_timesteps}")
-
-
-class RecordEvery(BaseCallback):
-    """Every ``every`` steps, record one deterministic evaluation episode to
-    ``rollouts/train-step-<N>.rrd``, tagged with its training step, to watch a policy improve.
-
-    Rendering and logging an episode costs milliseconds per step, far more than a training step
-    of a small policy, so the episode is recorded by a separate process from a snapshot of the
-    model: training pays only for the snapshot. Recordings fall strictly before the end of
-    training, where nothing would be left to overlap them with; ``zoo record RUN`` records the
-    final policy.
-    """
-
-    def __init__(self, run: Path, every: int, seed: int) -> None:
-        super().__init__()
-        self.run, self.every, self.seed = run, every, seed
-        self.last = 0
-        self.seconds = 0.0
-        self.workers: list[tuple[subprocess.Popen, Path]] = []
-
-    def _on_step(self) -> bool:
-        if self.num_timesteps - self.last >= self.every and self.num_timesteps < self.model._total_timesteps:
-            self.last = self.num_timesteps
-            self.record()
-        return True
-
-    def record(self) -> None:
-        start = time.monotonic()
-        folder = self.run / "rollouts"
-        folder.mkdir(exist_ok=True)
-        step = self.num_timesteps
-        snapshot = folder / f".snapshot-{step}.zip"
-        with snapshot.open("wb") as fh:
-            self.model.save(fh)
-        cmd = [sys.executable, "-m", "zoo.record", str(self.run), str(snapshot),
-               str(folder / f"train-step-{step}.rrd"), str(step), str(self.seed + step)]
-        venv = self.model.get_vec_normalize_env()
-        if venv is not None:  # the recording normalises with the statistics of this moment
-            venv.save(str(snapshot.with_suffix(".pkl")))
-            cmd.append(str(snapshot.with_suffix(".pkl")))
-        log = (folder / f".record-{step}.log").open("w")
-        self.workers.append((subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT,
-                                              start_new_session=True), folder / log.name))
-        log.close()
-        self.seconds += time.monotonic() - start
-
-    def _on_training_end(self) -> None:
-        self.wait()
-
-    def wait(self) -> None:
-        """Wait for every recording process; a failed one is reported, never fatal to training."""
-        start = time.monotonic()
-        for proc, log in self.workers:
-            if proc.wait() != 0:
-                tail = log.read_text().strip().splitlines()[-1:] if log.exists() else []
-                print(f"warning: recording {log.name} failed: {' '.join(tail)}", file=sys.stderr)
-            else:
-                log.unlink(missing_ok=True)
-        self.workers.clear()
-        self.seconds += time.monotonic() - start

@@ -87,6 +87,22 @@ def latest(run: Path) -> Path | None:
     return path if (path / "model.zip").is_file() and (path / "state.json").is_file() else None
 
 
+def step_of(path: Path) -> int:
+    """The step a checkpoint folder (``step-<N>``) was written at."""
+    return int(path.name.split("-")[1])
+
+
+def save_model(model: BaseAlgorithm, run: Path, name: str = runs.MODEL) -> None:
+    """Save the model and, beside it, the normalisation statistics it acts with, atomically: the best
+    model keeps those of the moment it was best (training goes on updating them)."""
+    with runs.atomic_path(run / name) as tmp, tmp.open("wb") as fh:
+        model.save(fh)
+    venv = model.get_vec_normalize_env()
+    if venv is not None:
+        with runs.atomic_path(runs.stats_file(run, name)) as tmp:
+            venv.save(str(tmp))
+
+
 def save(run: Path, model: BaseAlgorithm, state: dict[str, Any]) -> Path:
     """Write a checkpoint of ``model`` at its current step; ENOSPC keeps the previous one intact."""
     folder = run / FOLDER
@@ -117,7 +133,7 @@ def save(run: Path, model: BaseAlgorithm, state: dict[str, Any]) -> Path:
             raise ZooError(f"disk full while writing checkpoint {final}; {kept}: free space, then "
                            f"resume with: zoo train --resume {run}") from None
         raise
-    for old in sorted(folder.glob("step-*"), key=lambda p: int(p.name.split("-")[1]))[:-KEEP]:
+    for old in sorted(folder.glob("step-*"), key=step_of)[:-KEEP]:
         shutil.rmtree(old, ignore_errors=True)
     return final
 

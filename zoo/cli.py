@@ -149,7 +149,7 @@ def _train(args: argparse.Namespace) -> int:
                  if getattr(args, f)]
         if extra or args.overrides:
             raise ZooError(f"--resume continues a run as it was configured; drop {', '.join(extra) or '--set'}")
-        result = resume(args.resume, quiet=args.quiet)
+        result = resume(args.resume, quiet=args.quiet, command=["zoo", *args.argv])
         if result.final is not None:
             print(f"final: {result.final.line()} at {result.steps:,d} steps")
         print(result.run)
@@ -159,7 +159,7 @@ def _train(args: argparse.Namespace) -> int:
     overrides = args.overrides + ([f"record_every={args.record_every}"] if args.record_every is not None else [])
     overrides += [f"{key}={getattr(args, key)}" for key in ("device", "backend") if getattr(args, key)]
     result = train(args.task, args.algo, args.steps, args.seed, args.runs_dir, overrides,
-                   quiet=args.quiet, argv=["zoo", *sys.argv[1:]], config_file=args.config)
+                   quiet=args.quiet, command=["zoo", *args.argv], config_file=args.config)
     if result.final is not None:
         print(f"final: {result.final.line()} at {result.steps:,d} steps")
     print(result.run)
@@ -168,7 +168,7 @@ def _train(args: argparse.Namespace) -> int:
 
 def _eval(args: argparse.Namespace) -> int:
     from zoo import runs
-    from zoo.evaluate import evaluate_run
+    from zoo.train import evaluate_run
 
     result = evaluate_run(args.run, args.episodes, runs.BEST_MODEL if args.best else runs.MODEL, args.seed)
     print(result.line())
@@ -214,8 +214,7 @@ def _tune(args: argparse.Namespace) -> int:
         from zoo import spaces
         from zoo.algos import get_algo
 
-        get_algo(args.describe)
-        print("\n".join(spaces.describe(args.describe.lower(), goal=True)))
+        print("\n".join(spaces.describe(get_algo(args.describe).search_space(), goal=True)))
         return 0
     if args.export:
         from zoo.tune_report import export
@@ -262,6 +261,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     # KeyboardInterrupt handler of its own.
     signal.signal(signal.SIGINT, signal.default_int_handler)
     args = build_parser().parse_args(argv)
+    args.argv = list(argv) if argv is not None else sys.argv[1:]  # command.txt: what reproduces the run
     from zoo.errors import KNOWN_ERRORS
 
     try:

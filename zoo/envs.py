@@ -18,7 +18,7 @@ from stable_baselines3.common.vec_env import (
 from tasks import Task
 from tasks._gym import TrueReward
 from tasks.shaping import Shaped
-from zoo.config import Hyperparams, NormalizeKwargs
+from zoo.schema import Hyperparams, NormalizeKwargs
 
 
 def _monitor(env: gym.Env) -> gym.Env:

@@ -16,7 +16,7 @@ from stable_baselines3.common.vec_env import VecEnv
 
 from tasks import Task
 from zoo.algos import Algo, activation, replay_buffer
-from zoo.config import Hyperparams, algo_kwargs, cadence
+from zoo.schema import Hyperparams, algo_kwargs, cadence
 from zoo.errors import ZooError
 
 SCHEDULES = ("learning_rate", "clip_range", "clip_range_vf")

@@ -5,10 +5,15 @@ Entity paths: ``camera/rgb``, ``agent/frames`` (Atari: what the policy sees), ``
 ``policy/action``, ``env/obs``, ``reward/true``, ``reward/shaped`` (what the agent was given),
 ``reward/<term>``, ``episode/return``, ``episode/success``. Timelines: ``step`` (within the
 recording), ``episode``, and ``train_step`` for episodes recorded during training.
+
+``RecordEvery`` (the ``record_every`` callback) and the worker it starts (``python -m zoo.record``,
+``_record_snapshot``) live together here: they share the worker's command-line protocol.
 """
 
 from __future__ import annotations
 
+import subprocess
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,6 +22,7 @@ from typing import Any
 import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
+from stable_baselines3.common.callbacks import BaseCallback
 
 import tasks
 from tasks._gym import fast_offscreen
@@ -164,8 +170,68 @@ def record_run(run: Path, episodes: int, out: Path | None = None,
         raise ZooError(f"--out {out}: a recording file must end in .rrd")
     if not out.parent.is_dir():
         raise ZooError(f"--out {out}: folder {out.parent} does not exist")
-    return record_episodes(model, spec.task, spec.hyperparams, out, episodes, spec.seed + 30_000,
+    return record_episodes(model, spec.task, spec.hyperparams, out, episodes, spec.seed + runs.RECORD_SEED,
                            stats if spec.hyperparams.normalize else None, size=size)
+
+
+class RecordEvery(BaseCallback):
+    """Every ``every`` steps, record one deterministic evaluation episode to
+    ``rollouts/train-step-<N>.rrd``, tagged with its training step, to watch a policy improve.
+
+    Rendering and logging an episode costs milliseconds per step, far more than a training step
+    of a small policy, so the episode is recorded by a separate process from a snapshot of the
+    model: training pays only for the snapshot. Recordings fall strictly before the end of
+    training, where nothing would be left to overlap them with; ``zoo record RUN`` records the
+    final policy.
+    """
+
+    def __init__(self, run: Path, every: int, seed: int) -> None:
+        super().__init__()
+        self.run, self.every, self.seed = run, every, seed
+        self.last = 0
+        self.seconds = 0.0
+        self.workers: list[tuple[subprocess.Popen, Path]] = []
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps - self.last >= self.every and self.num_timesteps < self.model._total_timesteps:
+            self.last = self.num_timesteps
+            self.record()
+        return True
+
+    def record(self) -> None:
+        start = time.monotonic()
+        folder = self.run / "rollouts"
+        folder.mkdir(exist_ok=True)
+        step = self.num_timesteps
+        snapshot = folder / f".snapshot-{step}.zip"
+        with snapshot.open("wb") as fh:
+            self.model.save(fh)
+        cmd = [sys.executable, "-m", "zoo.record", str(self.run), str(snapshot),
+               str(folder / f"train-step-{step}.rrd"), str(step), str(self.seed + step)]
+        venv = self.model.get_vec_normalize_env()
+        if venv is not None:  # the recording normalises with the statistics of this moment
+            venv.save(str(snapshot.with_suffix(".pkl")))
+            cmd.append(str(snapshot.with_suffix(".pkl")))
+        log = (folder / f".record-{step}.log").open("w")
+        self.workers.append((subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT,
+                                              start_new_session=True), folder / log.name))
+        log.close()
+        self.seconds += time.monotonic() - start
+
+    def _on_training_end(self) -> None:
+        self.wait()
+
+    def wait(self) -> None:
+        """Wait for every recording process; a failed one is reported, never fatal to training."""
+        start = time.monotonic()
+        for proc, log in self.workers:
+            if proc.wait() != 0:
+                tail = log.read_text().strip().splitlines()[-1:] if log.exists() else []
+                print(f"warning: recording {log.name} failed: {' '.join(tail)}", file=sys.stderr)
+            else:
+                log.unlink(missing_ok=True)
+        self.workers.clear()
+        self.seconds += time.monotonic() - start
 
 
 def _record_snapshot(argv: list[str]) -> None:
@@ -188,6 +254,4 @@ def _record_snapshot(argv: list[str]) -> None:
 
 
 if __name__ == "__main__":
-    import sys
-
     _record_snapshot(sys.argv[1:])

@@ -2,7 +2,8 @@
 
 ``runs/<task>/<algo>/<timestamp>-s<seed>/`` holds ``config.yml`` (the resolved config),
 ``command.txt``, ``meta.yml`` (seed, package versions, device), ``model.zip``, ``best_model.zip``,
-``vecnormalize.pkl`` and ``best_vecnormalize.pkl`` where used, ``checkpoints/``, ``evaluations.csv`` and ``tb/`` (TensorBoard).
+``vecnormalize.pkl`` and ``best_vecnormalize.pkl`` where used, ``checkpoints/``, ``evaluations.csv``,
+``status.yml`` and ``tb/`` (TensorBoard); a tabular run holds ``q_table.npy`` instead of the models.
 Every file is written under a temporary name and renamed into place, so a kill never leaves a
 half-written file.
 """
@@ -10,12 +11,13 @@ half-written file.
 from __future__ import annotations
 
 import contextlib
+import csv
+import io
 import os
 import platform
 import shlex
-import sys
 import time
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -23,9 +25,11 @@ from typing import Any
 
 import yaml
 
-from zoo.algos import TABULAR_NAMES, get_algo
-from zoo.config import SUITE_KEYS, Hyperparams, read_yaml, validate
+from zoo import schema
+from zoo.algos import get_algo
+from zoo.config import read_yaml
 from zoo.errors import ZooError
+from zoo.schema import Hyperparams, TabularHyperparams
 
 CONFIG = "config.yml"
 MODEL = "model.zip"
@@ -33,6 +37,16 @@ BEST_MODEL = "best_model.zip"
 VECNORMALIZE = "vecnormalize.pkl"
 BEST_VECNORMALIZE = "best_vecnormalize.pkl"  # the statistics best_model.zip was evaluated with
 EVALUATIONS = "evaluations.csv"
+STATUS = "status.yml"  # finished | interrupted | diverged, with the step reached
+COMMAND = "command.txt"
+META = "meta.yml"
+# Each env a run makes is seeded from the run's seed plus its own offset, so that no two of them
+# play the same episodes: training envs use the seed itself.
+EVAL_SEED = 10_000  # the periodic evaluations during training
+FRESH_SEED = 20_000  # zoo eval, and the evaluations of a tabular run
+RECORD_SEED = 30_000  # zoo record
+RECORD_EVERY_SEED = 40_000  # --record-every's episodes during training (plus the step)
+RECORD_EVAL_SEED = 100_000  # bench-learn's fresh evaluation for a validation record
 PACKAGES = ("robot-zoo", "stable-baselines3", "sb3-contrib", "torch", "gymnasium",
             "gymnasium-robotics", "mujoco", "dm-control", "shimmy", "ale-py", "numpy", "sbx-rl", "jax")
 
@@ -64,6 +78,25 @@ def write_yaml(path: Path, data: Any) -> None:
     write_text(path, yaml.safe_dump(data, sort_keys=False))
 
 
+def write_csv(path: Path, rows: Sequence[dict[str, Any]], columns: Iterable[str] | None = None) -> None:
+    """Rows as CSV with a header (``columns``, else the first row's keys), atomically."""
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=list(columns if columns is not None else rows[0]))
+    writer.writeheader()
+    writer.writerows(rows)
+    write_text(path, buf.getvalue())
+
+
+def write_status(run: Path, status: str, steps: int) -> None:
+    write_yaml(run / STATUS, {"status": status, "steps": int(steps)})
+
+
+def read_status(run: Path) -> dict[str, Any]:
+    """``status.yml`` as a mapping; empty when the run has none (it was killed, or is running)."""
+    data = read_yaml(run / STATUS) if (run / STATUS).is_file() else {}
+    return data if isinstance(data, dict) else {}
+
+
 @dataclass(frozen=True)
 class RunSpec:
     """What a run folder says about how its run was made."""
@@ -72,7 +105,7 @@ class RunSpec:
     task: str
     algo: str
     seed: int
-    hyperparams: Hyperparams
+    hyperparams: Hyperparams | TabularHyperparams
 
 
 def new_run_dir(runs_dir: Path, task: str, algo: str, seed: int) -> Path:
@@ -103,24 +136,29 @@ def package_versions() -> dict[str, str]:
     return versions
 
 
-def resolved(hp: Hyperparams) -> dict[str, Any]:
-    """The config as data: every suite setting with its value, and the algorithm keys the config
-    set (the rest are the SB3 defaults of the recorded package versions)."""
-    data = hp.model_dump(mode="json", exclude_none=True)
-    return {k: v for k, v in data.items() if k in SUITE_KEYS or k in hp.model_fields_set}
+def resolved(hp: Hyperparams | TabularHyperparams) -> dict[str, Any]:
+    """The config as data, as ``config.yml`` and validation records hold it."""
+    return hp.as_data()
 
 
-def write_run_files(spec: RunSpec, device: str, argv: list[str] | None = None) -> None:
-    """Write the resolved config, the exact command line and the environment of a new run."""
-    hp = resolved(spec.hyperparams)
+def write_run(spec: RunSpec, command: Sequence[str], device: str, backend: str) -> None:
+    """Write what every new run folder holds before training starts: the resolved config, the
+    command that reproduces the run (given by the caller: the CLI's own, or the ``zoo train``
+    command of a tuning trial) and the environment it ran in."""
     write_yaml(spec.path / CONFIG, {"task": spec.task, "algo": spec.algo, "seed": spec.seed,
-                                    "hyperparams": hp})
-    write_text(spec.path / "command.txt", shlex.join(argv if argv is not None else sys.argv) + "\n")
-    write_yaml(spec.path / "meta.yml", {
-        "seed": spec.seed, "backend": spec.hyperparams.backend, "device": device, "python": platform.python_version(),
+                                    "hyperparams": resolved(spec.hyperparams)})
+    write_text(spec.path / COMMAND, shlex.join(command) + "\n")
+    write_yaml(spec.path / META, {
+        "seed": spec.seed, "backend": backend, "device": device, "python": platform.python_version(),
         "platform": platform.platform(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
         "packages": package_versions(),
     })
+
+
+def append_command(run: Path, line: str) -> None:
+    """Add a line (``# resumed at step N: ...``) to the run's ``command.txt``."""
+    path = run / COMMAND
+    write_text(path, (path.read_text() if path.is_file() else "") + line.rstrip("\n") + "\n")
 
 
 def load_run(path: Path) -> RunSpec:
@@ -135,12 +173,6 @@ def load_run(path: Path) -> RunSpec:
         raise ZooError(f"{config_file}: not a run config (needs task, algo, seed, hyperparams)")
     if not isinstance(data["seed"], int) or isinstance(data["seed"], bool):
         raise ZooError(f"{config_file}: seed must be an integer, got {data['seed']!r}")
-    if data["algo"] in TABULAR_NAMES:
-        from zoo.tabular_run import validate as validate_tabular
-
-        hp = validate_tabular(data["hyperparams"], f"{config_file}: hyperparams")
-        return RunSpec(path=path, task=str(data["task"]), algo=str(data["algo"]), seed=data["seed"],
-                       hyperparams=hp)  # type: ignore[arg-type]
     algo = get_algo(str(data["algo"]))
-    hp = validate(data["hyperparams"], algo, f"{config_file}: hyperparams")
+    hp = schema.validate(data["hyperparams"], algo, f"{config_file}: hyperparams")
     return RunSpec(path=path, task=str(data["task"]), algo=algo.name, seed=data["seed"], hyperparams=hp)

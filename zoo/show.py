@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from zoo import runs
+from zoo.algos import get_algo
 from zoo.errors import ZooError
 
 ARROW = {"up": (0, -0.3), "right": (0.3, 0), "down": (0, 0.3), "left": (-0.3, 0)}
@@ -43,10 +44,10 @@ def _curve(ax, run: Path) -> None:
 
 
 def _grid(ax, task: str, Q: np.ndarray) -> None:
-    from tasks.grids import mdp_of
+    import tasks
     from zoo.tabular import greedy
 
-    mdp = mdp_of(task)
+    mdp = tasks.get(task).mdp()
     rows, cols = mdp.shape
     values = np.full((rows, cols), np.nan)
     pi = greedy(Q)
@@ -78,17 +79,15 @@ def show(run: Path, out: Path | None = None) -> Path:
     import matplotlib.pyplot as plt
 
     spec = runs.load_run(run)
-    from zoo.algos import TABULAR_NAMES
-
-    grid = spec.algo in TABULAR_NAMES
+    grid = get_algo(spec.algo).tabular
     fig, axes = plt.subplots(1, 2 if grid else 1, figsize=(12 if grid else 7, 4.5))
     axes = np.atleast_1d(axes)
     _curve(axes[0], run)
     axes[0].set_title(f"{spec.task} / {spec.algo}: learning curve")
     if grid:
-        from zoo.tabular_run import load_table
+        from zoo.learners import tabular
 
-        _grid(axes[1], spec.task, load_table(run))
+        _grid(axes[1], spec.task, tabular.load(spec))
     fig.tight_layout()
     out = out or run / "show.png"
     if out.suffix != ".png":

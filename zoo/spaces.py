@@ -1,6 +1,6 @@
 """Optuna search spaces: one function per algorithm, each returning ``--set``-style overrides.
 
-Each function is named for its algorithm and samples the parameters users of that algorithm tune,
+Each function is named for its algorithm (its registry entry, ``Algo.space``, names it) and samples the parameters users of that algorithm tune,
 named for what is sampled (``one_minus_gamma``, ``net_arch``), in RL Zoo's ranges. What a space
 holds is never written down beside it: ``zoo tune --describe ALGO`` prints the distributions
 Optuna itself records, and a test samples every space and validates each result as a config.
@@ -151,15 +151,10 @@ def trpo(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides:
     return params
 
 
-SPACES: dict[str, Callable[..., Overrides]] = {
-    "ppo": ppo, "a2c": a2c, "trpo": trpo, "dqn": dqn, "qrdqn": qrdqn, "sac": sac, "td3": td3,
-    "ddpg": ddpg, "tqc": tqc, "crossq": crossq,
-}
-
-
-def describe(algo: str, goal: bool = False) -> list[str]:
-    """One line per sampled parameter, from the distributions Optuna records for a dry-run trial."""
+def describe(space: Callable[..., Overrides], goal: bool = False) -> list[str]:
+    """One line per parameter ``space`` samples (an ``Algo.search_space()``), from the
+    distributions Optuna records for a dry-run trial."""
     study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=0))
     trial = study.ask()
-    SPACES[algo](trial, 1, goal)
+    space(trial, 1, goal)
     return [f"{name}: {dist}" for name, dist in trial.distributions.items()]

@@ -233,14 +233,6 @@ def mc_control(env: gym.Env, cfg: Learner, seed: int = 0, hook: Hook | None = No
     return Q
 
 
-LEARNERS: dict[str, Callable[..., np.ndarray]] = {
-    "q-learning": q_learning, "sarsa": sarsa, "sarsa-lambda": sarsa_lambda,
-    "n-step-sarsa": n_step_sarsa, "mc-control": mc_control,
-}
-SOLVERS = {"value-iteration": value_iteration, "policy-iteration": policy_iteration}
-TABULAR = (*SOLVERS, *LEARNERS)
-
-
 def rollout_return(env: gym.Env, pi: np.ndarray, seed: int = 0) -> tuple[float, int]:
     """The undiscounted true return and length of one greedy episode (the env's time limit holds)."""
     s, _ = env.reset(seed=seed)

@@ -22,12 +22,12 @@ from optuna.study import MaxTrialsCallback
 from optuna.trial import TrialState
 
 import tasks
-from zoo import config, runs, spaces
+from zoo import config, runs
 from zoo.algos import get_algo
 from zoo.errors import Diverged, ZooError
-from zoo.evaluate import EvalResult
+from zoo.results import EvalResult
 from zoo.storage import DB_SCHEMES, existing_studies, masked, open_storage
-from zoo.train import train
+from zoo.train import train, train_command
 
 DONE = (TrialState.COMPLETE, TrialState.PRUNED)
 LAST_EVALS = 2  # the objective averages the last evaluations, not the single final one
@@ -78,10 +78,14 @@ def study_dir(runs_dir: Path, name: str) -> Path:
     return runs_dir / "tune" / name
 
 
-def objective(spec: TuneSpec, runs_dir: Path, heartbeats: bool = False):
-    """The function Optuna calls once per trial."""
+def objective(spec: TuneSpec, runs_dir: Path, heartbeats: bool = False,
+              block: config.Block | None = None):
+    """The function Optuna calls once per trial. The task's block is read once per study
+    (``block``); each trial resolves its sample over it."""
     task = tasks.get(spec.task)
-    base = config.load(spec.task, spec.algo)
+    block = block or config.block(spec.task, spec.algo)
+    base = block.resolve().hyperparams
+    space = block.algo.search_space()
     steps = spec.steps or base.n_timesteps
     eval_freq = max(1, steps // spec.evaluations)
 
@@ -90,10 +94,15 @@ def objective(spec: TuneSpec, runs_dir: Path, heartbeats: bool = False):
             trial.set_user_attr("reason", "not needed: the study has its trials")
             trial.study.stop()
             raise Surplus
-        sampled = spaces.SPACES[spec.algo](trial, base.n_envs, task.goal_conditioned)
+        sampled = space(trial, base.n_envs, task.goal_conditioned)
+        cfg = block.resolve(updates=config.merge(sampled, {"n_timesteps": steps, "eval_freq": eval_freq}))
+        trained = runs.resolved(cfg.hyperparams)
         # exported as the shipped block with the sampled values: the full budget, not the trial's
-        trial.set_user_attr("config", runs.resolved(config.load(spec.task, spec.algo, updates=sampled)))
-        updates = config.merge(sampled, {"n_timesteps": steps, "eval_freq": eval_freq})
+        trial.set_user_attr("config", {**trained, "n_timesteps": base.n_timesteps, "eval_freq": base.eval_freq})
+        folder = study_dir(runs_dir, trial.study.study_name) / "trials"
+        folder.mkdir(parents=True, exist_ok=True)
+        trial_file = folder / f"trial-{trial.number}.yml"  # what each seed's command.txt retrains
+        runs.write_yaml(trial_file, {spec.task: trained})
         trial.set_user_attr("worker", f"{socket.gethostname()}:{os.getpid()}")
         start, scores = time.monotonic(), []
         for k in range(spec.seeds):
@@ -111,9 +120,9 @@ def objective(spec: TuneSpec, runs_dir: Path, heartbeats: bool = False):
                         raise optuna.TrialPruned(f"pruned at step {step} with {value:.3f}")
 
             try:
-                result = train(spec.task, spec.algo, seed=k, updates=updates, quiet=True,
-                               runs_dir=study_dir(runs_dir, trial.study.study_name) / "trials",
-                               on_eval=report)
+                command = train_command(spec.task, spec.algo, k, folder, config_file=trial_file)
+                result = train(spec.task, spec.algo, seed=k, resolved=cfg, quiet=True, runs_dir=folder,
+                               on_eval=report, command=command)
             except Diverged as exc:
                 reason = f"diverged: NaN or inf in training ({str(exc).splitlines()[0][:160]})"
                 trial.set_user_attr("reason", reason)
@@ -203,10 +212,10 @@ def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
          storage_url: str | None = None, resume: bool = False, timeout: float | None = None,
          heartbeat: int = 60, seed: int | None = None) -> optuna.Study:
     """Run trials until the study holds ``spec.trials`` complete-or-pruned ones (or ``timeout``)."""
-    get_algo(spec.algo)
-    if spec.algo not in spaces.SPACES:
-        raise ZooError(f"no search space for {spec.algo}; choose one of {', '.join(spaces.SPACES)}")
-    config.load(spec.task, spec.algo)  # a task without a config for the algorithm fails here
+    algo = get_algo(spec.algo)
+    algo.search_space()  # an algorithm without one (the tabular ones) fails here, in one line
+    block = config.block(spec.task, algo)  # so does a task without a config for the algorithm
+    block.resolve()
     if spec.metric == "success" and not tasks.get(spec.task).success:
         raise ZooError(f"{spec.task} has no success signal; use --metric return")
     optuna.logging.set_verbosity(optuna.logging.WARNING)
@@ -215,6 +224,6 @@ def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
     remaining = spec.trials - done_count(study)
     if remaining > 0:
         heartbeats = storage_url is not None and storage_url.startswith(DB_SCHEMES)
-        study.optimize(objective(spec, runs_dir, heartbeats), timeout=timeout, gc_after_trial=True, catch=(Surplus,),
+        study.optimize(objective(spec, runs_dir, heartbeats, block), timeout=timeout, gc_after_trial=True, catch=(Surplus,),
                        callbacks=[MaxTrialsCallback(spec.trials, states=DONE), print_trial])
     return study

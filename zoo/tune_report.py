@@ -3,8 +3,6 @@ exported as a config block that ``zoo train --config`` (or ``hyperparams/<algo>.
 
 from __future__ import annotations
 
-import csv
-import io
 import warnings
 from pathlib import Path
 
@@ -21,9 +19,7 @@ def write_trials_csv(study: optuna.Study, path: Path) -> None:
     n_values = len(study.directions)
     fields = ["number", "state", *[f"value_{i}" if n_values > 1 else "value" for i in range(n_values)],
               "duration_s", *params, "reason"]
-    buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=fields)
-    writer.writeheader()
+    rows = []
     for t in trials:
         values = t.values or [None] * n_values
         row = {"number": t.number, "state": t.state.name,
@@ -31,8 +27,8 @@ def write_trials_csv(study: optuna.Study, path: Path) -> None:
                "reason": t.user_attrs.get("reason", "")}
         row.update({fields[2 + i]: v for i, v in enumerate(values)})
         row.update({k: t.params.get(k, "") for k in params})
-        writer.writerow(row)
-    runs.write_text(path, buf.getvalue())
+        rows.append(row)
+    runs.write_csv(path, rows, fields)
 
 
 def write_plots(study: optuna.Study, folder: Path) -> list[Path]:

@@ -29,4 +29,5 @@ def _builder(name: str) -> Callable[..., gym.Env]:
 
 for _name, _factory in WORLDS.items():
     register(Task(name=_name, family="grid", env_id=f"tabular:{_name}", default_algo="q-learning",
-                  builder=_builder(_name), description=(_factory.__doc__ or "").splitlines()[0]))
+                  builder=_builder(_name), description=(_factory.__doc__ or "").splitlines()[0],
+                  mdp=_factory))

@@ -1,0 +1,58 @@
+"""make_vec_env: the true reward under shaping, frozen statistics for evaluation, seeding."""
+
+from __future__ import annotations
+
+import numpy as np
+
+import tasks
+from zoo import config
+from zoo.envs import make_vec_env
+
+
+def _rollout(env, steps: int = 30) -> tuple[list, list]:
+    obs, rewards, infos = [env.reset()], [], []
+    for _ in range(steps):
+        o, r, _, info = env.step(np.stack([env.action_space.sample() for _ in range(env.num_envs)]))
+        obs.append(o)
+        rewards.append(r)
+        infos.extend(info)
+    return obs, infos
+
+
+def test_shaping_changes_what_the_agent_gets_and_never_the_true_reward() -> None:
+    task = tasks.get("half-cheetah")
+    plain = config.load(task.name, "sac", ["n_envs=1"])
+    shaped = config.load(task.name, "sac", ["n_envs=1", "shaping={time_penalty: 0.5}"])
+    envs = [make_vec_env(task, hp, seed=3) for hp in (plain, shaped)]
+    for env in envs:
+        env.action_space.seed(0)
+    (_, plain_infos), (_, shaped_infos) = (_rollout(env) for env in envs)
+    assert [i["reward_true"] for i in shaped_infos] == [i["reward_true"] for i in plain_infos]
+    for env in envs:
+        env.close()
+
+
+def test_evaluation_envs_use_saved_statistics_frozen_and_never_normalise_reward(tmp_path) -> None:
+    task = tasks.get("inverted-pendulum")
+    hp = config.load(task.name, "ppo")
+    train_env = make_vec_env(task, hp, seed=0, n_envs=2)
+    _rollout(train_env, 50)
+    train_env.save(str(tmp_path / "stats.pkl"))
+    frozen = make_vec_env(task, hp, seed=1, n_envs=1, training=False, stats=tmp_path / "stats.pkl")
+    before = frozen.obs_rms.mean.copy()
+    _rollout(frozen, 20)
+    assert np.array_equal(frozen.obs_rms.mean, before) and np.allclose(before, train_env.obs_rms.mean)
+    assert not frozen.training and not frozen.norm_reward
+    for env in (train_env, frozen):
+        env.close()
+
+
+def test_the_same_seed_gives_the_same_episodes_and_envs_differ_within_a_run() -> None:
+    task = tasks.get("cartpole")
+    hp = config.load(task.name, "ppo", ["n_envs=2"])
+    a, b = (make_vec_env(task, hp, seed=5) for _ in range(2))
+    first_a, first_b = a.reset(), b.reset()
+    assert np.array_equal(first_a, first_b)
+    assert not np.array_equal(first_a[0], first_a[1])  # each env of a run has its own seed
+    a.close()
+    b.close()

@@ -1,0 +1,63 @@
+"""Run folders: one writer for both kinds of learner, and a command.txt that reproduces the run."""
+
+from __future__ import annotations
+
+import shlex
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from zoo import runs
+from zoo.cli import main
+from zoo.errors import ZooError
+from zoo.train import evaluate_run, resume, train
+
+
+def test_a_tabular_run_folder_is_complete_and_its_command_retrains_it(tmp_path: Path, capsys) -> None:
+    argv = ["train", "mine-field", "--algo", "q-learning", "--steps", "3000", "--seed", "3",
+            "--set", "alpha=0.3", "--runs-dir", str(tmp_path / "a b"), "--quiet"]  # a space: quoting
+    assert main(argv) == 0
+    run = Path(capsys.readouterr().out.strip().splitlines()[-1])
+    for name in (runs.CONFIG, runs.COMMAND, runs.META, runs.STATUS, runs.EVALUATIONS, "q_table.npy"):
+        assert (run / name).is_file(), name
+    assert shlex.split((run / runs.COMMAND).read_text()) == ["zoo", *argv]
+    meta = yaml.safe_load((run / runs.META).read_text())
+    assert meta["seed"] == 3 and meta["backend"] == "numpy" and "numpy" in meta["packages"]
+    assert runs.read_status(run) == {"status": "finished", "steps": 3000}
+    saved = yaml.safe_load((run / runs.CONFIG).read_text())
+    assert saved["hyperparams"]["alpha"] == 0.3 and saved["hyperparams"]["n_timesteps"] == 3000
+
+    assert main(shlex.split((run / runs.COMMAND).read_text())[1:]) == 0  # the command, run again
+    again = Path(capsys.readouterr().out.strip().splitlines()[-1])
+    assert again != run
+    assert yaml.safe_load((again / runs.CONFIG).read_text()) == saved
+    assert np.array_equal(np.load(again / "q_table.npy"), np.load(run / "q_table.npy"))
+
+
+def test_a_tabular_run_is_refused_what_it_does_not_have(tmp_path: Path) -> None:
+    run = train("chain", "value-iteration", runs_dir=tmp_path, quiet=True).run
+    assert evaluate_run(run, 2).mean == 7.0  # the solver's table, from the folder alone
+    with pytest.raises(ZooError, match="keeps one table"):
+        evaluate_run(run, 2, runs.BEST_MODEL)
+    (run / runs.STATUS).unlink()  # as if it had been killed
+    with pytest.raises(ZooError, match="no checkpoints"):
+        resume(run)
+
+
+def test_csv_and_status_helpers(tmp_path: Path) -> None:
+    rows = [{"timesteps": 1, "mean_return": 2.5}, {"timesteps": 2, "mean_return": ""}]
+    runs.write_csv(tmp_path / "a.csv", rows, ["timesteps", "mean_return"])
+    assert (tmp_path / "a.csv").read_text().splitlines() == ["timesteps,mean_return", "1,2.5", "2,"]
+    assert runs.read_status(tmp_path) == {}
+    runs.write_status(tmp_path, "interrupted", np.int64(40))
+    assert runs.read_status(tmp_path) == {"status": "interrupted", "steps": 40}
+    assert not list(tmp_path.glob(".*"))  # atomic writes leave no temporaries
+
+
+def test_resuming_appends_the_resume_command(tmp_path: Path) -> None:
+    run = runs.new_run_dir(tmp_path, "cartpole", "ppo", 0)
+    runs.write_text(run / runs.COMMAND, "zoo train cartpole\n")
+    runs.append_command(run, "# resumed at step 5: zoo train --resume x")
+    assert (run / runs.COMMAND).read_text() == "zoo train cartpole\n# resumed at step 5: zoo train --resume x\n"

@@ -1,0 +1,3 @@
+"""One module per kind of algorithm, each implementing ``zoo.learners.base.Learner``: ``sb3`` for
+the deep learners (SB3, SB3-contrib, SBX), ``tabular`` for the grid worlds' learners and solvers.
+``zoo.train`` picks the module from the algorithm's registry entry (``Algo.kind``)."""

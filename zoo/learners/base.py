@@ -1,0 +1,45 @@
+"""The interface each kind of learner implements, so that ``zoo.train`` can write the run folder
+once and hand the work to whichever kind the algorithm is."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from contextlib import AbstractContextManager
+from typing import Any, Protocol
+
+from tasks import Task
+from zoo.algos import Algo
+from zoo.results import EvalResult, TrainResult
+from zoo.runs import RunSpec
+
+OnEval = Callable[[EvalResult, int], None]  # called with each periodic evaluation and its step
+
+
+class Job(Protocol):
+    """A learner built and checked for one run, before its run folder exists."""
+
+    device: str  # what it computes on, for meta.yml
+    backend: str
+    start: int  # the step it starts from (above 0 when resuming)
+
+    def learn(self, spec: RunSpec, quiet: bool, on_eval: OnEval | None) -> TrainResult:
+        """Train into the run folder ``spec.path`` (config, command and meta already written)."""
+
+
+class Learner(Protocol):
+    """What ``zoo.learners.sb3`` and ``zoo.learners.tabular`` provide, as module functions."""
+
+    def check(self, task: Task, algo: Algo) -> None:
+        """Refuse a task this kind of algorithm cannot train, in one line."""
+
+    def prepare(self, task: Task, algo: Algo, hp: Any, seed: int) -> AbstractContextManager[Job]:
+        """Build everything a new run needs, checking it all, and release it afterwards."""
+
+    def resume(self, spec: RunSpec) -> AbstractContextManager[Job]:
+        """Rebuild an interrupted run from its folder, at its latest checkpoint."""
+
+    def evaluate(self, spec: RunSpec, episodes: int, which: str, seed: int) -> EvalResult:
+        """Fresh episodes of the saved policy ``which`` of a run folder."""
+
+    def load(self, spec: RunSpec, which: str) -> Any:
+        """The saved policy ``which`` of a run folder (an SB3 model, or a Q table)."""

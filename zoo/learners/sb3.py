@@ -1,0 +1,203 @@
+"""The SB3 learner: SB3, SB3-contrib and SBX models trained with the suite's callbacks (progress,
+evaluations, checkpoints, divergence guard, Rerun recordings), resumable from their checkpoints."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+from types import FrameType
+
+import torch
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.vec_env import VecEnv
+
+import tasks
+from tasks import Task
+from zoo import checkpoint, runs
+from zoo.alarm import HackingAlarm
+from zoo.algos import Algo, get_algo
+from zoo.callbacks import Checkpoint, DivergenceGuard, Evaluation, Progress, ShapedReturns, TrainingEpisodes
+from zoo.envs import make_vec_env
+from zoo.errors import Diverged, ZooError
+from zoo.evaluate import evaluate as evaluate_model
+from zoo.evaluate import load_model
+from zoo.learners.base import OnEval
+from zoo.model import build_model, check_action_space, check_compatible
+from zoo.results import EvalResult, TrainResult
+from zoo.schema import Hyperparams
+
+MAX_EVAL_ENVS = 10
+
+
+def eval_envs(hp: Hyperparams) -> int:
+    """Evaluation episodes run side by side, one policy forward pass for all of them: on
+    CartPole this makes an evaluation several times cheaper than one env at a time."""
+    return min(hp.eval_episodes, MAX_EVAL_ENVS)
+
+
+def default_threads(algo: Algo, hp: Hyperparams) -> int:
+    """Measured on 2 cores: small on-policy MLPs run fastest on one thread, SAC-style updates and
+    CNNs on two."""
+    if not algo.off_policy and hp.policy != "CnnPolicy":
+        return 1
+    return max(1, min(2, os.cpu_count() or 1))
+
+
+def resolve_device(requested: str) -> str:
+    """``auto`` uses a CUDA GPU where there is one; nothing requires it."""
+    if requested == "auto":
+        return "cuda" if torch.cuda.is_available() else "cpu"
+    if requested == "cuda" and not torch.cuda.is_available():
+        raise ZooError("device: cuda was asked for but no CUDA GPU is available; use device: auto")
+    return requested
+
+
+def _raise_interrupt(signum: int, frame: FrameType | None) -> None:
+    raise KeyboardInterrupt
+
+
+class Job:
+    """An SB3 model with its evaluation env, built and checked; ``learn`` trains it."""
+
+    def __init__(self, algo: Algo, hp: Hyperparams, model: BaseAlgorithm, eval_env: VecEnv,
+                 device: str, state: dict | None = None) -> None:
+        self.algo, self.hp, self.model, self.eval_env = algo, hp, model, eval_env
+        self.device, self.backend, self.state = device, hp.backend, state or {}
+
+    @property
+    def start(self) -> int:
+        return self.model.num_timesteps
+
+    def learn(self, spec: runs.RunSpec, quiet: bool, on_eval: OnEval | None) -> TrainResult:
+        """Train into the run folder ``spec.path``, from ``state`` when resuming. Ctrl-C (or
+        SIGTERM) stops training cleanly with a checkpoint to resume from."""
+        run, hp, algo, model = spec.path, self.hp, self.algo, self.model
+        start = model.num_timesteps
+        model.tensorboard_log = str(run / "tb")
+        progress = Progress(hp.n_timesteps, disable=quiet)
+        shaped = ShapedReturns() if hp.shaping else None
+        alarm = HackingAlarm(run, hp.shaping.alarm_window) if hp.shaping else None
+        evaluation = Evaluation(self.eval_env, run, every=min(hp.eval_freq, hp.n_timesteps),
+                                episodes=hp.eval_episodes, progress=progress, on_eval=on_eval,
+                                shaped=shaped, alarm=alarm)
+        evaluation.restore(self.state, start)
+        saver = Checkpoint(run, hp.checkpoint_freq, hp.checkpoint_minutes, evaluation, start)
+        callbacks = [progress, DivergenceGuard(), TrainingEpisodes(), *([shaped] if shaped else []),
+                     evaluation, saver]
+        recorder = None
+        if hp.record_every:
+            from zoo.record import RecordEvery  # Rerun is imported only by runs that record
+
+            recorder = RecordEvery(run, hp.record_every, spec.seed + runs.RECORD_EVERY_SEED)
+            recorder.last = start
+            callbacks.append(recorder)
+        status = "finished"
+        previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+        try:
+            model.learn(total_timesteps=hp.n_timesteps - start, callback=callbacks, tb_log_name=algo.cls,
+                        reset_num_timesteps=start == 0)
+        except KeyboardInterrupt:
+            status = "interrupted"
+        except (Diverged, ValueError) as exc:
+            if not isinstance(exc, Diverged) and "invalid values" not in str(exc):
+                raise
+            status = "diverged"
+            reason = str(exc).splitlines()[0]
+        finally:
+            signal.signal(signal.SIGTERM, previous)
+            progress._on_training_end()
+            if recorder is not None:
+                recorder.wait()
+        if status == "diverged":
+            runs.write_status(run, status, model.num_timesteps)
+            good = checkpoint.latest(run)
+            raise Diverged(f"training diverged ({reason}); the last good checkpoint is "
+                           f"{good or 'none (diverged before the first)'}: lower the learning rate, "
+                           f"or resume from it with zoo train --resume {run}")
+        if status == "interrupted":
+            saver.save()
+            runs.write_status(run, status, model.num_timesteps)
+            print(f"interrupted at {model.num_timesteps:,d} steps; checkpoint saved. Resume with: "
+                  f"zoo train --resume {run}", file=sys.stderr, flush=True)
+        else:
+            checkpoint.save_model(model, run)
+            if evaluation.last_eval != model.num_timesteps:
+                evaluation.run_evaluation()
+            runs.write_status(run, status, model.num_timesteps)
+        return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest,
+                           interrupted=status == "interrupted", evaluations=tuple(evaluation.history),
+                           record_seconds=recorder.seconds if recorder else 0.0,
+                           updates=int(getattr(model, "_n_updates", 0)))
+
+
+def check(task: Task, algo: Algo) -> None:
+    check_action_space(task, algo)
+
+
+@contextlib.contextmanager
+def _envs(task: Task, algo: Algo, hp: Hyperparams, seed: int, step: int = 0,
+          stats: Path | None = None) -> Iterator[tuple[VecEnv, VecEnv, str]]:
+    """The training and evaluation envs of a run of ``seed`` from ``step`` on, closed afterwards;
+    torch's threads set and the device resolved. The training seed moves on with the step, so a
+    resumed run does not replay its first episodes; evaluations always see the same ones."""
+    torch.set_num_threads(hp.torch_threads or default_threads(algo, hp))
+    device = resolve_device(hp.device)
+    env = make_vec_env(task, hp, seed + step, stats=stats, training=True)
+    try:
+        eval_env = make_vec_env(task, hp, seed + runs.EVAL_SEED, n_envs=eval_envs(hp), training=False)
+    except BaseException:
+        env.close()
+        raise
+    try:
+        yield env, eval_env, device
+    finally:
+        env.close()
+        eval_env.close()
+
+
+@contextlib.contextmanager
+def prepare(task: Task, algo: Algo, hp: Hyperparams, seed: int) -> Iterator[Job]:
+    with _envs(task, algo, hp, seed) as (env, eval_env, device):
+        check_compatible(task, hp, env)
+        yield Job(algo, hp, build_model(algo, hp, env, seed, device), eval_env, device)
+
+
+@contextlib.contextmanager
+def resume(spec: runs.RunSpec) -> Iterator[Job]:
+    """From the run's latest checkpoint (or from the start, when it stopped before its first)."""
+    task, algo, hp = tasks.get(spec.task), get_algo(spec.algo), spec.hyperparams
+    runs.clean_temporaries(spec.path)
+    ckpt = checkpoint.latest(spec.path)
+    stats = ckpt / runs.VECNORMALIZE if ckpt is not None and hp.normalize else None
+    step = checkpoint.step_of(ckpt) if ckpt is not None else 0
+    with _envs(task, algo, hp, spec.seed, step, stats) as (env, eval_env, device):
+        if ckpt is None:
+            yield Job(algo, hp, build_model(algo, hp, env, spec.seed, device), eval_env, device)
+            return
+        model = load_model(runs.RunSpec(ckpt, spec.task, spec.algo, spec.seed, hp), env=env)
+        yield Job(algo, hp, model, eval_env, device, checkpoint.restore(ckpt, model))
+
+
+def load(spec: runs.RunSpec, which: str = runs.MODEL, env: VecEnv | None = None) -> BaseAlgorithm:
+    return load_model(spec, env=env, which=which)
+
+
+def evaluate(spec: runs.RunSpec, episodes: int, which: str, seed: int) -> EvalResult:
+    """Rebuild the run's environment from its folder alone (with the normalisation statistics
+    that belong to ``which``) and evaluate its saved model on fresh episodes."""
+    stats = runs.stats_file(spec.path, which)
+    if spec.hyperparams.normalize and not stats.is_file():
+        todo = (" (runs made before it was saved with best_model.zip); evaluate model.zip instead (no --best), "
+                "or retrain" if which == runs.BEST_MODEL else "; retrain it")
+        raise ZooError(f"{spec.path} normalises observations but has no {stats.name}{todo}")
+    env = make_vec_env(tasks.get(spec.task), spec.hyperparams, seed=seed, n_envs=1, training=False,
+                       stats=stats if spec.hyperparams.normalize else None)
+    try:
+        # HER models need the env at load time (the buffer is rebuilt around it)
+        return evaluate_model(load(spec, which, env), env, episodes)
+    finally:
+        env.close()

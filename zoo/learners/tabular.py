@@ -1,0 +1,180 @@
+"""The tabular learner: the grid worlds' solvers and sampling learners through the same CLI and run
+folders as SB3. A run holds the learned table (``q_table.npy``, NumPy's own format, loaded without
+pickle), ``evaluations.csv`` (true and shaped return) and ``status.yml``; ``zoo eval`` rolls the
+greedy policy out on fresh episodes."""
+
+from __future__ import annotations
+
+import contextlib
+import time
+from collections.abc import Iterator
+
+import numpy as np
+
+import tasks
+from tasks import Task
+from tasks._gym import TrueReward
+from tasks.shaping import Shaped, shaped_rewards
+from zoo import runs
+from zoo.alarm import HackingAlarm
+from zoo.algos import Algo, get_algo
+from zoo.errors import ZooError
+from zoo.learners.base import OnEval
+from zoo.results import EvalResult, TrainResult
+from zoo.schema import TabularHyperparams
+from zoo.tabular import Exploration, Learner, greedy, optimal_policy, q_values
+
+Q_TABLE = "q_table.npy"
+RECENT_EPISODES = 20  # training episodes averaged into the shaped return beside each evaluation
+
+
+def grid_worlds() -> list[str]:
+    return [t.name for t in tasks.all_tasks() if t.mdp is not None]
+
+
+def check(task: Task, algo: Algo) -> None:
+    if task.mdp is None:
+        raise ZooError(f"{algo.name} is tabular: it runs on the grid worlds ({', '.join(grid_worlds())}), "
+                       f"not {task.name}")
+
+
+def make_env(task: Task, hp: TabularHyperparams, gamma: float):
+    from stable_baselines3.common.monitor import Monitor
+
+    env = task.make(monitor=lambda e: TrueReward(Monitor(e)))
+    if hp.shaping is not None:
+        env = Shaped(env, hp.shaping.to_shaping(), gamma)
+    return env
+
+
+def evaluate_table(task: Task, Q: np.ndarray, episodes: int, seed: int, algo: Algo) -> EvalResult:
+    """Greedy rollouts on the unshaped env: true returns.
+
+    A solver's table is exact, so its ties are real: the policy breaks them toward finishing
+    (``optimal_policy``; on the chain, "stay" and "go" are worth the same at gamma 1). A learner's
+    table is evaluated with the plain greedy argmax, without the model."""
+    env = task.make()
+    pi = optimal_policy(task.mdp(), Q) if algo.solver else greedy(Q)
+    returns, lengths = [], []
+    for k in range(episodes):
+        s, _ = env.reset(seed=seed + k)
+        total, steps, done = 0.0, 0, False
+        while not done:
+            s, r, terminated, truncated, _ = env.step(int(pi[s]))
+            total, steps, done = total + float(r), steps + 1, terminated or truncated
+        returns.append(total)
+        lengths.append(steps)
+    return EvalResult(tuple(returns), tuple(lengths), ())
+
+
+class Job:
+    """One tabular run: solving or learning takes seconds, so there are no checkpoints."""
+
+    device, backend, start = "cpu", "numpy", 0
+
+    def __init__(self, task: Task, algo: Algo, hp: TabularHyperparams) -> None:
+        self.task, self.algo, self.hp = task, algo, hp
+
+    def learn(self, spec: runs.RunSpec, quiet: bool, on_eval: OnEval | None) -> TrainResult:
+        task, algo, hp, run, seed = self.task, self.algo, self.hp, spec.path, spec.seed
+        mdp = task.mdp()
+        gamma = hp.gamma if hp.gamma is not None else mdp.gamma
+        rows: list[dict] = []
+        alarm = HackingAlarm(run, hp.shaping.alarm_window) if hp.shaping else None
+        start = time.monotonic()
+        training_returns: list[float] = []
+        evaluations: list[tuple[int, EvalResult]] = []
+
+        def record(step: int, Q: np.ndarray) -> None:
+            result = evaluate_table(task, Q, hp.eval_episodes, seed + runs.FRESH_SEED, algo)
+            evaluations.append((step, result))
+            recent = training_returns[-RECENT_EPISODES:]
+            shaped = float(np.mean(recent)) if recent else float("nan")
+            rows.append({"timesteps": step, "mean_return": result.mean, "std_return": result.std,
+                         "success_rate": "", "episodes": len(result.returns),
+                         "wall_s": round(time.monotonic() - start, 3),
+                         "shaped_return": round(shaped, 4) if hp.shaping else ""})
+            if alarm is not None and np.isfinite(shaped):
+                alarm.update(step, shaped, result.mean)
+            if not quiet:
+                print(f"eval @ {step:>9,d} steps: {result.line()}", flush=True)
+            if on_eval is not None:
+                on_eval(result, step)
+
+        if algo.solver:
+            R = shaped_rewards(mdp, hp.shaping.to_shaping(), gamma) if hp.shaping else None
+            V, _ = algo.load_class()(mdp, R=R, gamma=gamma)
+            Q = q_values(mdp, V, R, gamma)
+            record(0, Q)
+        else:
+            env = _EpisodeReturns(make_env(task, hp, gamma), training_returns)
+            next_eval = hp.eval_freq
+
+            def hook(step: int, Q: np.ndarray) -> None:
+                nonlocal next_eval
+                if step >= next_eval or step >= hp.n_timesteps:
+                    next_eval += hp.eval_freq
+                    record(step, Q)
+
+            e = hp.exploration
+            learner = Learner(steps=hp.n_timesteps, alpha=hp.alpha, gamma=gamma, n=hp.n, lam=hp.lam,
+                              explore=Exploration(e.kind, e.epsilon, e.epsilon_final, e.decay_fraction,
+                                                  e.temperature))
+            Q = algo.load_class()(env, learner, seed=seed, hook=hook)
+        with runs.atomic_path(run / Q_TABLE) as tmp, tmp.open("wb") as fh:
+            np.save(fh, Q, allow_pickle=False)
+        runs.write_csv(run / runs.EVALUATIONS, rows)
+        steps = int(rows[-1]["timesteps"])
+        runs.write_status(run, "finished", steps)
+        final = evaluate_table(task, Q, hp.eval_episodes, seed + runs.FRESH_SEED, algo)
+        return TrainResult(run=run, steps=steps, final=final, interrupted=False,
+                           evaluations=tuple(evaluations))
+
+
+class _EpisodeReturns:
+    """Collects the (shaped) return of every training episode for the alarm, passing all else."""
+
+    def __init__(self, env, sink: list[float]) -> None:
+        self._env, self._sink, self._total = env, sink, 0.0
+
+    def __getattr__(self, name: str):
+        return getattr(self._env, name)
+
+    def reset(self, **kwargs):
+        self._total = 0.0
+        return self._env.reset(**kwargs)
+
+    def step(self, action):
+        obs, r, terminated, truncated, info = self._env.step(action)
+        self._total += float(r)
+        if terminated or truncated:
+            self._sink.append(self._total)
+        return obs, r, terminated, truncated, info
+
+
+@contextlib.contextmanager
+def prepare(task: Task, algo: Algo, hp: TabularHyperparams, seed: int) -> Iterator[Job]:
+    yield Job(task, algo, hp)
+
+
+def resume(spec: runs.RunSpec) -> Iterator[Job]:
+    raise ZooError(f"{spec.path} is a tabular run, which has no checkpoints (it trains in seconds); "
+                   f"start a new one with: zoo train {spec.task} --algo {spec.algo}")
+
+
+def load(spec: runs.RunSpec, which: str = runs.MODEL) -> np.ndarray:
+    """The run's learned table; a tabular run keeps one table, never a best model."""
+    if which != runs.MODEL:
+        raise ZooError(f"{spec.path} is a tabular run: it keeps one table ({Q_TABLE}), no {which}; "
+                       f"evaluate it without --best")
+    path = spec.path / Q_TABLE
+    if not path.is_file():
+        raise ZooError(f"{spec.path} has no {Q_TABLE}; the run may not have finished")
+    try:
+        return np.load(path, allow_pickle=False)
+    except (ValueError, OSError) as exc:
+        raise ZooError(f"{path} could not be loaded ({type(exc).__name__}); retrain the run") from None
+
+
+def evaluate(spec: runs.RunSpec, episodes: int, which: str, seed: int) -> EvalResult:
+    return evaluate_table(tasks.get(spec.task), load(spec, which), episodes, seed, get_algo(spec.algo))

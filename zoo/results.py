@@ -1,0 +1,47 @@
+"""What training and evaluation give back, for every kind of learner: plain data, below them all."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class EvalResult:
+    """Returns of whole episodes on the true (unshaped, unclipped, unnormalised) reward."""
+
+    returns: tuple[float, ...]
+    lengths: tuple[int, ...]
+    successes: tuple[float, ...]
+
+    @property
+    def mean(self) -> float:
+        return float(np.mean(self.returns))
+
+    @property
+    def std(self) -> float:
+        return float(np.std(self.returns))
+
+    @property
+    def success_rate(self) -> float:
+        return float(np.mean(self.successes)) if self.successes else math.nan
+
+    def line(self) -> str:
+        text = f"return {self.mean:.2f} ± {self.std:.2f} over {len(self.returns)} episodes"
+        return text + (f", success {self.success_rate:.2f}" if self.successes else "")
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    """What a finished (or interrupted) training run left behind."""
+
+    run: Path
+    steps: int
+    final: EvalResult | None
+    interrupted: bool
+    evaluations: tuple[tuple[int, EvalResult], ...] = ()
+    record_seconds: float = 0.0  # wall time spent recording Rerun episodes during training
+    updates: int = 0  # SB3's ``_n_updates``: gradient steps off-policy, epochs for PPO/A2C-style
