@@ -30,6 +30,8 @@ references:
   hand-reach.sac: [{value: "none at 300k steps", source: "RL Zoo has no Shadow-hand config; Plappert et al. 2018 plot 19-worker epochs"}]
   fetch-push.sac:
     - {value: "success ≥ 0.8 after ≈ 0.22-0.25M steps (DDPG + HER, 512x3, one update of 2,000 per 2 steps)", source: *mrl}
+  fetch-pick-place.sac:
+    - {value: "success ≈ 0.8 after ≈ 0.5M steps (DDPG + HER, the same settings)", source: *mrl}
   mine-field: [{value: "93", source: *optimum}]
   maze: [{value: "−8", source: *optimum}]
   grid-2x2: [{value: "1", source: *optimum}]

@@ -61,3 +61,7 @@ hand-reach: &her-cpu
 fetch-push:
   <<: *her-cpu
   n_timesteps: 400000
+
+fetch-pick-place:
+  <<: *her-cpu
+  n_timesteps: 500000

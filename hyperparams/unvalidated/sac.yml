@@ -39,11 +39,10 @@ cheetah-run:
   backend: sbx
   n_timesteps: !!float 1e6
 
-# The recipe of hyperparams/sac.yml's hand-reach and fetch-push (SBX, 4 envs, 2x256, batch 512,
-# updates_per_step 0.25), not yet run on these tasks; budgets sized for the issue's targets on this
-# CPU (pick-and-place within 60 min, slide within 90 min, at about 150 env steps/s a core).
-fetch-pick-place: &fetch
-  n_timesteps: 500000
+# The fetch-push recipe of hyperparams/sac.yml, not yet validated on slide; the budget is sized for
+# the issue's target on this CPU (slide within 90 min, at about 150 env steps/s a core).
+fetch-slide: &fetch
+  n_timesteps: 800000
   policy: MultiInputPolicy
   n_envs: 4
   normalize: {norm_obs: true, norm_reward: false}
@@ -61,11 +60,9 @@ fetch-pick-place: &fetch
   eval_episodes: 20
   backend: sbx
 
-fetch-slide:
+hand-manipulate:
   <<: *fetch
-  n_timesteps: 800000
-
-hand-manipulate: *fetch
+  n_timesteps: 500000
 
 adroit-door: &adroit
   n_timesteps: !!float 1e6
