@@ -78,11 +78,25 @@ def evaluate_policy(mdp: MDP, pi: np.ndarray, R: np.ndarray | None = None, gamma
     return V
 
 
+def _shortest_way_out(mdp: MDP, sweeps: int = 10_000) -> np.ndarray:
+    """The policy that reaches a terminal state in the fewest expected steps, rewards aside: a
+    proper policy, so that evaluating it converges even at gamma 1 (a policy that never ends, such
+    as the maze's immediate-reward greedy one, would take every sweep ``evaluate_policy`` allows)."""
+    steps = np.zeros(mdp.n_states)
+    for _ in range(sweeps):
+        cost = 1.0 + np.einsum("sat,t->sa", mdp.P, steps)
+        new = np.where(mdp.terminal, 0.0, cost.min(axis=1))
+        if np.allclose(new, steps, atol=1e-9, rtol=0):
+            break
+        steps = new
+    return np.argmin(np.round(cost, 9), axis=1)
+
+
 def policy_iteration(mdp: MDP, R: np.ndarray | None = None, gamma: float | None = None,
                      max_rounds: int = 1_000) -> tuple[np.ndarray, np.ndarray]:
-    """Evaluate, improve greedily, repeat until the policy is stable. Starts from the policy that
-    is greedy for the immediate reward, which reaches the terminal states in every world here."""
-    pi = greedy(q_values(mdp, np.zeros(mdp.n_states), R, gamma))
+    """Evaluate, improve greedily, repeat until the policy is stable. Starts from the shortest way
+    out (``_shortest_way_out``), a policy whose evaluation converges."""
+    pi = _shortest_way_out(mdp)
     for _ in range(max_rounds):
         V = evaluate_policy(mdp, pi, R, gamma)
         Q = q_values(mdp, V, R, gamma)
