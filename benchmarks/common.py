@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-import csv
 import os
 import sys
 from pathlib import Path
+
+from zoo import runs
 
 # BENCH_RESULTS redirects the output (the tests' tiny runs write to a temporary folder)
 RESULTS = Path(os.environ.get("BENCH_RESULTS") or Path(__file__).resolve().parent / "results")
@@ -15,9 +16,6 @@ def write_csv(name: str, rows: list[dict]) -> Path:
     """Write ``rows`` to ``benchmarks/results/<name>`` (header from the first row)."""
     path = RESULTS / name
     path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
+    runs.write_csv(path, rows)  # atomically: a killed benchmark leaves the previous results
     print(f"wrote {path}", file=sys.stderr)
     return path

@@ -17,7 +17,6 @@ from __future__ import annotations
 import argparse
 import csv
 import datetime
-import io
 import os
 import platform
 import statistics
@@ -208,11 +207,7 @@ def main() -> None:
         "config_sha": digest, "config": data,
     }
     RECORDS.mkdir(parents=True, exist_ok=True)
-    buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=list(curves[0]))
-    writer.writeheader()
-    writer.writerows(curves)
-    runs.write_text(RECORDS / f"{stem}.csv", buf.getvalue())
+    runs.write_csv(RECORDS / f"{stem}.csv", curves)
     metric = "success_rate" if successes else "mean_return"
     plot(curves, RECORDS / f"{stem}.png", f"{task.name} · {args.algo} · seeds {', '.join(map(str, seeds))}", metric)
     runs.write_yaml(RECORDS / f"{stem}.yml", record)
