@@ -22,8 +22,7 @@ SHIPPED = [(path.stem, task) for folder in (config.HYPERPARAMS_DIR, config.HYPER
 def test_every_shipped_config_validates(algo: str, task: str) -> None:
     get_algo(algo)  # every file is named for a registered algorithm
     tasks.get(task)  # keyed by a registered task name
-    hp = config.load(task, algo)
-    assert hp.n_timesteps > 0
+    config.load(task, algo)  # validates against the algorithm's schema and class
 
 
 def test_every_task_has_a_config_for_its_default_algorithm() -> None:

@@ -41,7 +41,6 @@ def test_the_notes_returns_and_discounting() -> None:
     assert discounted_return(rewards, 1.0) == 7.0 == pytest.approx(v[mdp.start])
     assert discounted_return(rewards[3:], 1.0) == 5.0  # from t = 3
     assert discounted_return([0.0] * 29 + [10_000.0], 0.9) == pytest.approx(10_000 * 0.9**29)
-    assert 10_000 * 0.9**30 == pytest.approx(423.9, abs=0.05)
     assert discounted_return([0.0] * 30 + [10_000.0], 0.9) == pytest.approx(423.9, abs=0.05)
     # the notes: "about +7,397" (10000 * 0.99**30 = 7397.004; the 7397.2 is a rounding slip)
     assert discounted_return([0.0] * 30 + [10_000.0], 0.99) == pytest.approx(7397.0, abs=0.01)
