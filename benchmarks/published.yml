@@ -30,6 +30,8 @@ references:
   hand-reach.sac: [{value: "none at 300k steps", source: "RL Zoo has no Shadow-hand config; Plappert et al. 2018 plot 19-worker epochs"}]
   fetch-push.sac:
     - {value: "success ≥ 0.8 after ≈ 0.22-0.25M steps (DDPG + HER, 512x3, one update of 2,000 per 2 steps)", source: *mrl}
+  fetch-slide.sac:
+    - {value: "success 0.8 at ≈ 0.75M steps with mrl's FA relabelling, ≈ 2.2M with future relabelling (DDPG + HER)", source: *mrl}
   fetch-pick-place.sac:
     - {value: "success ≈ 0.8 after ≈ 0.5M steps (DDPG + HER, the same settings)", source: *mrl}
   mine-field: [{value: "93", source: *optimum}]

@@ -65,3 +65,7 @@ fetch-push:
 fetch-pick-place:
   <<: *her-cpu
   n_timesteps: 500000
+
+fetch-slide:
+  <<: *her-cpu
+  n_timesteps: 800000

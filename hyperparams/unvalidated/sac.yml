@@ -39,10 +39,10 @@ cheetah-run:
   backend: sbx
   n_timesteps: !!float 1e6
 
-# The fetch-push recipe of hyperparams/sac.yml, not yet validated on slide; the budget is sized for
-# the issue's target on this CPU (slide within 90 min, at about 150 env steps/s a core).
-fetch-slide: &fetch
-  n_timesteps: 800000
+# The Fetch recipe of hyperparams/sac.yml (SBX, 4 envs, 2x256, batch 512, updates_per_step 0.25),
+# not yet run on the hand (hyperparams/tqc.yml holds its validated TQC recipe).
+hand-manipulate:
+  n_timesteps: 500000
   policy: MultiInputPolicy
   n_envs: 4
   normalize: {norm_obs: true, norm_reward: false}
@@ -59,10 +59,6 @@ fetch-slide: &fetch
   eval_freq: 20000
   eval_episodes: 20
   backend: sbx
-
-hand-manipulate:
-  <<: *fetch
-  n_timesteps: 500000
 
 adroit-door: &adroit
   n_timesteps: !!float 1e6
