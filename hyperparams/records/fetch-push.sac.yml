@@ -1,37 +1,43 @@
 task: fetch-push
 algo: sac
-command: make bench-learn TASK=fetch-push ALGO=sac SEEDS=1
+command: make bench-learn TASK=fetch-push ALGO=sac SEEDS=2
 seeds:
 - 0
+- 1
 budget_steps: 400000
 full_budget: true
 wall_s:
-  mean: 2972.4
-  std: 0.0
+  mean: 3036.9
+  std: 64.5
   min: 2972.4
-  max: 2972.4
+  max: 3101.4
   per_seed:
   - 2972.4
+  - 3101.4
 trained: from finished runs (20261213-191658-s0); wall-clock from each run's start
-  to its end, with other jobs possibly sharing the cores
+  to its end, with other jobs possibly sharing the cores; then seeds 1 from finished
+  runs (20261213-220826-s1); wall-clock from each run's start to its end, with other
+  jobs possibly sharing the cores
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -17.5
-    std: 0.0
-    min: -17.5
+    mean: -26.45
+    std: 8.95
+    min: -35.4
     max: -17.5
     per_seed:
     - -17.5
+    - -35.4
   success_rate:
-    mean: 0.9
-    std: 0.0
-    min: 0.9
+    mean: 0.625
+    std: 0.275
+    min: 0.35
     max: 0.9
     per_seed:
     - 0.9
+    - 0.35
 machine:
   cpus: 2
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
