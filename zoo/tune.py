@@ -215,7 +215,8 @@ def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
     algo = get_algo(spec.algo)
     algo.search_space()  # an algorithm without one (the tabular ones) fails here, in one line
     block = config.block(spec.task, algo)  # so does a task without a config for the algorithm
-    block.resolve()
+    heartbeats = storage_url is not None and storage_url.startswith(DB_SCHEMES)
+    run_trial = objective(spec, runs_dir, heartbeats, block)  # and a block that does not validate
     if spec.metric == "success" and not tasks.get(spec.task).success:
         raise ZooError(f"{spec.task} has no success signal; use --metric return")
     optuna.logging.set_verbosity(optuna.logging.WARNING)
@@ -223,7 +224,6 @@ def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
                        heartbeat, seed)
     remaining = spec.trials - done_count(study)
     if remaining > 0:
-        heartbeats = storage_url is not None and storage_url.startswith(DB_SCHEMES)
-        study.optimize(objective(spec, runs_dir, heartbeats, block), timeout=timeout, gc_after_trial=True, catch=(Surplus,),
+        study.optimize(run_trial, timeout=timeout, gc_after_trial=True, catch=(Surplus,),
                        callbacks=[MaxTrialsCallback(spec.trials, states=DONE), print_trial])
     return study

@@ -22,7 +22,7 @@ from zoo.errors import ZooError
 from zoo.learners.base import OnEval
 from zoo.results import EvalResult, TrainResult
 from zoo.schema import TabularHyperparams
-from zoo.tabular import Exploration, Learner, greedy, optimal_policy, q_values
+from zoo.tabular import Exploration, Learner, greedy, optimal_policy, q_values, rollout_return
 
 Q_TABLE = "q_table.npy"
 RECENT_EPISODES = 20  # training episodes averaged into the shaped return beside each evaluation
@@ -55,15 +55,7 @@ def evaluate_table(task: Task, Q: np.ndarray, episodes: int, seed: int, algo: Al
     table is evaluated with the plain greedy argmax, without the model."""
     env = task.make()
     pi = optimal_policy(task.mdp(), Q) if algo.solver else greedy(Q)
-    returns, lengths = [], []
-    for k in range(episodes):
-        s, _ = env.reset(seed=seed + k)
-        total, steps, done = 0.0, 0, False
-        while not done:
-            s, r, terminated, truncated, _ = env.step(int(pi[s]))
-            total, steps, done = total + float(r), steps + 1, terminated or truncated
-        returns.append(total)
-        lengths.append(steps)
+    returns, lengths = zip(*(rollout_return(env, pi, seed=seed + k) for k in range(episodes)))
     return EvalResult(tuple(returns), tuple(lengths), ())
 
 
