@@ -20,7 +20,7 @@ from pathlib import Path
 from benchmarks.common import write_csv
 from zoo.train import train
 
-CASES = [("cartpole", "ppo", 30_000), ("fetch-reach", "sac", 3_000)]
+CASES = {"cartpole": ("ppo", 30_000), "fetch-reach": ("sac", 3_000)}
 
 
 def pieces(steps: int) -> dict[str, tuple[list[str], bool]]:
@@ -47,9 +47,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scale", type=float, default=1.0, help="multiply every budget (a smoke run: 0.05)")
     parser.add_argument("--repeats", type=int, default=2, help="runs per variant; the fastest counts (default 2)")
+    parser.add_argument("--tasks", nargs="*", default=list(CASES), choices=list(CASES),
+                        help="which tasks to time (default: all)")
     args = parser.parse_args()
     rows = []
-    for task, algo, steps in CASES:
+    for task in args.tasks:
+        algo, steps = CASES[task]
         steps = max(int(steps * args.scale), 200)
         bare = None
         variants = pieces(steps)

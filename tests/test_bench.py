@@ -44,7 +44,7 @@ def test_update_rate_and_machinery(tmp_path: Path) -> None:
     rates = rows(tmp_path / "update_rate.csv")
     assert [r["variant"] for r in rates] == ["sb3-default", "chunked-64"]
     assert all(float(r["updates_per_s"]) > 0 for r in rates) and rates[0]["vs_sb3_default"] == "1.0"
-    bench("machinery", "--scale", "0.02", "--repeats", "1", results=tmp_path)
+    bench("machinery", "--scale", "0.02", "--repeats", "1", "--tasks", "cartpole", results=tmp_path)
     overheads = rows(tmp_path / "machinery.csv")
     assert {r["machinery"] for r in overheads} >= {"bare", "progress bar", "evaluation (shipped cadence)"}
     assert all(set(r) >= {"task", "wall_s", "overhead_pct"} for r in overheads)

@@ -72,7 +72,7 @@ def test_web_viewer_draws_a_fetch_recording_in_headless_chromium(tmp_path: Path)
             page.goto(url)
             deadline = time.monotonic() + 240  # about a minute here; the viewer compiles its shaders
             while True:
-                time.sleep(10)
+                time.sleep(3)
                 page.screenshot(path=str(shot))
                 panels = _panels(shot)
                 if _drawn(panels) or time.monotonic() > deadline:

@@ -9,7 +9,7 @@ from zoo import config
 from zoo.algos import get_algo
 from zoo.envs import make_vec_env
 from zoo.errors import ZooError
-from zoo.model import build_model, check_action_space, check_compatible, resolve_kwargs
+from zoo.model import build_model, check_compatible, resolve_kwargs
 
 
 def test_names_resolve_to_classes_and_schedules_to_functions() -> None:
@@ -28,7 +28,9 @@ def test_names_resolve_to_classes_and_schedules_to_functions() -> None:
 
 def test_refusals_name_the_setting() -> None:
     with pytest.raises(ZooError, match="dqn cannot act in half-cheetah's Box action space"):
-        check_action_space(tasks.get("half-cheetah"), get_algo("dqn"))
+        get_algo("dqn").check_task(tasks.get("half-cheetah"))
+    with pytest.raises(ZooError, match="q-learning is tabular: it runs on the grid worlds"):
+        get_algo("q-learning").check_task(tasks.get("cartpole"))
     task = tasks.get("fetch-reach")
     for sets, message in [(["policy=MlpPolicy"], "set policy: MultiInputPolicy"),
                           (["learning_starts=10", "n_envs=2"], "set learning_starts to at least 100")]:

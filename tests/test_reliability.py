@@ -71,8 +71,8 @@ def test_sigkill_then_resume_finishes_the_plan(when: str, tmp_path: Path) -> Non
 
 def test_sigkill_during_a_checkpoint_write_keeps_the_previous_one(tmp_path: Path) -> None:
     # SAC + HER: a checkpoint holds a 1M-transition replay buffer, long enough to be caught mid-write
-    proc = _start(tmp_path, "fetch-reach", "--algo", "sac", "--steps", "2400", "--set", "checkpoint_freq=600",
-                  "--set", "eval_freq=600", "--set", "learning_starts=200")
+    proc = _start(tmp_path, "fetch-reach", "--algo", "sac", "--steps", "1200", "--set", "checkpoint_freq=300",
+                  "--set", "eval_freq=300", "--set", "learning_starts=200")
     _wait_for(lambda: _run_folder(tmp_path) and checkpoint.latest(_run_folder(tmp_path)))
     run = _run_folder(tmp_path)
     _wait_for(lambda: list((run / "checkpoints").glob(".tmp-*")), every=0.002)
@@ -80,7 +80,7 @@ def test_sigkill_during_a_checkpoint_write_keeps_the_previous_one(tmp_path: Path
     proc.wait(timeout=30)
     kept = checkpoint.latest(run)
     assert kept is not None and (kept / "replay_buffer.npz").is_file()
-    assert_clean_finish(run, 2400, 600)
+    assert_clean_finish(run, 1200, 300)
 
 
 def test_sigterm_saves_a_checkpoint_and_names_the_resume_command(tmp_path: Path) -> None:

@@ -14,6 +14,8 @@ from typing import Any
 
 from gymnasium import spaces
 
+import tasks
+from tasks import Task
 from zoo.cache import cache_dir
 from zoo.errors import ZooError, nearest
 
@@ -110,6 +112,18 @@ class Algo:
 
     def accepts(self, action_space: spaces.Space) -> bool:
         return isinstance(action_space, self.action_spaces)
+
+    def check_task(self, task: Task) -> None:
+        """Refuse a task this algorithm cannot train, in one line, before any config is read (and
+        before torch is imported: a wrong request is answered in a fraction of a second)."""
+        if self.tabular and task.mdp is None:
+            grids = ", ".join(t.name for t in tasks.all_tasks() if t.mdp is not None)
+            raise ZooError(f"{self.name} is tabular: it runs on the grid worlds ({grids}), not {task.name}")
+        action_space = task.spaces()[1]
+        if not self.accepts(action_space):
+            kind = type(action_space).__name__
+            raise ZooError(f"{self.name} cannot act in {task.name}'s {kind} action space; "
+                           f"use an algorithm for {kind} actions (zoo tasks shows the default)")
 
 
 _CONTINUOUS = (spaces.Box,)

@@ -30,18 +30,9 @@ def schedule(value: float | str) -> float | Callable[[float], float]:
     return value
 
 
-def check_action_space(task: Task, algo: Algo) -> None:
-    """An algorithm that cannot act in the task's action space, said before any config is read."""
-    action_space = task.spaces()[1]
-    if not algo.accepts(action_space):
-        kind = type(action_space).__name__
-        raise ZooError(f"{algo.name} cannot act in {task.name}'s {kind} action space; "
-                       f"use an algorithm for {kind} actions (zoo tasks shows the default)")
-
-
 def check_compatible(task: Task, hp: Hyperparams, env: VecEnv) -> None:
     """Refuse combinations SB3 would reject late or silently mis-train, with a line saying why.
-    (The action space was checked by ``check_action_space`` before any config was read.)"""
+    (The action space was checked by ``Algo.check_task`` before any config was read.)"""
     is_dict = isinstance(env.observation_space, spaces.Dict)
     if is_dict and hp.policy != "MultiInputPolicy":
         raise ZooError(f"{task.name} has dict observations: set policy: MultiInputPolicy")

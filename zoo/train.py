@@ -81,15 +81,14 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     """
     task = tasks.get(task_name)
     algo = get_algo(algo_name or task.default_algo)
-    kind = learner(algo)
-    kind.check(task, algo)
+    algo.check_task(task)
     cfg = resolved or config.resolve(task.name, algo, list(overrides), file=config_file)
     hp = cfg.hyperparams
     if steps is not None:
         hp = hp.model_copy(update={"n_timesteps": steps})
         cfg = config.Config(hp, cfg.source, cfg.validated)
     _say_what_to_expect(task.name, algo.name, cfg, quiet or resolved is not None or config_file is not None)
-    with kind.prepare(task, algo, hp, seed) as job:
+    with learner(algo).prepare(task, algo, hp, seed) as job:
         spec = runs.RunSpec(runs.new_run_dir(runs_dir, task.name, algo.name, seed), task.name, algo.name,
                             seed, hp)
         if command is None:

@@ -29,9 +29,6 @@ class Job(Protocol):
 class Learner(Protocol):
     """What ``zoo.learners.sb3`` and ``zoo.learners.tabular`` provide, as module functions."""
 
-    def check(self, task: Task, algo: Algo) -> None:
-        """Refuse a task this kind of algorithm cannot train, in one line."""
-
     def prepare(self, task: Task, algo: Algo, hp: Any, seed: int) -> AbstractContextManager[Job]:
         """Build everything a new run needs, checking it all, and release it afterwards."""
 

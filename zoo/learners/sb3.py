@@ -26,7 +26,7 @@ from zoo.errors import Diverged, ZooError
 from zoo.evaluate import evaluate as evaluate_model
 from zoo.evaluate import load_model
 from zoo.learners.base import OnEval
-from zoo.model import build_model, check_action_space, check_compatible
+from zoo.model import build_model, check_compatible
 from zoo.results import EvalResult, TrainResult
 from zoo.schema import Hyperparams
 
@@ -132,10 +132,6 @@ class Job:
                            interrupted=status == "interrupted", evaluations=tuple(evaluation.history),
                            record_seconds=recorder.seconds if recorder else 0.0,
                            updates=int(getattr(model, "_n_updates", 0)))
-
-
-def check(task: Task, algo: Algo) -> None:
-    check_action_space(task, algo)
 
 
 @contextlib.contextmanager

@@ -28,16 +28,6 @@ Q_TABLE = "q_table.npy"
 RECENT_EPISODES = 20  # training episodes averaged into the shaped return beside each evaluation
 
 
-def grid_worlds() -> list[str]:
-    return [t.name for t in tasks.all_tasks() if t.mdp is not None]
-
-
-def check(task: Task, algo: Algo) -> None:
-    if task.mdp is None:
-        raise ZooError(f"{algo.name} is tabular: it runs on the grid worlds ({', '.join(grid_worlds())}), "
-                       f"not {task.name}")
-
-
 def make_env(task: Task, hp: TabularHyperparams, gamma: float):
     from stable_baselines3.common.monitor import Monitor
 
