@@ -70,7 +70,7 @@ dashboard: install
 
 test: install
 	@scripts/system-deps.sh
-	$(BIN)/python -m pytest $(ARGS)
+	$(BIN)/python -m pytest -n auto --dist worksteal --durations=25 $(ARGS)
 
 bench: install
 	@scripts/system-deps.sh

@@ -53,6 +53,10 @@ class Case:
     max_s: float
     rlzoo_conf: str | None = None  # our translation of RL Zoo's hyperparameters, where it ships none
     gym_packages: str | None = None
+    rlzoo_algo: str | None = None  # RL Zoo's recipe for the env uses another algorithm than the suite's
+
+    def algo_of(self, system: str) -> str:
+        return self.rlzoo_algo if system == "rlzoo" and self.rlzoo_algo else self.algo
 
 
 CASES = {
@@ -61,6 +65,10 @@ CASES = {
                         "fetch-reach-sac.yml", "gymnasium_robotics"),
     "half-cheetah": Case("HalfCheetah-v5", "sac", "return", 1_000.0, 5_000, 5, 60_000, 900,
                          "half-cheetah-sac.yml"),
+    # the shipped SBX SAC + HER recipe against RL Zoo's TQC + HER one, for the suite's validated
+    # wall-clock (the fetch-push record: 400k steps in about 3,000 s); plain SB3 is not run here
+    "fetch-push": Case("FetchPush-v4", "sac", "success", 0.5, 20_000, 20, 400_000, 3_000,
+                       "fetch-push-tqc.yml", "gymnasium_robotics", rlzoo_algo="tqc"),
 }
 
 SUITE_LINE = re.compile(r"eval @\s+([\d,]+) steps: return (-?[\d.]+) .*?(?:, success ([\d.]+))?$")
@@ -77,7 +85,7 @@ def command(system: str, task: str, case: Case, seed: int, tmp: Path) -> list[st
         return [sys.executable, "-m", "benchmarks.plain_sb3", "--env", case.env_id, "--algo", case.algo,
                 "--seed", str(seed), "--steps", str(case.max_steps), "--eval-freq", str(case.eval_freq),
                 "--eval-episodes", str(case.episodes)]
-    cmd = [str(RLZOO_VENV / "bin/python"), "-m", "rl_zoo3.train", "--algo", case.algo, "--env", case.env_id,
+    cmd = [str(RLZOO_VENV / "bin/python"), "-m", "rl_zoo3.train", "--algo", case.algo_of(system), "--env", case.env_id,
            "--seed", str(seed), "-n", str(case.max_steps), "--eval-freq", str(case.eval_freq),
            "--eval-episodes", str(case.episodes), "--log-folder", str(tmp), "--vec-env", "dummy"]
     if case.gym_packages:
@@ -125,7 +133,7 @@ def solve(system: str, task: str, seed: int) -> dict:
         start = time.monotonic()
         proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                 env=env, start_new_session=True, bufsize=1)
-        parser, solved, last, tail = Evaluations(system, case.metric), None, None, []
+        parser, solved, last, best, tail = Evaluations(system, case.metric), None, None, None, []
         sel = selectors.DefaultSelector()
         sel.register(proc.stdout, selectors.EVENT_READ)
         try:
@@ -142,6 +150,7 @@ def solve(system: str, task: str, seed: int) -> dict:
                     found = parser.feed(piece.strip())
                     if found is not None:
                         last = found
+                        best = found[1] if best is None else max(best, found[1])
                         if found[1] >= case.threshold:
                             solved = (time.monotonic() - start, found[0])
         finally:
@@ -152,11 +161,11 @@ def solve(system: str, task: str, seed: int) -> dict:
             sel.close()
     if solved is None and last is None:
         raise RuntimeError(f"{system} on {task} (seed {seed}) printed no evaluation: {' | '.join(tail)}")
-    return {"task": task, "system": system, "algo": case.algo, "seed": seed, "metric": case.metric,
+    return {"task": task, "system": system, "algo": case.algo_of(system), "seed": seed, "metric": case.metric,
             "threshold": case.threshold, "solved": solved is not None,
             "seconds": round(solved[0] if solved else elapsed, 1),
             "steps": solved[1] if solved else (last[0] if last else ""),
-            "best_eval_seen": last[1] if last else "", "eval_freq": case.eval_freq,
+            "best_eval_seen": best if best is not None else "", "eval_freq": case.eval_freq,
             "eval_episodes": case.episodes}
 
 
@@ -164,7 +173,7 @@ def summarise(rows: list[dict]) -> list[dict]:
     """Median and range per task and system; unsolved runs count as infinitely slow."""
     out = []
     for task in dict.fromkeys(r["task"] for r in rows):
-        medians = {}
+        medians, waited = {}, {}
         for system in SYSTEMS:
             mine = [r for r in rows if r["task"] == task and r["system"] == system]
             if not mine:
@@ -175,12 +184,17 @@ def summarise(rows: list[dict]) -> list[dict]:
                         "solved": sum(r["solved"] for r in mine),
                         "median_s": medians[system], "min_s": min(times), "max_s": max(times),
                         "median_steps": statistics.median([float(r["steps"] or 0) for r in mine]),
+                        "best_seen": max(float(r["best_eval_seen"]) for r in mine if r["best_eval_seen"] != ""),
                         "ratio_vs_rlzoo": "", "ratio_vs_plain": ""})
+            waited[system] = statistics.median(r["seconds"] for r in mine)
         for row in out:
             if row["task"] == task and row["system"] == "suite":
                 for other in ("rlzoo", "plain"):
                     if other in medians and math.isfinite(medians[other]):
                         row[f"ratio_vs_{other}"] = round(medians["suite"] / medians[other], 2)
+                    elif other in medians and math.isfinite(medians["suite"]):
+                        # the other never got there in the time it was given: a bound, not a ratio
+                        row[f"ratio_vs_{other}"] = f"<{medians['suite'] / waited[other]:.2f}"
     return out
 
 
@@ -189,8 +203,8 @@ def markdown(summary: list[dict], machine: str) -> str:
         return "unsolved" if not math.isfinite(x) else f"{x:.1f}"
 
     lines = [f"Measured on {machine}.", "",
-             "| task | threshold | system | solved | median s (min–max) | median steps | suite / this |",
-             "|---|---|---|---|---|---|---|"]
+             "| task | threshold | system | solved | median s (min–max) | median steps | best seen | suite / this |",
+             "|---|---|---|---|---|---|---|---|"]
     for row in summary:
         case = CASES[row["task"]]
         if row["system"] == "suite":
@@ -202,7 +216,7 @@ def markdown(summary: list[dict], machine: str) -> str:
         what = f"{case.metric} ≥ {case.threshold:g}"
         lines.append(f"| {row['task']} | {what} | {row['system']} | {row['solved']}/{row['runs']} | "
                      f"{fmt(row['median_s'])} ({fmt(row['min_s'])}–{fmt(row['max_s'])}) | "
-                     f"{row['median_steps']:,.0f} | {ratio} |")
+                     f"{row['median_steps']:,.0f} | {row['best_seen']:g} | {ratio} |")
     return "\n".join(lines) + "\n"
 
 

@@ -55,3 +55,15 @@ def test_startup(tmp_path: Path) -> None:
     timings = rows(tmp_path / "startup.csv")
     assert [r["command"] for r in timings] == ["zoo --help", "zoo tasks (cold cache)", "zoo tasks (warm cache)"]
     assert all(float(r["median_s"]) > 0 for r in timings)
+
+
+def test_a_system_that_never_solves_gives_a_bound_not_a_ratio() -> None:
+    from benchmarks import versus
+
+    base = {"task": "fetch-push", "metric": "success", "threshold": 0.5, "seed": 0}
+    rows = [{**base, "system": "suite", "solved": True, "seconds": 2200.0, "steps": 300000, "best_eval_seen": 0.5},
+            {**base, "system": "rlzoo", "solved": False, "seconds": 3000.0, "steps": 40000, "best_eval_seen": 0.05}]
+    suite, rlzoo = versus.summarise(rows)
+    assert suite["ratio_vs_rlzoo"] == "<0.73" and rlzoo["best_seen"] == 0.05
+    table = versus.markdown([suite, rlzoo], "this machine")
+    assert "| fetch-push | success ≥ 0.5 | rlzoo | 0/1 | unsolved (unsolved–unsolved) | 40,000 | 0.05 | <0.73 |" in table
