@@ -66,8 +66,9 @@ CASES = {
     "half-cheetah": Case("HalfCheetah-v5", "sac", "return", 1_000.0, 5_000, 5, 60_000, 900,
                          "half-cheetah-sac.yml"),
     # the shipped SBX SAC + HER recipe against RL Zoo's TQC + HER one, for the suite's validated
-    # wall-clock (the fetch-push record: 400k steps in about 3,000 s); plain SB3 is not run here
-    "fetch-push": Case("FetchPush-v4", "sac", "success", 0.5, 20_000, 20, 400_000, 3_000,
+    # wall-clock (the fetch-push record: 400k steps in about 3,000 s); plain SB3 is not run here.
+    # Evaluations every 5k steps: RL Zoo's recipe makes about 2-3 env steps/s on this CPU.
+    "fetch-push": Case("FetchPush-v4", "sac", "success", 0.5, 5_000, 10, 400_000, 3_000,
                        "fetch-push-tqc.yml", "gymnasium_robotics", rlzoo_algo="tqc"),
 }
 
