@@ -162,7 +162,7 @@ def main() -> None:
     stem = f"{task.name}.{args.algo}"
     if args.add:  # before any training: a record that cannot take these seeds is said at once
         old, old_curves = earlier_record(stem, digest, budget, args.episodes, seeds)
-    walls, returns, successes, curves = [], [], [], []
+    walls, returns, successes, curves, trained_steps, solved = [], [], [], [], [], None
     for k, seed in enumerate(seeds):
         if args.from_runs:
             run, wall = folders[k], run_wall_s(folders[k])
@@ -171,6 +171,9 @@ def main() -> None:
             run = train(task.name, args.algo, steps=budget, seed=seed, runs_dir=args.runs_dir, quiet=True).run
             wall = time.perf_counter() - start
         walls.append(wall)
+        status = runs.read_status(run)
+        trained_steps.append(int(status["steps"]))
+        solved = solved or status.get("solved")
         fresh = evaluate_run(run, args.episodes, seed=EVAL_SEED + seed)
         returns.append(fresh.mean)
         if fresh.successes:
@@ -188,6 +191,8 @@ def main() -> None:
         if successes:
             successes = [*old["fresh_evaluation"]["success_rate"]["per_seed"], *successes]
         curves = [*old_curves, *curves]
+        trained_steps = [*old.get("steps_trained", {}).get("per_seed", [budget] * len(old["seeds"])), *trained_steps]
+        solved = solved or old.get("stopped_when")
         trained = f"{old['trained']}; then seeds {', '.join(map(str, seeds[len(old['seeds']):]))} {trained}"
     args.seeds = len(seeds)
     command = f"make bench-learn TASK={task.name} ALGO={args.algo} SEEDS={args.seeds}"
@@ -195,6 +200,9 @@ def main() -> None:
         "task": task.name, "algo": args.algo, "command": command + (f" STEPS={args.steps}" if args.steps else ""),
         "seeds": seeds, "budget_steps": budget,
         "full_budget": budget >= data["n_timesteps"],
+        # below the budget where stop_when ended a run: the steps each seed trained
+        "steps_trained": spread(trained_steps),
+        **({"stopped_when": solved} if solved else {}),
         "wall_s": spread([round(w, 1) for w in walls]),
         "trained": trained,
         "fresh_evaluation": {"episodes": args.episodes, "seeds": f"{EVAL_SEED} + training seed",

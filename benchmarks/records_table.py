@@ -45,6 +45,10 @@ def rows(records: Path = RECORDS) -> list[str]:
         budget = _steps(r["budget_steps"])
         if not r["full_budget"]:
             budget += f" of {_steps(r['config']['n_timesteps'])}"
+        if r.get("stopped_when"):  # stop_when ended the runs once solved
+            trained = r["steps_trained"]
+            budget += f", solved and stopped at {_steps(trained['min'])}" + (
+                f"–{_steps(trained['max'])}" if trained["max"] != trained["min"] else "")
         fresh = r["fresh_evaluation"]
         success = _spread(fresh["success_rate"]) if "success_rate" in fresh else "—"
         ref = refs.get(f"{r['task']}.{r['algo']}") or refs.get(r["task"]) or []

@@ -16,6 +16,9 @@ cartpole:
   learning_rate: lin_0.001
   clip_range: lin_0.2
   eval_freq: 10000
+  # 500 is the most CartPole-v1 gives: stop once two evaluations in a row (10 fresh episodes each)
+  # reach it (a single 500 was followed by 490 on seed 0 of the record before this setting)
+  stop_when: {mean_return: 500, evaluations: 2}
 
 inverted-pendulum:
   n_timesteps: !!float 2e5

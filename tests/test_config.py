@@ -148,3 +148,13 @@ def test_a_her_recipe_resolves_for_a_bigger_machine_and_a_gpu() -> None:
         kwargs = resolve_kwargs(big, env=None)
         assert kwargs["gradient_steps"] / (kwargs["train_freq"] * 16) == pytest.approx(shipped.updates_per_step)
         assert (big.vec_env, big.device, kwargs["batch_size"]) == ("subproc", "cuda", 2048)
+
+
+def test_stop_when_counts_evaluations_in_a_row_as_the_csv_holds_them() -> None:
+    from zoo.schema import StopWhen
+
+    stop = StopWhen(success_rate=0.9, evaluations=2)
+    rows = [{"success_rate": "0.95"}, {"success_rate": "0.85"}, {"success_rate": "0.9"}]  # read back
+    assert not stop.reached(rows) and stop.reached([*rows, {"success_rate": 1.0}])
+    assert not stop.reached([{"success_rate": ""}, {"success_rate": ""}])  # a task without the signal
+    assert not StopWhen(mean_return=0, evaluations=3).reached([{"mean_return": 1}] * 2)  # too few yet

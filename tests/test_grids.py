@@ -10,8 +10,9 @@ import pytest
 from tasks.grids import WORLDS, TabularEnv, mdp_of
 from tasks.shaping import Shaping, shaped_rewards
 from tests.conftest import run_zoo
-from zoo import config
+from zoo import config, runs
 from zoo.algos import get_algo
+from zoo.train import evaluate_run, train
 from zoo.tabular import (Exploration, Learner, discounted_return, greedy, policy_iteration, q_values,
                          rollout_return, value_iteration)
 
@@ -72,6 +73,17 @@ def test_a_solvers_run_finishes_where_stay_ties_go(tmp_path: Path) -> None:
     assert evaluated.returncode == 0, evaluated.stderr
     assert evaluated.stdout.startswith(f"return {_optimal_return('chain'):.2f} ± 0.00")
     assert _optimal_return("chain") == 7.0
+
+
+def test_a_learner_stops_once_solved_and_keeps_the_optimal_table(tmp_path: Path) -> None:
+    best = _optimal_return("maze")
+    result = train("maze", "q-learning", runs_dir=tmp_path, quiet=True,
+                   overrides=[f"stop_when.mean_return={best}"])
+    assert result.solved == f"mean_return >= {best:g} in 3 evaluations in a row"
+    assert result.steps < config.load("maze", get_algo("q-learning")).n_timesteps
+    assert [r.mean for _, r in result.evaluations[-3:]] == [best] * 3
+    assert runs.read_status(result.run)["solved"] == result.solved
+    assert evaluate_run(result.run, episodes=5, seed=777).mean == best  # the saved table, fresh episodes
 
 
 def test_q_learning_through_the_cli_and_show(tmp_path: Path) -> None:

@@ -141,7 +141,8 @@ def test_zoo_train_says_what_the_record_reached() -> None:
 
     record = records.read("cartpole", "ppo")
     line = records.expectation(record, runs.resolved(config.load("cartpole", "ppo")))
-    assert line is not None and line.startswith("validated: return 500 on fresh episodes, 3 seeds, at 100,000")
+    assert line is not None and line.startswith(
+        "validated: return 500 on fresh episodes, 3 seeds, solved and stopped at 50,000-70,000 of 100,000 steps")
     assert records.expectation(record, runs.resolved(config.load("cartpole", "ppo", ["n_epochs=3"]))) is None
     budgeted = records.expectation(record, runs.resolved(config.load("cartpole", "ppo", ["n_timesteps=512"])))
     assert budgeted is not None and budgeted.endswith("this run is 512 steps")

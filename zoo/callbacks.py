@@ -20,6 +20,7 @@ from zoo.alarm import HackingAlarm
 from zoo.errors import Diverged
 from zoo.evaluate import evaluate
 from zoo.results import EvalResult
+from zoo.schema import StopWhen
 
 EVAL_COLUMNS = ("timesteps", "mean_return", "std_return", "success_rate", "episodes", "wall_s",
                 "shaped_return")
@@ -110,9 +111,12 @@ class Evaluation(BaseCallback):
 
     def __init__(self, eval_env: VecEnv, run: Path, every: int, episodes: int, progress: Progress,
                  on_eval: Callable[[EvalResult, int], None] | None = None,
-                 shaped: ShapedReturns | None = None, alarm: HackingAlarm | None = None) -> None:
+                 shaped: ShapedReturns | None = None, alarm: HackingAlarm | None = None,
+                 stop_when: StopWhen | None = None) -> None:
         super().__init__()
         self.on_eval = on_eval
+        self.stop_when = stop_when
+        self.solved: str | None = None  # set when stop_when ended training
         self.shaped, self.alarm = shaped, alarm
         self.history: list[tuple[int, EvalResult]] = []
         self.eval_env = eval_env
@@ -129,6 +133,9 @@ class Evaluation(BaseCallback):
     def _on_step(self) -> bool:
         if self.num_timesteps - self.last_eval >= self.every:
             self.run_evaluation()
+            if self.stop_when is not None and self.stop_when.reached(self.rows):
+                self.solved = self.stop_when.describe()
+                return False  # SB3 ends learn() here
         return True
 
     def state(self) -> dict:

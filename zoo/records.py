@@ -47,7 +47,11 @@ def expectation(record: dict[str, Any], config: dict[str, Any]) -> str | None:
     fresh = record["fresh_evaluation"]
     measure = (f"success {_spread(fresh['success_rate'], '.2f')}" if "success_rate" in fresh
                else f"return {_spread(fresh['return'], '.0f')}")
-    line = (f"validated: {measure} on fresh episodes, {len(record['seeds'])} seed{'s' if len(record['seeds']) > 1 else ''}, at {budget:,d} steps, "
+    seeds = len(record["seeds"])
+    trained = record.get("steps_trained") if record.get("stopped_when") else None
+    at = (f"solved and stopped at {trained['min']:,d}-{trained['max']:,d} of {budget:,d} steps" if trained
+          else f"at {budget:,d} steps")
+    line = (f"validated: {measure} on fresh episodes, {seeds} seed{'s' if seeds > 1 else ''}, {at}, "
             f"about {_duration(statistics.median(record['wall_s']['per_seed']))} a seed on a"
             f" {record['machine']['cpus']}-core CPU")
     if shipped != budget:

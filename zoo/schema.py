@@ -12,7 +12,7 @@ import re
 from fractions import Fraction
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from zoo.algos import ACTIVATIONS, NOISE_TYPES, REPLAY_BUFFERS, Algo
 from zoo.errors import ZooError, nearest
@@ -96,6 +96,42 @@ class ShapingConfig(_Strict):
                        potential=self.potential)
 
 
+class StopWhen(_Strict):
+    """``stop_when:``: end training once ``evaluations`` periodic evaluations in a row reach the
+    threshold, on the same fresh deterministic episodes that ``evaluations.csv`` records. The
+    threshold is named by its column there: ``mean_return`` or ``success_rate``."""
+
+    mean_return: float | None = None
+    success_rate: UnitFloat | None = None
+    evaluations: PositiveInt = 3
+
+    @model_validator(mode="after")
+    def _one_threshold(self) -> StopWhen:
+        if self.mean_return is None and self.success_rate is None:
+            raise ValueError("give a threshold: mean_return or success_rate (and optionally evaluations)")
+        if self.mean_return is not None and self.success_rate is not None:
+            raise ValueError("give one threshold, mean_return or success_rate, not both (to replace the "
+                             "config's, set the other to null: --set stop_when.mean_return=null)")
+        return self
+
+    @property
+    def column(self) -> str:
+        return "mean_return" if self.mean_return is not None else "success_rate"
+
+    @property
+    def threshold(self) -> float:
+        return self.mean_return if self.mean_return is not None else self.success_rate  # type: ignore[return-value]
+
+    def reached(self, rows: list[dict[str, Any]]) -> bool:
+        """Whether the latest ``evaluations`` rows of ``evaluations.csv`` all reach the threshold."""
+        recent = rows[-self.evaluations:]
+        return len(recent) == self.evaluations and all(
+            r.get(self.column) not in ("", None) and float(r[self.column]) >= self.threshold for r in recent)
+
+    def describe(self) -> str:
+        return f"{self.column} >= {self.threshold:g} in {self.evaluations} evaluations in a row"
+
+
 class Hyperparams(_Strict):
     """One task's block in ``hyperparams/<algo>.yml``.
 
@@ -126,6 +162,7 @@ class Hyperparams(_Strict):
     # train_freq 5, gradient_steps 1. Set it, or train_freq and gradient_steps, not both.
     updates_per_step: Annotated[float, Field(gt=0, le=64)] | None = None
     shaping: ShapingConfig | None = None
+    stop_when: StopWhen | None = None  # end training early once the evaluations say it is solved
     # --- passed to the algorithm -------------------------------------------------------------
     learning_rate: float | str | None = None
     n_steps: PositiveInt | None = None
@@ -194,11 +231,11 @@ class Hyperparams(_Strict):
 SUITE_KEYS = frozenset({
     "n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "noise_type",
     "noise_std", "vec_env", "eval_freq", "eval_episodes", "checkpoint_freq", "checkpoint_minutes", "record_every",
-    "torch_threads", "device", "backend", "updates_per_step", "shaping",
+    "torch_threads", "device", "backend", "updates_per_step", "shaping", "stop_when",
 })
 MAX_TRAIN_FREQ = 1000  # updates_per_step down to 1/1000 per env step
 _NESTED = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,
-           "normalize": NormalizeKwargs, "shaping": ShapingConfig}
+           "normalize": NormalizeKwargs, "shaping": ShapingConfig, "stop_when": StopWhen}
 
 
 def algo_kwargs(hp: Hyperparams) -> dict[str, Any]:
@@ -289,6 +326,7 @@ class TabularHyperparams(_Strict):
     eval_freq: Annotated[int, Field(gt=0)] = 5_000
     eval_episodes: Annotated[int, Field(gt=0)] = 10
     shaping: ShapingConfig | None = None
+    stop_when: StopWhen | None = None
 
     def as_data(self) -> dict[str, Any]:
         """The config as data, every setting with its value."""

@@ -87,6 +87,9 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     if steps is not None:
         hp = hp.model_copy(update={"n_timesteps": steps})
         cfg = config.Config(hp, cfg.source, cfg.validated)
+    stop = hp.stop_when
+    if stop is not None and stop.success_rate is not None and not task.success:
+        raise ZooError(f"stop_when: {task.name} has no success signal; stop on mean_return instead")
     _say_what_to_expect(task.name, algo.name, cfg, quiet or resolved is not None or config_file is not None)
     with learner(algo).prepare(task, algo, hp, seed) as job:
         spec = runs.RunSpec(runs.new_run_dir(runs_dir, task.name, algo.name, seed), task.name, algo.name,
@@ -103,7 +106,9 @@ def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None)
     spec = runs.load_run(run)
     status = runs.read_status(run)
     if status.get("status") == "finished":
-        raise ZooError(f"{run} already finished ({status.get('steps')} steps); nothing to resume. "
+        how = f"solved ({status['solved']}) at {status.get('steps')} steps" if status.get("solved") \
+            else f"{status.get('steps')} steps"
+        raise ZooError(f"{run} already finished ({how}); nothing to resume. "
                        f"Start a new run with: zoo train {spec.task} --algo {spec.algo}")
     with learner(get_algo(spec.algo)).resume(spec) as job:
         how = shlex.join(command if command is not None else ["zoo", "train", "--resume", str(run)])

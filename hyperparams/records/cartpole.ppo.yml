@@ -7,15 +7,26 @@ seeds:
 - 2
 budget_steps: 100000
 full_budget: true
-wall_s:
-  mean: 18.0333
-  std: 0.2625
-  min: 17.8
-  max: 18.4
+steps_trained:
+  mean: 60000.0
+  std: 8164.9658
+  min: 50000
+  max: 70000
   per_seed:
-  - 18.4
-  - 17.8
-  - 17.9
+  - 70000
+  - 60000
+  - 50000
+stopped_when: mean_return >= 500 in 2 evaluations in a row
+wall_s:
+  mean: 32.6333
+  std: 8.6581
+  min: 24.8
+  max: 44.7
+  per_seed:
+  - 44.7
+  - 28.4
+  - 24.8
+trained: by this command, one seed after another
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
@@ -48,8 +59,8 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-13'
-config_sha: 79291b18b0747d6f
+date: '2026-12-14'
+config_sha: 1dbb6687c79170d5
 config:
   n_timesteps: 100000
   policy: MlpPolicy
@@ -66,6 +77,9 @@ config:
   record_every: 0
   device: auto
   backend: sb3
+  stop_when:
+    mean_return: 500.0
+    evaluations: 2
   learning_rate: lin_0.001
   n_steps: 32
   batch_size: 256

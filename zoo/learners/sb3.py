@@ -83,7 +83,7 @@ class Job:
         alarm = HackingAlarm(run, hp.shaping.alarm_window) if hp.shaping else None
         evaluation = Evaluation(self.eval_env, run, every=min(hp.eval_freq, hp.n_timesteps),
                                 episodes=hp.eval_episodes, progress=progress, on_eval=on_eval,
-                                shaped=shaped, alarm=alarm)
+                                shaped=shaped, alarm=alarm, stop_when=hp.stop_when)
         evaluation.restore(self.state, start)
         saver = Checkpoint(run, hp.checkpoint_freq, hp.checkpoint_minutes, evaluation, start)
         callbacks = [progress, DivergenceGuard(), TrainingEpisodes(), *([shaped] if shaped else []),
@@ -127,8 +127,11 @@ class Job:
             checkpoint.save_model(model, run)
             if evaluation.last_eval != model.num_timesteps:
                 evaluation.run_evaluation()
-            runs.write_status(run, status, model.num_timesteps)
-        return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest,
+            runs.write_status(run, status, model.num_timesteps, evaluation.solved)
+            if evaluation.solved and not quiet:
+                print(f"solved: {evaluation.solved}; stopped at {model.num_timesteps:,d} of "
+                      f"{hp.n_timesteps:,d} steps", file=sys.stderr, flush=True)
+        return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest, solved=evaluation.solved,
                            interrupted=status == "interrupted", evaluations=tuple(evaluation.history),
                            record_seconds=recorder.seconds if recorder else 0.0,
                            updates=int(getattr(model, "_n_updates", 0)))

@@ -6,6 +6,7 @@ greedy policy out on fresh episodes."""
 from __future__ import annotations
 
 import contextlib
+import sys
 import time
 from collections.abc import Iterator
 
@@ -66,6 +67,7 @@ class Job:
         start = time.monotonic()
         training_returns: list[float] = []
         evaluations: list[tuple[int, EvalResult]] = []
+        solved: str | None = None
 
         def record(step: int, Q: np.ndarray) -> None:
             result = evaluate_table(task, Q, hp.eval_episodes, seed + runs.FRESH_SEED, algo)
@@ -82,6 +84,8 @@ class Job:
                 print(f"eval @ {step:>9,d} steps: {result.line()}", flush=True)
             if on_eval is not None:
                 on_eval(result, step)
+            if hp.stop_when is not None and hp.stop_when.reached(rows):
+                raise _Solved(Q)
 
         if algo.solver:
             R = shaped_rewards(mdp, hp.shaping.to_shaping(), gamma) if hp.shaping else None
@@ -102,15 +106,30 @@ class Job:
             learner = Learner(steps=hp.n_timesteps, alpha=hp.alpha, gamma=gamma, n=hp.n, lam=hp.lam,
                               explore=Exploration(e.kind, e.epsilon, e.epsilon_final, e.decay_fraction,
                                                   e.temperature))
-            Q = algo.load_class()(env, learner, seed=seed, hook=hook)
+            try:
+                Q = algo.load_class()(env, learner, seed=seed, hook=hook)
+            except _Solved as stop:
+                Q, solved = stop.Q, hp.stop_when.describe()
         with runs.atomic_path(run / Q_TABLE) as tmp, tmp.open("wb") as fh:
             np.save(fh, Q, allow_pickle=False)
         runs.write_csv(run / runs.EVALUATIONS, rows)
         steps = int(rows[-1]["timesteps"])
-        runs.write_status(run, "finished", steps)
+        runs.write_status(run, "finished", steps, solved)
+        if solved and not quiet:
+            print(f"solved: {solved}; stopped at {steps:,d} of {hp.n_timesteps:,d} steps", file=sys.stderr,
+                  flush=True)
         final = evaluate_table(task, Q, hp.eval_episodes, seed + runs.FRESH_SEED, algo)
         return TrainResult(run=run, steps=steps, final=final, interrupted=False,
-                           evaluations=tuple(evaluations))
+                           evaluations=tuple(evaluations), solved=solved)
+
+
+class _Solved(Exception):
+    """Raised by the evaluation hook to end a sampling learner's loop once ``stop_when`` holds;
+    carries the table the learner is updating in place."""
+
+    def __init__(self, Q: np.ndarray) -> None:
+        super().__init__()
+        self.Q = Q
 
 
 class _EpisodeReturns:
