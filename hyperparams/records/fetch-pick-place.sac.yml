@@ -1,37 +1,51 @@
 task: fetch-pick-place
 algo: sac
-command: make bench-learn TASK=fetch-pick-place ALGO=sac SEEDS=1
+command: make bench-learn TASK=fetch-pick-place ALGO=sac SEEDS=2
 seeds:
 - 0
+- 1
 budget_steps: 500000
 full_budget: true
-wall_s:
-  mean: 3456.0
+steps_trained:
+  mean: 500000.0
   std: 0.0
+  min: 500000
+  max: 500000
+  per_seed:
+  - 500000
+  - 500000
+wall_s:
+  mean: 4396.25
+  std: 940.25
   min: 3456.0
-  max: 3456.0
+  max: 5336.5
   per_seed:
   - 3456.0
+  - 5336.5
 trained: from finished runs (20261213-211005-s0); wall-clock from each run's start
-  to its end, with other jobs possibly sharing the cores
+  to its end, with other jobs possibly sharing the cores; then seeds 1 from finished
+  runs (20261214-000609-s1); wall-clock from each run's start to its end, with other
+  jobs possibly sharing the cores
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -21.1
-    std: 0.0
-    min: -21.1
+    mean: -22.0
+    std: 0.9
+    min: -22.9
     max: -21.1
     per_seed:
     - -21.1
+    - -22.9
   success_rate:
-    mean: 0.7
-    std: 0.0
-    min: 0.7
+    mean: 0.675
+    std: 0.025
+    min: 0.65
     max: 0.7
     per_seed:
     - 0.7
+    - 0.65
 machine:
   cpus: 2
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
@@ -51,7 +65,7 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-13'
+date: '2026-12-14'
 config_sha: 163048dcd33434c4
 config:
   n_timesteps: 500000
