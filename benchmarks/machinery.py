@@ -25,7 +25,8 @@ CASES = {"cartpole": ("ppo", 30_000), "fetch-reach": ("sac", 3_000)}
 
 def pieces(steps: int) -> dict[str, tuple[list[str], bool]]:
     """name -> (overrides, show the progress bar); 'bare' switches everything off."""
-    off = [f"eval_freq={10 * steps}", "eval_episodes=1", f"checkpoint_freq={10 * steps}", "checkpoint_minutes=0"]
+    off = [f"eval_freq={10 * steps}", "eval_episodes=1", f"checkpoint_freq={10 * steps}", "checkpoint_minutes=0",
+           "stop_when=null"]  # every variant trains the whole budget
     return {
         "bare": (off, False),
         "evaluation (shipped cadence)": ([o for o in off if not o.startswith("eval_")], False),

@@ -20,11 +20,12 @@ def main() -> None:
     for task, algo, steps, every in CASES:
         with tempfile.TemporaryDirectory() as tmp:
             start = time.perf_counter()
-            plain = train(task, algo, steps=steps, runs_dir=Path(tmp), quiet=True)
+            # the full budget both times: a run that stop_when ends early would time less work
+            plain = train(task, algo, steps=steps, runs_dir=Path(tmp), quiet=True, overrides=["stop_when=null"])
             plain_wall = time.perf_counter() - start
             start = time.perf_counter()
             recorded = train(task, algo, steps=steps, runs_dir=Path(tmp), quiet=True,
-                             overrides=[f"record_every={every}"])
+                             overrides=[f"record_every={every}", "stop_when=null"])
             wall = time.perf_counter() - start
             n_files = len(list((recorded.run / "rollouts").glob("*.rrd")))
             rollout = record_run(plain.run, episodes=3)

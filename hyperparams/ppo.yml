@@ -33,6 +33,9 @@ inverted-pendulum:
   learning_rate: lin_0.0003
   clip_range: 0.2
   eval_freq: 20000
+  # 1000 is the most InvertedPendulum-v5 gives (one point a step, 1,000 steps): every seed of the
+  # record before this setting held it from its first evaluation, at 20k steps, to the end
+  stop_when: {mean_return: 1000, evaluations: 3}
 
 # The grid worlds of the course notes. A random walk rarely reaches E alive, so the entropy bonus
 # is high: without it PPO settles on wandering for 50 steps (return -50) and never finds the end.

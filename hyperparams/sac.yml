@@ -34,6 +34,8 @@ fetch-reach:
   policy_kwargs: {net_arch: [64, 64]}
   torch_threads: 1
   eval_freq: 1000
+  # every seed of the record before this setting reached success 1.0 at 3k steps and kept it to 10k
+  stop_when: {success_rate: 1.0, evaluations: 3}
 
 # The HER recipe for this CPU: SBX (JAX), 4 envs, 2x256 nets, batches of 512 at a quarter update per
 # env step (updates_per_step: 0.25), where RL Zoo's TQC recipe makes one update of 2,048 per step on

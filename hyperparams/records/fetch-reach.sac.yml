@@ -7,15 +7,26 @@ seeds:
 - 2
 budget_steps: 10000
 full_budget: true
-wall_s:
-  mean: 76.4
-  std: 0.6976
-  min: 75.6
-  max: 77.3
+steps_trained:
+  mean: 5000.0
+  std: 0.0
+  min: 5000
+  max: 5000
   per_seed:
-  - 76.3
-  - 75.6
-  - 77.3
+  - 5000
+  - 5000
+  - 5000
+stopped_when: success_rate >= 1 in 3 evaluations in a row
+wall_s:
+  mean: 63.2
+  std: 3.8114
+  min: 59.7
+  max: 68.5
+  per_seed:
+  - 59.7
+  - 68.5
+  - 61.4
+trained: by this command, one seed after another
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
@@ -57,8 +68,8 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-13'
-config_sha: 9234c8499fcd873b
+date: '2026-12-14'
+config_sha: 8550b6224b8d3990
 config:
   n_timesteps: 10000
   policy: MultiInputPolicy
@@ -83,6 +94,9 @@ config:
   torch_threads: 1
   device: auto
   backend: sb3
+  stop_when:
+    success_rate: 1.0
+    evaluations: 3
   learning_rate: 0.001
   batch_size: 256
   gamma: 0.95

@@ -7,15 +7,26 @@ seeds:
 - 2
 budget_steps: 200000
 full_budget: true
-wall_s:
-  mean: 58.6333
-  std: 3.321
-  min: 55.4
-  max: 63.2
+steps_trained:
+  mean: 60000.0
+  std: 0.0
+  min: 60000
+  max: 60000
   per_seed:
-  - 63.2
-  - 55.4
-  - 57.3
+  - 60000
+  - 60000
+  - 60000
+stopped_when: mean_return >= 1000 in 3 evaluations in a row
+wall_s:
+  mean: 19.0
+  std: 1.631
+  min: 17.7
+  max: 21.3
+  per_seed:
+  - 21.3
+  - 18.0
+  - 17.7
+trained: by this command, one seed after another
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
@@ -48,8 +59,8 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-13'
-config_sha: fbc037a10269db0f
+date: '2026-12-14'
+config_sha: 9157edd104101d23
 config:
   n_timesteps: 200000
   policy: MlpPolicy
@@ -66,6 +77,9 @@ config:
   record_every: 0
   device: auto
   backend: sb3
+  stop_when:
+    mean_return: 1000.0
+    evaluations: 3
   learning_rate: lin_0.0003
   n_steps: 256
   batch_size: 256
