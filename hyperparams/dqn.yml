@@ -33,10 +33,13 @@ mine-field: &grid
   policy_kwargs: {net_arch: [64, 64]}
   torch_threads: 1
   eval_freq: 5000
-  eval_episodes: 1
+  eval_episodes: 1  # the world is deterministic: one greedy episode is the policy's return
+  # 93 is mine-field's optimum (value iteration); two in a row, as one was followed by -50 on seed 0
+  stop_when: {mean_return: 93, evaluations: 2}
 
 coin-loop:
   <<: *grid
+  stop_when: null  # the reward-hacking world: its runs show the alarm, they are not stopped
   n_timesteps: !!float 2e4
   learning_starts: 500
   gamma: 0.9

@@ -99,12 +99,12 @@ def test_q_learning_through_the_cli_and_show(tmp_path: Path) -> None:
     assert Path(shown.stdout.strip()).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-# DQN reaches the optimum by 20k of its 50k steps (53 s here, against 126 s for all 50k); PPO not
-# before its full 200k (92 at 120k), so PPO trains its whole budget
-@pytest.mark.parametrize(("algo", "steps"), [("dqn", ["--steps", "20000"]), ("ppo", [])])
-def test_sb3_reaches_the_optimal_true_return_on_mine_field(algo: str, steps: list[str], tmp_path: Path) -> None:
+# the shipped DQN config stops once solved (20k of its 50k steps on seed 0); PPO not before its
+# full 200k (92 at 120k), so PPO trains its whole budget
+@pytest.mark.parametrize("algo", ["dqn", "ppo"])
+def test_sb3_reaches_the_optimal_true_return_on_mine_field(algo: str, tmp_path: Path) -> None:
     """The shipped DQN and PPO configs, trained through the CLI, evaluated greedily afresh."""
-    result = run_zoo("train", "mine-field", "--algo", algo, *steps, "--runs-dir", str(tmp_path), "--quiet")
+    result = run_zoo("train", "mine-field", "--algo", algo, "--runs-dir", str(tmp_path), "--quiet")
     assert result.returncode == 0, result.stderr
     run = Path(result.stdout.strip().splitlines()[-1])
     evaluated = run_zoo("eval", str(run), "--episodes", "3", "--seed", "7")

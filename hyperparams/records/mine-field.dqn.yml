@@ -7,15 +7,25 @@ seeds:
 - 2
 budget_steps: 50000
 full_budget: true
-wall_s:
-  mean: 252.3333
-  std: 43.4056
-  min: 212.1
-  max: 312.6
+steps_trained:
+  mean: 16666.6667
+  std: 4714.0452
+  min: 10000
+  max: 20000
   per_seed:
-  - 212.1
-  - 232.3
-  - 312.6
+  - 20000
+  - 10000
+  - 20000
+stopped_when: mean_return >= 93 in 2 evaluations in a row
+wall_s:
+  mean: 33.6
+  std: 10.7092
+  min: 18.7
+  max: 43.4
+  per_seed:
+  - 43.4
+  - 18.7
+  - 38.7
 trained: by this command, one seed after another
 fresh_evaluation:
   episodes: 20
@@ -49,8 +59,8 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-13'
-config_sha: 4c28976e5a3abfdd
+date: '2026-12-14'
+config_sha: b4ba880a1e120c8f
 config:
   n_timesteps: 50000
   policy: MlpPolicy
@@ -71,6 +81,9 @@ config:
   torch_threads: 1
   device: auto
   backend: sb3
+  stop_when:
+    mean_return: 93.0
+    evaluations: 2
   learning_rate: 0.0005
   batch_size: 128
   gamma: 0.99
