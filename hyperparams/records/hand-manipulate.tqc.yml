@@ -1,37 +1,51 @@
 task: hand-manipulate
 algo: tqc
-command: make bench-learn TASK=hand-manipulate ALGO=tqc SEEDS=1
+command: make bench-learn TASK=hand-manipulate ALGO=tqc SEEDS=2
 seeds:
 - 0
+- 1
 budget_steps: 1000000
 full_budget: true
-wall_s:
-  mean: 8279.3
+steps_trained:
+  mean: 1000000.0
   std: 0.0
+  min: 1000000
+  max: 1000000
+  per_seed:
+  - 1000000
+  - 1000000
+wall_s:
+  mean: 8861.75
+  std: 582.45
   min: 8279.3
-  max: 8279.3
+  max: 9444.2
   per_seed:
   - 8279.3
+  - 9444.2
 trained: from finished runs (20261213-181327-s0); wall-clock from each run's start
-  to its end, with other jobs possibly sharing the cores
+  to its end, with other jobs possibly sharing the cores; then seeds 1 from finished
+  runs (20261214-000539-s1); wall-clock from each run's start to its end, with other
+  jobs possibly sharing the cores
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -45.75
-    std: 0.0
-    min: -45.75
+    mean: -63.85
+    std: 18.1
+    min: -81.95
     max: -45.75
     per_seed:
     - -45.75
+    - -81.95
   success_rate:
-    mean: 0.65
-    std: 0.0
-    min: 0.65
+    mean: 0.45
+    std: 0.2
+    min: 0.25
     max: 0.65
     per_seed:
     - 0.65
+    - 0.25
 machine:
   cpus: 2
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
@@ -51,7 +65,7 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-13'
+date: '2026-12-14'
 config_sha: 3a4771dad7c673fc
 config:
   n_timesteps: 1000000
