@@ -97,7 +97,15 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
         if command is None:
             command = train_command(task.name, algo.name, seed, runs_dir, steps, overrides, config_file)
         runs.write_run(spec, command, job.device, job.backend)
-        return job.learn(spec, quiet, on_eval)
+        return _said_if_solved(job.learn(spec, quiet, on_eval), hp.n_timesteps, quiet)
+
+
+def _said_if_solved(result: TrainResult, budget: int, quiet: bool) -> TrainResult:
+    """One line when ``stop_when`` ended the run before its budget, for every kind of learner."""
+    if result.solved and not quiet:
+        print(f"solved: {result.solved}; stopped at {result.steps:,d} of {budget:,d} steps",
+              file=sys.stderr, flush=True)
+    return result
 
 
 def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None) -> TrainResult:
@@ -113,7 +121,7 @@ def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None)
     with learner(get_algo(spec.algo)).resume(spec) as job:
         how = shlex.join(command if command is not None else ["zoo", "train", "--resume", str(run)])
         runs.append_command(run, f"# resumed at step {job.start}: {how}")
-        return job.learn(spec, quiet, None)
+        return _said_if_solved(job.learn(spec, quiet, None), spec.hyperparams.n_timesteps, quiet)
 
 
 def evaluate_run(path: Path, episodes: int, which: str = runs.MODEL, seed: int | None = None) -> EvalResult:

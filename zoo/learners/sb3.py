@@ -128,9 +128,6 @@ class Job:
             if evaluation.last_eval != model.num_timesteps:
                 evaluation.run_evaluation()
             runs.write_status(run, status, model.num_timesteps, evaluation.solved)
-            if evaluation.solved and not quiet:
-                print(f"solved: {evaluation.solved}; stopped at {model.num_timesteps:,d} of "
-                      f"{hp.n_timesteps:,d} steps", file=sys.stderr, flush=True)
         return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest, solved=evaluation.solved,
                            interrupted=status == "interrupted", evaluations=tuple(evaluation.history),
                            record_seconds=recorder.seconds if recorder else 0.0,

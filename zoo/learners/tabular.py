@@ -6,7 +6,6 @@ greedy policy out on fresh episodes."""
 from __future__ import annotations
 
 import contextlib
-import sys
 import time
 from collections.abc import Iterator
 
@@ -115,9 +114,6 @@ class Job:
         runs.write_csv(run / runs.EVALUATIONS, rows)
         steps = int(rows[-1]["timesteps"])
         runs.write_status(run, "finished", steps, solved)
-        if solved and not quiet:
-            print(f"solved: {solved}; stopped at {steps:,d} of {hp.n_timesteps:,d} steps", file=sys.stderr,
-                  flush=True)
         final = evaluate_table(task, Q, hp.eval_episodes, seed + runs.FRESH_SEED, algo)
         return TrainResult(run=run, steps=steps, final=final, interrupted=False,
                            evaluations=tuple(evaluations), solved=solved)
