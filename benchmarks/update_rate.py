@@ -13,7 +13,13 @@ wall-clock time, in one process per variant so thread settings do not leak:
 - ``sbx-chunked-64``: SBX with ``train_freq=64, gradient_steps=64`` (its updates run in one
   compiled loop).
 
-Writes ``benchmarks/results/update_rate.csv``. ``python -m benchmarks.update_rate``.
+Each row also says how close it runs to this CPU's limit (``benchmarks/roofline.py``): the GFLOP of
+one update as the framework counts it, the GFLOP/s achieved (updates/s times that), and its fraction
+of two measured ceilings: the best float32 matmul of any backend on the machine (``of_peak``), and
+the same backend's matmul at SAC's layer shape, a batch of 256 through 256x256 (``of_layer``).
+
+Writes ``benchmarks/results/update_rate.csv`` and ``matmul_peak.csv``.
+``python -m benchmarks.update_rate``; ``--peak-only`` measures the matmuls alone.
 """
 
 from __future__ import annotations
@@ -27,12 +33,19 @@ import time
 from pathlib import Path
 
 from benchmarks.common import write_csv
+from benchmarks.roofline import SHAPES, matmul_gflops, update_flops
 
 ENVS = {"half-cheetah": "HalfCheetah-v5", "fetch-reach": "FetchReach-v4"}
 VARIANTS = ("sb3-default", "threads-1", "threads-2", "chunked-64", "sbx", "sbx-xla-1-thread", "sbx-chunked-64")
 XLA_ONE_THREAD = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"
 LEARNING_STARTS = 256
 ROOT = Path(__file__).resolve().parent.parent
+# the matmul ceilings, one child process each (XLA reads its flags at import): name -> (backend, env)
+PEAKS = {"torch-1-thread": ("torch", {"ZOO_TORCH_THREADS": "1"}), "torch-2-threads": ("torch", {"ZOO_TORCH_THREADS": "2"}),
+         "jax": ("jax", {}), "jax-xla-1-thread": ("jax", {"XLA_FLAGS": XLA_ONE_THREAD})}
+PEAK_OF = {"sb3-default": "torch-2-threads", "threads-1": "torch-1-thread", "threads-2": "torch-2-threads",
+           "chunked-64": "torch-2-threads", "sbx": "jax", "sbx-xla-1-thread": "jax-xla-1-thread",
+           "sbx-chunked-64": "jax"}
 
 
 def measure(env_name: str, variant: str, steps: int) -> dict:
@@ -66,12 +79,34 @@ def measure(env_name: str, variant: str, steps: int) -> dict:
     model.learn(steps, reset_num_timesteps=False)
     wall = time.perf_counter() - start
     after = model._n_updates if hasattr(model, "_n_updates") else model.num_timesteps
+    gflop = update_flops(model, 256) / 1e9
     return {"env": env_name, "variant": variant, "env_steps": steps, "updates": after - before,
             "wall_s": round(wall, 2), "updates_per_s": round((after - before) / wall, 1),
             "env_steps_per_s": round(steps / wall, 1),
             "threads": os.environ.get("XLA_FLAGS", "xla default") if variant.startswith("sbx")
             else f"torch {torch.get_num_threads()}",
-            "net_arch": "256x256", "batch_size": 256}
+            "net_arch": "256x256", "batch_size": 256, "gflop_per_update": round(gflop, 4),
+            "gflops": round(gflop * (after - before) / wall, 1)}
+
+
+def peak(name: str, seconds: float) -> list[dict]:
+    """In this process: the matmul GFLOP/s of every shape for one of ``PEAKS``."""
+    backend, _ = PEAKS[name]
+    if backend == "torch":
+        import torch
+
+        torch.set_num_threads(int(os.environ["ZOO_TORCH_THREADS"]))
+    return [{"setting": name, "shape": "x".join(map(str, shape)), "gflops": round(matmul_gflops(backend, shape, seconds), 1)}
+            for shape in SHAPES]
+
+
+def child(args: list[str], extra_env: dict) -> dict | list:
+    """Run this module with ``args`` in a fresh process; its last stdout line is JSON."""
+    out = subprocess.run([sys.executable, "-m", "benchmarks.update_rate", *args], cwd=ROOT,
+                         env={**os.environ, **extra_env}, capture_output=True, text=True, check=False)
+    if out.returncode != 0:
+        raise SystemExit(f"{' '.join(args)} failed: {(out.stderr.strip().splitlines() or ['no output'])[-1]}")
+    return json.loads(out.stdout.strip().splitlines()[-1])
 
 
 def main() -> None:
@@ -79,22 +114,29 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=2_000, help="timed env steps per variant (default 2000)")
     parser.add_argument("--envs", nargs="*", default=list(ENVS), choices=list(ENVS))
     parser.add_argument("--variants", nargs="*", default=list(VARIANTS), choices=list(VARIANTS))
+    parser.add_argument("--peak-only", action="store_true", help="measure the matmul ceilings only")
+    parser.add_argument("--peak-seconds", type=float, default=1.0, help="timing per matmul shape (default 1 s)")
     parser.add_argument("--one", nargs=2, metavar=("ENV", "VARIANT"), help=argparse.SUPPRESS)
+    parser.add_argument("--peak-one", choices=list(PEAKS), help=argparse.SUPPRESS)
     args = parser.parse_args()
-    if args.one:  # the child process: print one JSON row
-        print(json.dumps(measure(args.one[0], args.one[1], args.steps)))
+    if args.one or args.peak_one:  # a child process: print its JSON
+        print(json.dumps(measure(args.one[0], args.one[1], args.steps) if args.one else peak(args.peak_one, args.peak_seconds)))
         return
+    peaks = [row for name, (_, extra) in PEAKS.items() for row in child(["--peak-one", name, "--peak-seconds", str(args.peak_seconds)], extra)]
+    for row in peaks:
+        print(row, flush=True)
+    write_csv("matmul_peak.csv", peaks)
+    if args.peak_only:
+        return
+    ceiling = max(row["gflops"] for row in peaks)
     rows = []
     for name in args.envs:
         for variant in args.variants:
-            env = {**os.environ, **({"XLA_FLAGS": XLA_ONE_THREAD} if variant == "sbx-xla-1-thread" else {})}
-            out = subprocess.run([sys.executable, "-m", "benchmarks.update_rate", "--one", ENVS[name], variant,
-                                  "--steps", str(args.steps)], cwd=ROOT, env=env, capture_output=True, text=True,
-                                 check=False)
-            if out.returncode != 0:
-                raise SystemExit(f"{variant} on {name} failed: {out.stderr.strip().splitlines()[-1]}")
-            row = json.loads(out.stdout.strip().splitlines()[-1])
-            rows.append({"task": name, **row})
+            extra = {"XLA_FLAGS": XLA_ONE_THREAD} if variant == "sbx-xla-1-thread" else {}
+            row = child(["--one", ENVS[name], variant, "--steps", str(args.steps)], extra)
+            layer = next(p["gflops"] for p in peaks if p["setting"] == PEAK_OF[variant] and p["shape"] == "256x256x256")
+            rows.append({"task": name, **row, "of_peak": round(row["gflops"] / ceiling, 2),
+                         "of_layer": round(row["gflops"] / layer, 2)})
             print(rows[-1], flush=True)
     for row in rows:  # each variant against SB3's default on the same env
         base = next(r for r in rows if r["task"] == row["task"] and r["variant"] == "sb3-default")

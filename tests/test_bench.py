@@ -39,11 +39,24 @@ def test_time_to_solve_against_rl_zoo_and_plain_sb3(tmp_path: Path) -> None:
 
 
 def test_update_rate_and_machinery(tmp_path: Path) -> None:
-    bench("update_rate", "--steps", "64", "--envs", "half-cheetah", "--variants", "sb3-default", "chunked-64",
-          results=tmp_path)
+    bench("update_rate", "--steps", "64", "--envs", "half-cheetah", "--variants", "sb3-default", "sbx",
+          "--peak-seconds", "0.05", results=tmp_path)
     rates = rows(tmp_path / "update_rate.csv")
-    assert [r["variant"] for r in rates] == ["sb3-default", "chunked-64"]
+    assert [r["variant"] for r in rates] == ["sb3-default", "sbx"]
     assert all(float(r["updates_per_s"]) > 0 for r in rates) and rates[0]["vs_sb3_default"] == "1.0"
+    # one SB3 update of 256x256 SAC on HalfCheetah (17 obs, 6 actions), batch 256, counted by hand: the
+    # critic loss runs the actor and both target critics forward, both critics forward and backward
+    # (about 3x a forward), the actor loss the actor and both critics forward and backward
+    batch, hidden = 256, 256
+    critic = 2 * batch * ((17 + 6) * hidden + hidden * hidden + hidden)
+    actor = 2 * batch * (17 * hidden + hidden * hidden + hidden * 2 * 6)
+    assert abs(float(rates[0]["gflop_per_update"]) * 1e9 / (4 * actor + 14 * critic) - 1) < 0.05
+    assert 0.5 < float(rates[1]["gflop_per_update"]) / float(rates[0]["gflop_per_update"]) < 1.0  # XLA: fewer grads
+    assert all(float(r["of_peak"]) > 0 and float(r["of_layer"]) > 0 for r in rates)
+    peaks = rows(tmp_path / "matmul_peak.csv")
+    assert {(r["setting"], r["shape"]) for r in peaks} >= {("torch-2-threads", "2048x2048x2048"),
+                                                          ("jax", "256x256x256")}
+    assert all(float(r["gflops"]) > 0 for r in peaks)
     bench("machinery", "--scale", "0.02", "--repeats", "1", "--tasks", "cartpole", results=tmp_path)
     overheads = rows(tmp_path / "machinery.csv")
     assert {r["machinery"] for r in overheads} >= {"bare", "progress bar", "evaluation (shipped cadence)"}
