@@ -52,3 +52,9 @@ def listening_addresses() -> set[str]:
 @pytest.fixture
 def runs_dir(tmp_path: Path) -> Path:
     return tmp_path / "runs"
+
+
+def assert_accounted(seconds: dict[str, float], phases: set[str]) -> None:
+    """``status.yml``'s ``seconds``: every phase measured, and together they are (nearly) the total."""
+    assert set(seconds) == phases | {"total"} and all(v >= 0 for v in seconds.values()), seconds
+    assert 0 <= seconds["total"] - sum(v for k, v in seconds.items() if k != "total") < 0.5, seconds

@@ -11,7 +11,7 @@ import time
 from pathlib import Path
 
 import tasks
-from tests.conftest import ROOT, assert_one_line_error, run_zoo
+from tests.conftest import ROOT, assert_accounted, assert_one_line_error, run_zoo
 from zoo import runs
 from zoo.envs import make_vec_env
 from zoo.evaluate import load_model
@@ -28,7 +28,9 @@ def test_cartpole_ppo_reaches_500_with_shipped_defaults_and_stops_there(tmp_path
     # stop_when: two evaluations of 500 in a row end the run before its 100k steps
     assert result.solved == "mean_return >= 500 in 2 evaluations in a row" and result.steps < 100_000
     assert [r.mean for _, r in result.evaluations[-2:]] == [500.0, 500.0]
-    assert runs.read_status(result.run) == {"status": "finished", "steps": result.steps, "solved": result.solved}
+    status = runs.read_status(result.run)
+    assert_accounted(status.pop("seconds"), {"start_up", "training", "evaluation", "model_saves", "tensorboard"})
+    assert status == {"status": "finished", "steps": result.steps, "solved": result.solved}
     resumed = run_zoo("train", "--resume", str(result.run))
     assert_one_line_error(resumed, f"already finished (solved (mean_return >= 500 in 2 evaluations in a row) "
                                    f"at {result.steps} steps)")

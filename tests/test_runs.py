@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import yaml
 
+from tests.conftest import assert_accounted
 from zoo import runs
 from zoo.cli import main
 from zoo.errors import ZooError
@@ -25,7 +26,9 @@ def test_a_tabular_run_folder_is_complete_and_its_command_retrains_it(tmp_path: 
     assert shlex.split((run / runs.COMMAND).read_text()) == ["zoo", *argv]
     meta = yaml.safe_load((run / runs.META).read_text())
     assert meta["seed"] == 3 and meta["backend"] == "numpy" and "numpy" in meta["packages"]
-    assert runs.read_status(run) == {"status": "finished", "steps": 3000}
+    status = runs.read_status(run)
+    assert_accounted(status.pop("seconds"), {"start_up", "training", "evaluation", "model_saves"})
+    assert status == {"status": "finished", "steps": 3000}
     saved = yaml.safe_load((run / runs.CONFIG).read_text())
     assert saved["hyperparams"]["alpha"] == 0.3 and saved["hyperparams"]["n_timesteps"] == 3000
 

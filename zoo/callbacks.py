@@ -21,6 +21,7 @@ from zoo.errors import Diverged
 from zoo.evaluate import evaluate
 from zoo.results import EvalResult
 from zoo.schema import StopWhen
+from zoo.timing import Phases
 
 EVAL_COLUMNS = ("timesteps", "mean_return", "std_return", "success_rate", "episodes", "wall_s",
                 "shaped_return")
@@ -112,8 +113,9 @@ class Evaluation(BaseCallback):
     def __init__(self, eval_env: VecEnv, run: Path, every: int, episodes: int, progress: Progress,
                  on_eval: Callable[[EvalResult, int], None] | None = None,
                  shaped: ShapedReturns | None = None, alarm: HackingAlarm | None = None,
-                 stop_when: StopWhen | None = None) -> None:
+                 stop_when: StopWhen | None = None, phases: Phases | None = None) -> None:
         super().__init__()
+        self.phases = phases or Phases(time.monotonic())
         self.on_eval = on_eval
         self.stop_when = stop_when
         self.solved: str | None = None  # set when stop_when ended training
@@ -159,7 +161,8 @@ class Evaluation(BaseCallback):
         once the row is written, so an evaluation cut short is redone after a resume."""
         if self.model.get_vec_normalize_env() is not None:
             sync_envs_normalization(self.training_env, self.eval_env)
-        result = self.latest = evaluate(self.model, self.eval_env, self.episodes)
+        with self.phases("evaluation"):
+            result = self.latest = evaluate(self.model, self.eval_env, self.episodes)
         has_success = bool(result.successes)
         shaped = self.shaped.mean() if self.shaped is not None else math.nan
         self.rows.append({"timesteps": self.num_timesteps, "mean_return": result.mean,
@@ -176,7 +179,8 @@ class Evaluation(BaseCallback):
         score = (result.success_rate if has_success else 0.0, result.mean)
         if self.best is None or score > self.best:
             self.best = score
-            checkpoint.save_model(self.model, self.run, runs.BEST_MODEL)
+            with self.phases("model_saves"):
+                checkpoint.save_model(self.model, self.run, runs.BEST_MODEL)
         self.logger.record("eval/mean_return", result.mean)
         if has_success:
             self.logger.record("eval/success_rate", result.success_rate)
@@ -209,9 +213,36 @@ class Checkpoint(BaseCallback):
 
     def save(self) -> Path:
         self.last, self.last_time = self.num_timesteps, time.monotonic()
-        path = checkpoint.save(self.run, self.model, self.evaluation.state())
-        checkpoint.save_model(self.model, self.run)
+        phases = self.evaluation.phases
+        with phases("checkpoints"):
+            path = checkpoint.save(self.run, self.model, self.evaluation.state())
+        with phases("model_saves"):
+            checkpoint.save_model(self.model, self.run)
         return path
+
+
+class TensorBoardClock(BaseCallback):
+    """Times SB3's TensorBoard writes (its logger's dumps) into ``phases`` as ``tensorboard``."""
+
+    def __init__(self, phases: Phases) -> None:
+        super().__init__()
+        self.phases = phases
+
+    def _on_training_start(self) -> None:
+        from stable_baselines3.common.logger import TensorBoardOutputFormat
+
+        for fmt in self.model.logger.output_formats:
+            if isinstance(fmt, TensorBoardOutputFormat) and not hasattr(fmt, "_zoo_timed"):
+                write, fmt._zoo_timed = fmt.write, True
+
+                def timed(*args, _write=write, **kwargs) -> None:
+                    with self.phases("tensorboard"):
+                        _write(*args, **kwargs)
+
+                fmt.write = timed
+
+    def _on_step(self) -> bool:
+        return True
 
 
 class DivergenceGuard(BaseCallback):

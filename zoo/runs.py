@@ -87,9 +87,12 @@ def write_csv(path: Path, rows: Sequence[dict[str, Any]], columns: Iterable[str]
     write_text(path, buf.getvalue())
 
 
-def write_status(run: Path, status: str, steps: int, solved: str | None = None) -> None:
-    """``solved``: the ``stop_when`` condition that ended a finished run before its budget."""
-    write_yaml(run / STATUS, {"status": status, "steps": int(steps), **({"solved": solved} if solved else {})})
+def write_status(run: Path, status: str, steps: int, solved: str | None = None,
+                 seconds: dict[str, float] | None = None) -> None:
+    """``solved``: the ``stop_when`` condition that ended a finished run before its budget;
+    ``seconds``: where this process's wall-clock went (``zoo.timing``)."""
+    write_yaml(run / STATUS, {"status": status, "steps": int(steps), **({"solved": solved} if solved else {}),
+                              **({"seconds": seconds} if seconds else {})})
 
 
 def read_status(run: Path) -> dict[str, Any]:

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import tasks
-from zoo import config, records, runs
+from zoo import config, records, runs, timing
 from zoo.algos import Algo, get_algo
 from zoo.errors import ZooError
 from zoo.learners.base import Learner, OnEval
@@ -79,6 +79,7 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     :param on_eval: called after every periodic evaluation with the result and the step; an
         exception it raises (``optuna.TrialPruned``) stops training and propagates.
     """
+    started = timing.run_started()
     task = tasks.get(task_name)
     algo = get_algo(algo_name or task.default_algo)
     algo.check_task(task)
@@ -97,7 +98,7 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
         if command is None:
             command = train_command(task.name, algo.name, seed, runs_dir, steps, overrides, config_file)
         runs.write_run(spec, command, job.device, job.backend)
-        return _said_if_solved(job.learn(spec, quiet, on_eval), hp.n_timesteps, quiet)
+        return _said_if_solved(job.learn(spec, quiet, on_eval, timing.Phases(started)), hp.n_timesteps, quiet)
 
 
 def _said_if_solved(result: TrainResult, budget: int, quiet: bool) -> TrainResult:
@@ -111,6 +112,7 @@ def _said_if_solved(result: TrainResult, budget: int, quiet: bool) -> TrainResul
 def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None) -> TrainResult:
     """Continue an interrupted run to its planned step count from its latest checkpoint (or from
     the start, when it was stopped before its first one)."""
+    started = timing.run_started()
     spec = runs.load_run(run)
     status = runs.read_status(run)
     if status.get("status") == "finished":
@@ -121,7 +123,8 @@ def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None)
     with learner(get_algo(spec.algo)).resume(spec) as job:
         how = shlex.join(command if command is not None else ["zoo", "train", "--resume", str(run)])
         runs.append_command(run, f"# resumed at step {job.start}: {how}")
-        return _said_if_solved(job.learn(spec, quiet, None), spec.hyperparams.n_timesteps, quiet)
+        return _said_if_solved(job.learn(spec, quiet, None, timing.Phases(started)), spec.hyperparams.n_timesteps,
+                               quiet)
 
 
 def evaluate_run(path: Path, episodes: int, which: str = runs.MODEL, seed: int | None = None) -> EvalResult:

@@ -11,6 +11,7 @@ from tasks import Task
 from zoo.algos import Algo
 from zoo.results import EvalResult, TrainResult
 from zoo.runs import RunSpec
+from zoo.timing import Phases
 
 OnEval = Callable[[EvalResult, int], None]  # called with each periodic evaluation and its step
 
@@ -22,8 +23,9 @@ class Job(Protocol):
     backend: str
     start: int  # the step it starts from (above 0 when resuming)
 
-    def learn(self, spec: RunSpec, quiet: bool, on_eval: OnEval | None) -> TrainResult:
-        """Train into the run folder ``spec.path`` (config, command and meta already written)."""
+    def learn(self, spec: RunSpec, quiet: bool, on_eval: OnEval | None, phases: Phases) -> TrainResult:
+        """Train into the run folder ``spec.path`` (config, command and meta already written),
+        timing its phases in ``phases`` and writing them with the status."""
 
 
 class Learner(Protocol):

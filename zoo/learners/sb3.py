@@ -20,7 +20,8 @@ from tasks import Task
 from zoo import checkpoint, runs
 from zoo.alarm import HackingAlarm
 from zoo.algos import Algo, get_algo
-from zoo.callbacks import Checkpoint, DivergenceGuard, Evaluation, Progress, ShapedReturns, TrainingEpisodes
+from zoo.callbacks import (Checkpoint, DivergenceGuard, Evaluation, Progress, ShapedReturns, TensorBoardClock,
+                           TrainingEpisodes)
 from zoo.envs import make_vec_env
 from zoo.errors import Diverged, ZooError
 from zoo.evaluate import evaluate as evaluate_model
@@ -29,6 +30,7 @@ from zoo.learners.base import OnEval
 from zoo.model import build_model, check_compatible
 from zoo.results import EvalResult, TrainResult
 from zoo.schema import Hyperparams
+from zoo.timing import Phases
 
 MAX_EVAL_ENVS = 10
 
@@ -72,7 +74,7 @@ class Job:
     def start(self) -> int:
         return self.model.num_timesteps
 
-    def learn(self, spec: runs.RunSpec, quiet: bool, on_eval: OnEval | None) -> TrainResult:
+    def learn(self, spec: runs.RunSpec, quiet: bool, on_eval: OnEval | None, phases: Phases) -> TrainResult:
         """Train into the run folder ``spec.path``, from ``state`` when resuming. Ctrl-C (or
         SIGTERM) stops training cleanly with a checkpoint to resume from."""
         run, hp, algo, model = spec.path, self.hp, self.algo, self.model
@@ -83,11 +85,11 @@ class Job:
         alarm = HackingAlarm(run, hp.shaping.alarm_window) if hp.shaping else None
         evaluation = Evaluation(self.eval_env, run, every=min(hp.eval_freq, hp.n_timesteps),
                                 episodes=hp.eval_episodes, progress=progress, on_eval=on_eval,
-                                shaped=shaped, alarm=alarm, stop_when=hp.stop_when)
+                                shaped=shaped, alarm=alarm, stop_when=hp.stop_when, phases=phases)
         evaluation.restore(self.state, start)
         saver = Checkpoint(run, hp.checkpoint_freq, hp.checkpoint_minutes, evaluation, start)
         callbacks = [progress, DivergenceGuard(), TrainingEpisodes(), *([shaped] if shaped else []),
-                     evaluation, saver]
+                     evaluation, saver, TensorBoardClock(phases)]
         recorder = None
         if hp.record_every:
             from zoo.record import RecordEvery  # Rerun is imported only by runs that record
@@ -97,6 +99,7 @@ class Job:
             callbacks.append(recorder)
         status = "finished"
         previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+        phases.loop_started()
         try:
             model.learn(total_timesteps=hp.n_timesteps - start, callback=callbacks, tb_log_name=algo.cls,
                         reset_num_timesteps=start == 0)
@@ -108,26 +111,28 @@ class Job:
             status = "diverged"
             reason = str(exc).splitlines()[0]
         finally:
+            phases.loop_ended()
             signal.signal(signal.SIGTERM, previous)
             progress._on_training_end()
             if recorder is not None:
                 recorder.wait()
         if status == "diverged":
-            runs.write_status(run, status, model.num_timesteps)
+            runs.write_status(run, status, model.num_timesteps, seconds=phases.seconds())
             good = checkpoint.latest(run)
             raise Diverged(f"training diverged ({reason}); the last good checkpoint is "
                            f"{good or 'none (diverged before the first)'}: lower the learning rate, "
                            f"or resume from it with zoo train --resume {run}")
         if status == "interrupted":
             saver.save()
-            runs.write_status(run, status, model.num_timesteps)
+            runs.write_status(run, status, model.num_timesteps, seconds=phases.seconds())
             print(f"interrupted at {model.num_timesteps:,d} steps; checkpoint saved. Resume with: "
                   f"zoo train --resume {run}", file=sys.stderr, flush=True)
         else:
-            checkpoint.save_model(model, run)
+            with phases("model_saves"):
+                checkpoint.save_model(model, run)
             if evaluation.last_eval != model.num_timesteps:
                 evaluation.run_evaluation()
-            runs.write_status(run, status, model.num_timesteps, evaluation.solved)
+            runs.write_status(run, status, model.num_timesteps, evaluation.solved, phases.seconds())
         return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest, solved=evaluation.solved,
                            interrupted=status == "interrupted", evaluations=tuple(evaluation.history),
                            record_seconds=recorder.seconds if recorder else 0.0,

@@ -22,6 +22,7 @@ from zoo.errors import ZooError
 from zoo.learners.base import OnEval
 from zoo.results import EvalResult, TrainResult
 from zoo.schema import TabularHyperparams
+from zoo.timing import Phases
 from zoo.tabular import Exploration, Learner, greedy, optimal_policy, q_values, rollout_return
 
 Q_TABLE = "q_table.npy"
@@ -57,7 +58,7 @@ class Job:
     def __init__(self, task: Task, algo: Algo, hp: TabularHyperparams) -> None:
         self.task, self.algo, self.hp = task, algo, hp
 
-    def learn(self, spec: runs.RunSpec, quiet: bool, on_eval: OnEval | None) -> TrainResult:
+    def learn(self, spec: runs.RunSpec, quiet: bool, on_eval: OnEval | None, phases: Phases) -> TrainResult:
         task, algo, hp, run, seed = self.task, self.algo, self.hp, spec.path, spec.seed
         mdp = task.mdp()
         gamma = hp.gamma if hp.gamma is not None else mdp.gamma
@@ -67,9 +68,11 @@ class Job:
         training_returns: list[float] = []
         evaluations: list[tuple[int, EvalResult]] = []
         solved: str | None = None
+        phases.loop_started()
 
         def record(step: int, Q: np.ndarray) -> None:
-            result = evaluate_table(task, Q, hp.eval_episodes, seed + runs.FRESH_SEED, algo)
+            with phases("evaluation"):
+                result = evaluate_table(task, Q, hp.eval_episodes, seed + runs.FRESH_SEED, algo)
             evaluations.append((step, result))
             recent = training_returns[-RECENT_EPISODES:]
             shaped = float(np.mean(recent)) if recent else float("nan")
@@ -109,11 +112,12 @@ class Job:
                 Q = algo.load_class()(env, learner, seed=seed, hook=hook)
             except _Solved as stop:
                 Q, solved = stop.Q, hp.stop_when.describe()
-        with runs.atomic_path(run / Q_TABLE) as tmp, tmp.open("wb") as fh:
+        phases.loop_ended()
+        with phases("model_saves"), runs.atomic_path(run / Q_TABLE) as tmp, tmp.open("wb") as fh:
             np.save(fh, Q, allow_pickle=False)
         runs.write_csv(run / runs.EVALUATIONS, rows)
         steps = int(rows[-1]["timesteps"])
-        runs.write_status(run, "finished", steps, solved)
+        runs.write_status(run, "finished", steps, solved, phases.seconds())
         final = evaluate_table(task, Q, hp.eval_episodes, seed + runs.FRESH_SEED, algo)
         return TrainResult(run=run, steps=steps, final=final, interrupted=False,
                            evaluations=tuple(evaluations), solved=solved)
