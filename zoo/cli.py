@@ -11,6 +11,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import NoReturn
 
+from zoo import timing  # noqa: F401  (imported first: a run's start-up counts from here)
+
 EXIT_USAGE = 2
 
 
@@ -274,5 +276,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
 
 
+def console() -> NoReturn:
+    """The ``zoo`` program: ``main``, then exit without the interpreter's final garbage collection
+    passes over every object torch, SB3 and JAX created (1-2 s of every command here, measured by
+    ``benchmarks/default_job.py``); exit handlers, flushes and module teardown still run."""
+    code = main()
+    import gc
+
+    gc.freeze()
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    console()
