@@ -21,7 +21,7 @@ RESUME ?=
 
 export MUJOCO_GL ?= egl
 
-.PHONY: install train eval tasks show record replay tune dashboard test bench bench-versus bench-learn clean
+.PHONY: install train eval tasks show record replay tune dashboard test bench bench-versus bench-default-job bench-learn clean
 
 install: $(STAMP)
 
@@ -81,6 +81,7 @@ bench: install
 	$(BIN)/python -m benchmarks.startup
 	$(BIN)/python -m benchmarks.update_rate
 	$(BIN)/python -m benchmarks.versus
+	$(BIN)/python -m benchmarks.default_job
 
 # a validation record of one shipped config: make bench-learn TASK=cartpole ALGO=ppo [SEEDS=3] [STEPS=N]
 SEEDS ?= 3
@@ -92,6 +93,11 @@ bench-learn: install
 bench-versus: install
 	@scripts/system-deps.sh
 	$(BIN)/python -m benchmarks.versus $(ARGS)
+
+# the whole default job against RL Zoo's, whole processes (cartpole, fetch-reach: about 25 minutes at 3 seeds)
+bench-default-job: install
+	@scripts/system-deps.sh
+	$(BIN)/python -m benchmarks.default_job $(ARGS)
 
 clean:
 	rm -rf runs .pytest_cache

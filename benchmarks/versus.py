@@ -236,8 +236,7 @@ def main() -> None:
         rows = [_typed(r) for stem in args.combine for r in _read(RESULTS / f"{stem}.csv")]
         return _write(rows, args.out)
     if "rlzoo" in args.systems:
-        subprocess.run(["bash", str(ROOT / "benchmarks/make-venv.sh"), str(RLZOO_VENV), "rl-zoo3==2.9.0"],
-                       check=True)
+        ensure_rlzoo()
     if args.max_steps:
         for task in args.tasks:
             c = CASES[task]
@@ -251,6 +250,15 @@ def main() -> None:
                 print(row, flush=True)
                 rows.append(row)
     _write(rows, args.out)
+
+
+def ensure_rlzoo() -> None:
+    """RL Zoo 2.9's own virtual environment (built on first use, reused after)."""
+    subprocess.run(["bash", str(ROOT / "benchmarks/make-venv.sh"), str(RLZOO_VENV), "rl-zoo3==2.9.0"], check=True)
+
+
+def machine() -> str:
+    return f"{os.cpu_count()} CPU cores, {sys.platform}, no GPU used"
 
 
 def _read(path: Path) -> list[dict]:
@@ -268,9 +276,8 @@ def _write(rows: list[dict], stem: str) -> None:
     write_csv(f"{stem}.csv", rows)
     summary = summarise(rows)
     write_csv(f"{stem}_summary.csv", summary)
-    machine = f"{os.cpu_count()} CPU cores, {sys.platform}, no GPU used"
-    (RESULTS / f"{stem}.md").write_text(markdown(summary, machine))
-    print(markdown(summary, machine))
+    (RESULTS / f"{stem}.md").write_text(markdown(summary, machine()))
+    print(markdown(summary, machine()))
 
 
 if __name__ == "__main__":

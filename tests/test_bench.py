@@ -80,3 +80,21 @@ def test_a_system_that_never_solves_gives_a_bound_not_a_ratio() -> None:
     assert suite["ratio_vs_rlzoo"] == "<0.73" and rlzoo["best_seen"] == 0.05
     table = versus.markdown([suite, rlzoo], "this machine")
     assert "| fetch-push | success ≥ 0.5 | rlzoo | 0/1 | unsolved (unsolved–unsolved) | 40,000 | 0.05 | <0.73 |" in table
+
+
+def test_the_default_job_table_reads_the_suites_phases_and_its_final_line() -> None:
+    from benchmarks import default_job
+
+    line = "final: return -12.40 ± 3.10 over 10 episodes, success 0.85 at 5,000 steps"
+    found = default_job.FINAL.search(line)
+    assert found and (found.group(1), found.group(2)) == ("-12.40", "0.85")
+    assert default_job.FINAL.search("final: return 500.00 ± 0.00 over 10 episodes at 70,000 steps").group(2) is None
+    phases = {p: 1.0 for p in default_job.PHASES}
+    rows = [{"task": "cartpole", "system": "suite", "seed": s, "seconds": t, "steps": 60000, **phases, "exit": 0.5}
+            for s, t in ((0, 20.0), (1, 24.0), (2, 22.0))]
+    rows += [{"task": "cartpole", "system": "rlzoo", "seed": s, "seconds": t} for s, t in ((0, 40.0), (1, 44.0))]
+    (summary,) = default_job.summarise(rows)
+    assert summary["suite_median_s"] == 22.0 and summary["rlzoo_median_s"] == 42.0 and summary["ratio"] == 0.52
+    assert summary["suite_range_s"] == "20.0-24.0" and summary["suite_steps"] == "60,000"
+    assert "| cartpole | 3 | 22.0 (20.0-24.0) | 42.0 (40.0-44.0) | 0.52 | 60,000 | 1.0, 1.0, 1.0, 2.0, 1.0, 0.5 |" \
+        in default_job.markdown([summary], "this machine")
