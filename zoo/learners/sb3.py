@@ -33,6 +33,9 @@ from zoo.schema import Hyperparams
 from zoo.timing import Phases
 
 MAX_EVAL_ENVS = 10
+# what torch says when a policy's outputs are no longer finite: with argument validation (SB3's
+# default) a distribution refuses NaN parameters; without it, sampling a NaN categorical fails
+NON_FINITE = ("invalid values", "probability tensor contains either `inf`, `nan` or element < 0")
 
 
 def eval_envs(hp: Hyperparams) -> int:
@@ -105,8 +108,8 @@ class Job:
                         reset_num_timesteps=start == 0)
         except KeyboardInterrupt:
             status = "interrupted"
-        except (Diverged, ValueError) as exc:
-            if not isinstance(exc, Diverged) and "invalid values" not in str(exc):
+        except (Diverged, ValueError, RuntimeError) as exc:
+            if not isinstance(exc, Diverged) and not any(sign in str(exc) for sign in NON_FINITE):
                 raise
             status = "diverged"
             reason = str(exc).splitlines()[0]
@@ -146,6 +149,10 @@ def _envs(task: Task, algo: Algo, hp: Hyperparams, seed: int, step: int = 0,
     torch's threads set and the device resolved. The training seed moves on with the step, so a
     resumed run does not replay its first episodes; evaluations always see the same ones."""
     torch.set_num_threads(hp.torch_threads or default_threads(algo, hp))
+    # torch checks every distribution's parameters on every construction, a debugging aid that
+    # cost 15-25 % of PPO's cartpole training here; a NaN policy is still caught (DivergenceGuard,
+    # NON_FINITE)
+    torch.distributions.Distribution.set_default_validate_args(False)
     device = resolve_device(hp.device)
     env = make_vec_env(task, hp, seed + step, stats=stats, training=True)
     try:
