@@ -75,6 +75,7 @@ CASES = {
 SUITE_LINE = re.compile(r"eval @\s+([\d,]+) steps: return (-?[\d.]+) .*?(?:, success ([\d.]+))?$")
 SB3_LINE = re.compile(r"Eval num_timesteps=(\d+), episode_reward=(-?[\d.]+)")
 SB3_SUCCESS = re.compile(r"Success rate: ([\d.]+)%")
+SB3_STEPS = re.compile(r"\|\s+total_timesteps\s+\|\s+(\d+)")  # SB3's log table: how far a run got
 
 
 def command(system: str, task: str, case: Case, seed: int, tmp: Path) -> list[str]:
@@ -135,6 +136,7 @@ def solve(system: str, task: str, seed: int) -> dict:
         proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                 env=env, start_new_session=True, bufsize=1)
         parser, solved, last, best, tail = Evaluations(system, case.metric), None, None, None, []
+        reached = None  # the last step SB3's log table showed, for a run too slow to reach an evaluation
         sel = selectors.DefaultSelector()
         sel.register(proc.stdout, selectors.EVENT_READ)
         try:
@@ -148,6 +150,8 @@ def solve(system: str, task: str, seed: int) -> dict:
                     break
                 tail = (tail + [line.rstrip()])[-5:]
                 for piece in line.split("\r"):
+                    steps = SB3_STEPS.search(piece)
+                    reached = int(steps.group(1)) if steps else reached
                     found = parser.feed(piece.strip())
                     if found is not None:
                         last = found
@@ -160,12 +164,12 @@ def solve(system: str, task: str, seed: int) -> dict:
                 os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
             sel.close()
-    if solved is None and last is None:
+    if solved is None and last is None and reached is None:
         raise RuntimeError(f"{system} on {task} (seed {seed}) printed no evaluation: {' | '.join(tail)}")
     return {"task": task, "system": system, "algo": case.algo_of(system), "seed": seed, "metric": case.metric,
             "threshold": case.threshold, "solved": solved is not None,
             "seconds": round(solved[0] if solved else elapsed, 1),
-            "steps": solved[1] if solved else (last[0] if last else ""),
+            "steps": solved[1] if solved else (last[0] if last else reached),
             "best_eval_seen": best if best is not None else "", "eval_freq": case.eval_freq,
             "eval_episodes": case.episodes}
 
@@ -185,7 +189,8 @@ def summarise(rows: list[dict]) -> list[dict]:
                         "solved": sum(r["solved"] for r in mine),
                         "median_s": medians[system], "min_s": min(times), "max_s": max(times),
                         "median_steps": statistics.median([float(r["steps"] or 0) for r in mine]),
-                        "best_seen": max(float(r["best_eval_seen"]) for r in mine if r["best_eval_seen"] != ""),
+                        "best_seen": max((float(r["best_eval_seen"]) for r in mine if r["best_eval_seen"] != ""),
+                                         default="no evaluation"),
                         "ratio_vs_rlzoo": "", "ratio_vs_plain": ""})
             waited[system] = statistics.median(r["seconds"] for r in mine)
         for row in out:
@@ -217,8 +222,12 @@ def markdown(summary: list[dict], machine: str) -> str:
         what = f"{case.metric} ≥ {case.threshold:g}"
         lines.append(f"| {row['task']} | {what} | {row['system']} | {row['solved']}/{row['runs']} | "
                      f"{fmt(row['median_s'])} ({fmt(row['min_s'])}–{fmt(row['max_s'])}) | "
-                     f"{row['median_steps']:,.0f} | {row['best_seen']:g} | {ratio} |")
+                     f"{row['median_steps']:,.0f} | {_score(row['best_seen'])} | {ratio} |")
     return "\n".join(lines) + "\n"
+
+
+def _score(value: float | str) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
 
 
 def main() -> None:

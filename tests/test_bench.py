@@ -80,6 +80,11 @@ def test_a_system_that_never_solves_gives_a_bound_not_a_ratio() -> None:
     assert suite["ratio_vs_rlzoo"] == "<0.73" and rlzoo["best_seen"] == 0.05
     table = versus.markdown([suite, rlzoo], "this machine")
     assert "| fetch-push | success ≥ 0.5 | rlzoo | 0/1 | unsolved (unsolved–unsolved) | 40,000 | 0.05 | <0.73 |" in table
+    # too slow to reach even its first evaluation: how far SB3's log table got is what it reached
+    assert versus.SB3_STEPS.search("|    total_timesteps    | 4400     |").group(1) == "4400"
+    rows[1].update(steps=4400, best_eval_seen="")
+    table = versus.markdown(versus.summarise(rows), "this machine")
+    assert "| rlzoo | 0/1 | unsolved (unsolved–unsolved) | 4,400 | no evaluation | <0.73 |" in table
 
 
 def test_the_default_job_table_reads_the_suites_phases_and_its_final_line() -> None:
