@@ -1,43 +1,58 @@
 task: fetch-push
 algo: sac
-command: make bench-learn TASK=fetch-push ALGO=sac SEEDS=2
+command: make bench-learn TASK=fetch-push ALGO=sac SEEDS=3
 seeds:
 - 0
 - 1
+- 2
 budget_steps: 400000
 full_budget: true
+steps_trained:
+  mean: 400000.0
+  std: 0.0
+  min: 400000
+  max: 400000
+  per_seed:
+  - 400000
+  - 400000
+  - 400000
 wall_s:
-  mean: 3036.9
-  std: 64.5
-  min: 2972.4
+  mean: 2912.6
+  std: 183.5061
+  min: 2664.0
   max: 3101.4
   per_seed:
   - 2972.4
   - 3101.4
+  - 2664.0
 trained: from finished runs (20261213-191658-s0); wall-clock from each run's start
   to its end, with other jobs possibly sharing the cores; then seeds 1 from finished
   runs (20261213-220826-s1); wall-clock from each run's start to its end, with other
-  jobs possibly sharing the cores
+  jobs possibly sharing the cores; then seeds 2 from finished runs (20261214-033247-s2);
+  wall-clock from each run's start to its end, with other jobs possibly sharing the
+  cores
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -26.45
-    std: 8.95
+    mean: -21.5667
+    std: 10.0546
     min: -35.4
-    max: -17.5
+    max: -11.8
     per_seed:
     - -17.5
     - -35.4
+    - -11.8
   success_rate:
-    mean: 0.625
-    std: 0.275
+    mean: 0.7333
+    std: 0.2718
     min: 0.35
-    max: 0.9
+    max: 0.95
     per_seed:
     - 0.9
     - 0.35
+    - 0.95
 machine:
   cpus: 2
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
@@ -57,7 +72,7 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-13'
+date: '2026-12-14'
 config_sha: 66198983f4513490
 config:
   n_timesteps: 400000
