@@ -216,8 +216,8 @@ def markdown(summary: list[dict], machine: str) -> str:
         if row["system"] == "suite":
             ratio = "—"
         else:
-            suite = next(r for r in summary if r["task"] == row["task"] and r["system"] == "suite")
-            value = suite[f"ratio_vs_{row['system']}"]
+            suite = next((r for r in summary if r["task"] == row["task"] and r["system"] == "suite"), {})
+            value = suite.get(f"ratio_vs_{row['system']}", "")  # none where the suite was not run
             ratio = f"{value}" if value != "" else "n/a"
         what = f"{case.metric} ≥ {case.threshold:g}"
         lines.append(f"| {row['task']} | {what} | {row['system']} | {row['solved']}/{row['runs']} | "
