@@ -17,6 +17,7 @@ Writes ``benchmarks/results/default_job.csv`` (one row per run), ``default_job_s
 from __future__ import annotations
 
 import argparse
+import csv
 import os
 import re
 import statistics
@@ -88,7 +89,8 @@ def summarise(rows: list[dict]) -> list[dict]:
                "ratio": round(medians["suite"] / medians["rlzoo"], 2) if len(medians) == 2 else ""}
         if suite:
             row.update({p: round(statistics.median(float(r[p]) for r in suite), 2) for p in (*PHASES, "exit")})
-            row["suite_steps"] = "-".join(sorted({f"{int(r['steps']):,d}" for r in suite}))
+            steps = [int(r["steps"]) for r in suite]
+            row["suite_steps"] = f"{min(steps):,d}" + (f"-{max(steps):,d}" if max(steps) != min(steps) else "")
         out.append(row)
     return out
 
@@ -113,15 +115,28 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, default=3, help="how many seeds (default 3)")
     parser.add_argument("--systems", nargs="*", default=["suite", "rlzoo"], choices=["suite", "rlzoo"])
     parser.add_argument("--first-seed", type=int, default=0, help="seeds FIRST..FIRST+N-1 (default 0)")
+    parser.add_argument("--combine", nargs="*", metavar="CSV", help="run nothing: merge earlier default_job CSVs")
     args = parser.parse_args()
+    if args.combine:
+        return _write([_typed(r) for path in args.combine for r in csv.DictReader(Path(path).open())])
     if "rlzoo" in args.systems:
         ensure_rlzoo()
-    rows = []
+    rows: list[dict] = []
     for task in args.tasks:
         for seed in range(args.first_seed, args.first_seed + args.seeds):
             for system in args.systems:
                 rows.append(run(system, task, seed))
                 print(rows[-1], flush=True)
+    _write(rows)
+
+
+def _typed(row: dict) -> dict:
+    """A row read back from CSV, numbers as numbers."""
+    return {k: (float(v) if k in ("seconds", "exit", *PHASES) else int(v) if k in ("seed", "steps") else v)
+            for k, v in row.items() if v != "" or k in ("solved", "final_success")}
+
+
+def _write(rows: list[dict]) -> None:
     write_csv("default_job.csv", rows)
     summary = summarise(rows)
     write_csv("default_job_summary.csv", summary)
