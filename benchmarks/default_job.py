@@ -30,25 +30,18 @@ from pathlib import Path
 import yaml
 
 from benchmarks.common import RESULTS, write_csv
-from benchmarks.versus import CASES, RLZOO_VENV, ROOT, ensure_rlzoo, machine
+from benchmarks.versus import CASES, ROOT, ensure_rlzoo, machine, rlzoo_command
+from zoo.timing import PHASES
 
 # half-cheetah's default job is 1M steps for both systems: hours each on a small CPU
 TASKS = ("cartpole", "fetch-reach", "half-cheetah")
-PHASES = ("start_up", "training", "evaluation", "checkpoints", "model_saves", "tensorboard")
 FINAL = re.compile(r"final: return (-?[\d.]+) ± [\d.]+ over \d+ episodes(?:, success ([\d.]+))?")
 
 
 def command(system: str, task: str, seed: int, tmp: Path) -> list[str]:
     if system == "suite":
         return [sys.executable, "-m", "zoo.cli", "train", task, "--seed", str(seed), "--runs-dir", str(tmp)]
-    case = CASES[task]
-    cmd = [str(RLZOO_VENV / "bin/python"), "-m", "rl_zoo3.train", "--algo", case.algo, "--env", case.env_id,
-           "--seed", str(seed), "--log-folder", str(tmp)]
-    if case.gym_packages:
-        cmd += ["--gym-packages", case.gym_packages]
-    if case.rlzoo_conf:
-        cmd += ["-conf", str(ROOT / "benchmarks" / "rlzoo" / case.rlzoo_conf)]
-    return cmd
+    return rlzoo_command(CASES[task].algo, CASES[task], seed, tmp)
 
 
 def run(system: str, task: str, seed: int) -> dict:
@@ -97,8 +90,8 @@ def summarise(rows: list[dict]) -> list[dict]:
 
 def markdown(summary: list[dict], machine: str) -> str:
     lines = [f"Measured on {machine}.", "",
-             "| task | seeds | `zoo train TASK` s (median, range) | RL Zoo s (median, range) | suite / RL Zoo | "
-             "suite's steps | suite's median s: start-up, training, evaluation, saves + checkpoints, TensorBoard, exit |",
+             ("| task | seeds | `zoo train TASK` s (median, range) | RL Zoo s (median, range) | suite / RL Zoo | "
+              "suite's steps | suite's median s: start-up, training, evaluation, saves + checkpoints, TensorBoard, exit |"),
              "|---|---:|---:|---:|---:|---:|---|"]
     for r in summary:
         parts = ", ".join(f"{r[p]:.1f}" for p in ("start_up", "training", "evaluation"))

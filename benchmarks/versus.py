@@ -87,9 +87,15 @@ def command(system: str, task: str, case: Case, seed: int, tmp: Path) -> list[st
         return [sys.executable, "-m", "benchmarks.plain_sb3", "--env", case.env_id, "--algo", case.algo,
                 "--seed", str(seed), "--steps", str(case.max_steps), "--eval-freq", str(case.eval_freq),
                 "--eval-episodes", str(case.episodes)]
-    cmd = [str(RLZOO_VENV / "bin/python"), "-m", "rl_zoo3.train", "--algo", case.algo_of(system), "--env", case.env_id,
-           "--seed", str(seed), "-n", str(case.max_steps), "--eval-freq", str(case.eval_freq),
-           "--eval-episodes", str(case.episodes), "--log-folder", str(tmp), "--vec-env", "dummy"]
+    return [*rlzoo_command(case.algo_of(system), case, seed, tmp), "-n", str(case.max_steps),
+            "--eval-freq", str(case.eval_freq), "--eval-episodes", str(case.episodes), "--vec-env", "dummy"]
+
+
+def rlzoo_command(algo: str, case: Case, seed: int, tmp: Path) -> list[str]:
+    """``rl_zoo3.train`` for the case's env at RL Zoo's own settings (its config, or ours for the
+    current env version), logging into ``tmp``."""
+    cmd = [str(RLZOO_VENV / "bin/python"), "-m", "rl_zoo3.train", "--algo", algo, "--env", case.env_id,
+           "--seed", str(seed), "--log-folder", str(tmp)]
     if case.gym_packages:
         cmd += ["--gym-packages", case.gym_packages]
     if case.rlzoo_conf:
