@@ -76,6 +76,13 @@ def test_parameter_the_algorithm_lacks(tmp_path: Path) -> None:
         config.load("cartpole", "ppo", directory=d)
 
 
+def test_policy_option_the_backend_lacks_names_the_backend_that_has_it() -> None:
+    with pytest.raises(ZooError, match=r"policy_kwargs\.layer_norm is not an option of SAC's "
+                                       r"MultiInputPolicy \(it is SBX's: set backend: sbx\)"):
+        config.load("fetch-push", "sac", ["backend=sb3", "policy_kwargs.layer_norm=true"])
+    assert config.load("fetch-push", "sac", ["policy_kwargs.layer_norm=true"]).policy_kwargs.layer_norm
+
+
 def test_wrong_type_names_the_key(tmp_path: Path) -> None:
     d = _write(tmp_path, "cartpole:\n  n_timesteps: lots\n  policy: MlpPolicy\n")
     with pytest.raises(ZooError, match="cartpole: n_timesteps: .*got 'lots'"):

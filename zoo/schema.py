@@ -58,6 +58,8 @@ class PolicyKwargs(_Strict):
     n_quantiles: PositiveInt | None = None
     share_features_extractor: bool | None = None
     normalize_images: bool | None = None
+    layer_norm: bool | None = None  # SBX SAC/TQC: LayerNorm in the critics (as DroQ and mrl use)
+    dropout_rate: Annotated[float, Field(ge=0, lt=1)] | None = None  # SBX SAC/TQC critics (DroQ)
 
 
 class HerKwargs(_Strict):
@@ -287,6 +289,13 @@ def _validate_deep(block: dict[str, Any], algo: Algo, where: str) -> Hyperparams
     if hp.policy not in policies:
         raise ZooError(f"{where}: policy {hp.policy!r} is not one of {algo.cls}'s: "
                        f"{', '.join(policies)}{nearest(hp.policy, policies)}")
+    accepted = inspect.signature(policies[hp.policy].__init__).parameters
+    for key in hp.policy_kwargs.model_dump(exclude_none=True):
+        if key not in accepted:
+            owner = algo.cls if hp.backend == "sb3" else f"SBX's {algo.cls}"
+            hint = " (it is SBX's: set backend: sbx)" if key in ("layer_norm", "dropout_rate") else ""
+            raise ZooError(f"{where}: policy_kwargs.{key} is not an option of {owner}'s "
+                           f"{hp.policy}{hint}; remove it")
     if hp.replay_buffer_kwargs is not None and hp.replay_buffer_class is None:
         raise ZooError(f"{where}: replay_buffer_kwargs needs replay_buffer_class: HerReplayBuffer")
     return hp
