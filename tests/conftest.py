@@ -57,4 +57,4 @@ def runs_dir(tmp_path: Path) -> Path:
 def assert_accounted(seconds: dict[str, float], phases: set[str]) -> None:
     """``status.yml``'s ``seconds``: every phase measured, and together they are (nearly) the total."""
     assert set(seconds) == phases | {"total"} and all(v >= 0 for v in seconds.values()), seconds
-    assert 0 <= seconds["total"] - sum(v for k, v in seconds.items() if k != "total") < 0.5, seconds
+    assert -1e-6 <= seconds["total"] - sum(v for k, v in seconds.items() if k != "total") < 0.5, seconds

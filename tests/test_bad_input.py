@@ -75,6 +75,8 @@ def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
         (["eval", str(d / "corrupt-model")], "could not be loaded"),
         (["eval", str(d / "bad-config")], "config.yml: not valid YAML"),
         (["eval", str(run), "--episodes", "0"], "expected a positive whole number, got '0'"),
+        (["convert", str(d / "nowhere")], "does not exist"),
+        (["convert", str(d / "foreign")], "is not a run folder (no config.yml)"),
         # tune
         (["tune", "cartpole", "--storage", "foo://nowhere"], "is not a database URL or a .log journal file"),
         (["tune", "cartpole", "--storage", f"postgresql+psycopg://zoo:{PASSWORD}@127.0.0.1:1/optuna"],

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 import tasks
-from zoo import config
+from zoo import config, weights
 from zoo.envs import make_vec_env
 
 
@@ -37,8 +37,8 @@ def test_evaluation_envs_use_saved_statistics_frozen_and_never_normalise_reward(
     hp = config.load(task.name, "ppo")
     train_env = make_vec_env(task, hp, seed=0, n_envs=2)
     _rollout(train_env, 50)
-    train_env.save(str(tmp_path / "stats.pkl"))
-    frozen = make_vec_env(task, hp, seed=1, n_envs=1, training=False, stats=tmp_path / "stats.pkl")
+    weights.save_stats(train_env, tmp_path / "stats.npz")
+    frozen = make_vec_env(task, hp, seed=1, n_envs=1, training=False, stats=tmp_path / "stats.npz")
     before = frozen.obs_rms.mean.copy()
     _rollout(frozen, 20)
     assert np.array_equal(frozen.obs_rms.mean, before) and np.allclose(before, train_env.obs_rms.mean)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import csv
-import pickle
+import numpy as np
 from pathlib import Path
 
 import pytest
@@ -15,8 +15,8 @@ from zoo.train import train
 
 
 def _count(stats: Path) -> float:
-    with stats.open("rb") as fh:  # a file this test's own run wrote
-        return float(pickle.load(fh).obs_rms["observation"].count)
+    with np.load(stats, allow_pickle=False) as data:
+        return float(data["obs/observation/count"])
 
 
 def test_best_model_keeps_the_normalisation_statistics_it_was_best_with(tmp_path: Path) -> None:
@@ -36,5 +36,5 @@ def test_best_model_keeps_the_normalisation_statistics_it_was_best_with(tmp_path
     assert len(evaluate_run(run, 2, runs.BEST_MODEL).returns) == 2
 
     best.unlink()  # a run folder made before the statistics were kept with the best model
-    with pytest.raises(ZooError, match="has no best_vecnormalize.pkl .*evaluate model.zip instead"):
+    with pytest.raises(ZooError, match="has no best_vecnormalize.npz .*evaluate model.zip instead"):
         evaluate_run(run, 2, runs.BEST_MODEL)

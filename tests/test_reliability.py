@@ -139,13 +139,24 @@ def test_same_seed_same_results_in_two_fresh_processes(tmp_path: Path) -> None:
 
 
 FORBIDDEN = re.compile(r"\beval\(|\bexec\(|yaml\.load\(|yaml\.unsafe_load|UnsafeLoader|FullLoader|"
-                       r"pickle\.loads?\(|import_module|__import__\(|pydoc\.locate")
+                       r"import_module|__import__\(|pydoc\.locate")
+# what unpickles: pickle itself, SB3's and VecNormalize's loaders (cloudpickle inside), torch.load
+# without weights_only; only `zoo convert` may, on the folder a user names (README, safe loading)
+UNPICKLES = re.compile(r"pickle\.loads?\(|cloudpickle|VecNormalize\.load\(|\.load\(str\(|"
+                       r"torch\.load\((?!.*weights_only=True)")
+TRUSTED = {"zoo/convert.py": 2}  # its VecNormalize pickles and old SBX model files
 
 
 def test_no_code_is_ever_evaluated_or_imported_by_name() -> None:
-    offenders = []
-    for path in [*ROOT.glob("zoo/*.py"), *ROOT.glob("tasks/**/*.py")]:
+    offenders, unpickling = [], {}
+    for path in [*ROOT.glob("zoo/**/*.py"), *ROOT.glob("tasks/**/*.py")]:
+        name = str(path.relative_to(ROOT))
         for number, line in enumerate(path.read_text().splitlines(), 1):
             if FORBIDDEN.search(line):
-                offenders.append(f"{path.relative_to(ROOT)}:{number}: {line.strip()}")
+                offenders.append(f"{name}:{number}: {line.strip()}")
+            if UNPICKLES.search(line):
+                unpickling[name] = unpickling.get(name, 0) + 1
+                if name not in TRUSTED:
+                    offenders.append(f"{name}:{number}: {line.strip()}")
     assert not offenders, "\n".join(offenders)
+    assert unpickling == TRUSTED

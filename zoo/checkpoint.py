@@ -19,7 +19,7 @@ import torch
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
-from zoo import runs
+from zoo import runs, weights
 from zoo.errors import ZooError
 
 FOLDER = "checkpoints"
@@ -95,12 +95,12 @@ def step_of(path: Path) -> int:
 def save_model(model: BaseAlgorithm, run: Path, name: str = runs.MODEL) -> None:
     """Save the model and, beside it, the normalisation statistics it acts with, atomically: the best
     model keeps those of the moment it was best (training goes on updating them)."""
-    with runs.atomic_path(run / name) as tmp, tmp.open("wb") as fh:
-        model.save(fh)
+    with runs.atomic_path(run / name) as tmp:
+        weights.save_model(model, tmp)
     venv = model.get_vec_normalize_env()
     if venv is not None:
         with runs.atomic_path(runs.stats_file(run, name)) as tmp:
-            venv.save(str(tmp))
+            weights.save_stats(venv, tmp)
 
 
 def save(run: Path, model: BaseAlgorithm, state: dict[str, Any]) -> Path:
@@ -114,10 +114,10 @@ def save(run: Path, model: BaseAlgorithm, state: dict[str, Any]) -> Path:
         shutil.rmtree(stale, ignore_errors=True)
     try:
         tmp.mkdir()
-        model.save(tmp / "model.zip")
+        weights.save_model(model, tmp / "model.zip")
         venv = model.get_vec_normalize_env()
         if venv is not None:
-            venv.save(str(tmp / runs.VECNORMALIZE))
+            weights.save_stats(venv, tmp / runs.VECNORMALIZE)
         if isinstance(model, OffPolicyAlgorithm) and model.replay_buffer is not None:
             save_buffer(model.replay_buffer, tmp / BUFFER)
         (tmp / "rng.json").write_text(json.dumps(rng_state()))
@@ -139,8 +139,20 @@ def save(run: Path, model: BaseAlgorithm, state: dict[str, Any]) -> Path:
 
 
 def restore(path: Path, model: BaseAlgorithm) -> dict[str, Any]:
-    """Load a checkpoint's replay buffer and RNG states into ``model``; returns the trainer state."""
-    if isinstance(model, OffPolicyAlgorithm) and (path / BUFFER).is_file():
-        load_buffer(model.replay_buffer, path / BUFFER)
-    set_rng_state(json.loads((path / "rng.json").read_text()))
-    return json.loads((path / "state.json").read_text())
+    """Load a checkpoint's replay buffer and RNG states into ``model``; returns the trainer state.
+    Every file is read as data (``.npz`` without pickle, JSON); one that is not is a ZooError."""
+    name = BUFFER
+    try:
+        if isinstance(model, OffPolicyAlgorithm) and (path / BUFFER).is_file():
+            load_buffer(model.replay_buffer, path / BUFFER)
+        name = "rng.json"
+        set_rng_state(json.loads((path / name).read_bytes()))
+        name = "state.json"
+        state = json.loads((path / name).read_bytes())
+    except (ValueError, KeyError, TypeError, OSError) as exc:  # JSON, npz (pickled arrays) and shape errors
+        raise ZooError(f"{path / name} could not be read as checkpoint data ({type(exc).__name__}); the "
+                       f"checkpoint is corrupt: delete {path} to resume from the one before, or retrain") \
+            from None
+    if not isinstance(state, dict):
+        raise ZooError(f"{path / 'state.json'}: not a checkpoint state (a JSON object); delete {path} or retrain")
+    return state

@@ -109,6 +109,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("run", type=Path, help="run folder printed by `zoo train`")
     p.add_argument("--out", type=Path, help="the .png (default <run>/show.png)")
 
+    p = sub.add_parser("convert", help="make a run folder from before safe loading load as data (unpickles: "
+                                       "only on files you trust)")
+    p.add_argument("run", type=Path, help="run folder")
+
     p = sub.add_parser("tune", help="Optuna search: TPE + pruning, embedded journal or a database")
     p.add_argument("task", nargs="?", help="task name (see `zoo tasks`)")
     p.add_argument("--algo", help="algorithm (default: the task's default)")
@@ -211,6 +215,17 @@ def _show(args: argparse.Namespace) -> int:
     return 0
 
 
+def _convert(args: argparse.Namespace) -> int:
+    from zoo.convert import convert
+
+    written = convert(args.run)
+    for path in written:
+        print(f"wrote {path}")
+    print(f"{args.run}: {len(written)} file(s) converted; zoo now reads the folder as data" if written else
+          f"{args.run}: already in the safe format, nothing to convert")
+    return 0
+
+
 def _tune(args: argparse.Namespace) -> int:
     if args.describe:
         from zoo import spaces
@@ -254,7 +269,7 @@ def _dashboard(args: argparse.Namespace) -> int:
 
 
 COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "record": _record, "replay": _replay, "show": _show,
-            "tune": _tune, "dashboard": _dashboard}
+            "convert": _convert, "tune": _tune, "dashboard": _dashboard}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -18,6 +18,7 @@ from stable_baselines3.common.vec_env import (
 from tasks import Task
 from tasks._gym import TrueReward
 from tasks.shaping import Shaped
+from zoo import weights
 from zoo.schema import Hyperparams, NormalizeKwargs
 
 
@@ -56,7 +57,7 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
     if task.frame_stack:
         venv = VecFrameStack(venv, task.frame_stack)
     if hp.normalize and stats is not None:
-        venv = VecNormalize.load(str(stats), venv)
+        venv = weights.load_stats(stats, venv, stats.parent)
         venv.training = training
         venv.norm_reward = venv.norm_reward and training
     elif hp.normalize:

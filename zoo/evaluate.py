@@ -3,15 +3,17 @@ and loading a run's saved SB3 model back."""
 
 from __future__ import annotations
 
+import warnings
+from pathlib import Path
 from typing import Any
-
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.vec_env import VecEnv
 
-from zoo import runs
+from zoo import runs, weights
 from zoo.algos import get_algo
 from zoo.errors import ZooError
+from zoo.model import build_model
 from zoo.results import EvalResult
 
 
@@ -29,14 +31,24 @@ def evaluate(model: BaseAlgorithm, env: VecEnv, episodes: int, deterministic: bo
     return EvalResult(tuple(map(float, returns)), tuple(map(int, lengths)), tuple(successes))
 
 
-def load_model(spec: runs.RunSpec, env: VecEnv | None = None, which: str = runs.MODEL) -> BaseAlgorithm:
-    """Load a run's saved model; a missing or unreadable file is a ZooError."""
+def load_model(spec: runs.RunSpec, env: VecEnv, which: str = runs.MODEL, device: str = "auto",
+               run: Path | None = None) -> BaseAlgorithm:
+    """Rebuild the run's model from its config and put the saved weights in, reading the file as
+    data only (``zoo.weights``); a missing, unreadable or pickle-only file is a ZooError. ``run`` is
+    the run folder to name in messages (``spec.path`` may be one of its checkpoints)."""
     path = spec.path / which
     if not path.is_file():
         raise ZooError(f"{spec.path} has no {which}; the run may not have saved a model yet")
-    cls = get_algo(spec.algo).load_class(spec.hyperparams.backend)  # the backend that trained it
+    algo = get_algo(spec.algo)
+    with warnings.catch_warnings():  # PPO's mini-batch advice concerns training envs, not this one
+        warnings.simplefilter("ignore", UserWarning)
+        model = build_model(algo, spec.hyperparams, env, spec.seed, device)
     try:
-        return cls.load(str(path), env=env, device="auto")
-    except Exception as exc:  # SB3 raises zip, pickle, torch and key errors for bad files
-        raise ZooError(f"{path} could not be loaded ({type(exc).__name__}); the file is corrupt or "
-                       f"not a {spec.algo} model: retrain or pick another run") from None
+        weights.load_weights(model, path, run or spec.path)
+    except weights.Unsafe:
+        raise
+    except Exception as exc:  # zip, torch weights-only, msgpack and state-dict errors for bad files
+        raise ZooError(f"{path} could not be loaded ({type(exc).__name__}: {str(exc).splitlines()[0][:120]}); "
+                       f"the file is corrupt or not the {spec.algo} model its config.yml describes: "
+                       f"retrain or pick another run") from None
+    return model

@@ -26,7 +26,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 import tasks
 from tasks._gym import fast_offscreen
-from zoo import runs
+from zoo import runs, weights
 from zoo.envs import make_vec_env
 from zoo.errors import ZooError
 from zoo.evaluate import load_model
@@ -159,10 +159,8 @@ def record_run(run: Path, episodes: int, out: Path | None = None,
                size: tuple[int, int] = DEFAULT_SIZE) -> Rollout:
     """``zoo record``: roll a saved run's policy out into ``<run>/rollouts/<name>.rrd``."""
     spec = runs.load_run(run)
-    stats = run / runs.VECNORMALIZE
-    if spec.hyperparams.normalize and not stats.is_file():
-        raise ZooError(f"{run} normalises observations but has no {runs.VECNORMALIZE}; retrain it")
-    model = _load(spec, run / runs.MODEL, stats if spec.hyperparams.normalize else None)
+    stats = runs.stats_for(spec)
+    model = _load(spec, run / runs.MODEL, stats)
     if out is None:
         (run / "rollouts").mkdir(exist_ok=True)
         out = run / "rollouts" / f"{time.strftime('%Y%m%d-%H%M%S')}-{episodes}ep.rrd"
@@ -171,7 +169,7 @@ def record_run(run: Path, episodes: int, out: Path | None = None,
     if not out.parent.is_dir():
         raise ZooError(f"--out {out}: folder {out.parent} does not exist")
     return record_episodes(model, spec.task, spec.hyperparams, out, episodes, spec.seed + runs.RECORD_SEED,
-                           stats if spec.hyperparams.normalize else None, size=size)
+                           stats, size=size)
 
 
 class RecordEvery(BaseCallback):
@@ -204,14 +202,13 @@ class RecordEvery(BaseCallback):
         folder.mkdir(exist_ok=True)
         step = self.num_timesteps
         snapshot = folder / f".snapshot-{step}.zip"
-        with snapshot.open("wb") as fh:
-            self.model.save(fh)
+        weights.save_model(self.model, snapshot)
         cmd = [sys.executable, "-m", "zoo.record", str(self.run), str(snapshot),
                str(folder / f"train-step-{step}.rrd"), str(step), str(self.seed + step)]
         venv = self.model.get_vec_normalize_env()
         if venv is not None:  # the recording normalises with the statistics of this moment
-            venv.save(str(snapshot.with_suffix(".pkl")))
-            cmd.append(str(snapshot.with_suffix(".pkl")))
+            weights.save_stats(venv, snapshot.with_suffix(".npz"))
+            cmd.append(str(snapshot.with_suffix(".npz")))
         log = (folder / f".record-{step}.log").open("w")
         self.workers.append((subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT,
                                               start_new_session=True), folder / log.name))

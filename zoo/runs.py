@@ -34,8 +34,9 @@ from zoo.schema import Hyperparams, TabularHyperparams
 CONFIG = "config.yml"
 MODEL = "model.zip"
 BEST_MODEL = "best_model.zip"
-VECNORMALIZE = "vecnormalize.pkl"
-BEST_VECNORMALIZE = "best_vecnormalize.pkl"  # the statistics best_model.zip was evaluated with
+VECNORMALIZE = "vecnormalize.npz"  # arrays + JSON (zoo.weights): never a pickle
+BEST_VECNORMALIZE = "best_vecnormalize.npz"  # the statistics best_model.zip was evaluated with
+LEGACY_STATS = {VECNORMALIZE: "vecnormalize.pkl", BEST_VECNORMALIZE: "best_vecnormalize.pkl"}
 EVALUATIONS = "evaluations.csv"
 STATUS = "status.yml"  # finished | interrupted | diverged, with the step reached
 COMMAND = "command.txt"
@@ -130,6 +131,28 @@ def new_run_dir(runs_dir: Path, task: str, algo: str, seed: int) -> Path:
 def stats_file(run: Path, model: str = MODEL) -> Path:
     """The VecNormalize statistics that belong to ``model`` (``best_model.zip`` has its own)."""
     return run / (BEST_VECNORMALIZE if model == BEST_MODEL else VECNORMALIZE)
+
+
+def convert_hint(run: Path | str) -> str:
+    return f"convert it on a machine where you trust its files: zoo convert {run}"
+
+
+def stats_for(spec: RunSpec, which: str = MODEL, run: Path | None = None) -> Path | None:
+    """The statistics ``which`` acts with, or None for a run that does not normalise; a missing
+    file is a ZooError, and a pickle from before safe loading names the command that converts it
+    (for ``run``, where ``spec.path`` is one of its checkpoints)."""
+    if not spec.hyperparams.normalize:
+        return None
+    path = stats_file(spec.path, which)
+    if path.is_file():
+        return path
+    legacy = spec.path / LEGACY_STATS[path.name]
+    if legacy.is_file():
+        raise ZooError(f"{legacy} is a pickle (made before safe loading), which zoo never opens; "
+                       f"{convert_hint(run or spec.path)}")
+    todo = (" (runs made before it was saved with best_model.zip); evaluate model.zip instead (no --best), "
+            "or retrain" if which == BEST_MODEL else "; retrain it")
+    raise ZooError(f"{spec.path} normalises observations but has no {path.name}{todo}")
 
 
 def package_versions() -> dict[str, str]:

@@ -180,30 +180,35 @@ def resume(spec: runs.RunSpec) -> Iterator[Job]:
     task, algo, hp = tasks.get(spec.task), get_algo(spec.algo), spec.hyperparams
     runs.clean_temporaries(spec.path)
     ckpt = checkpoint.latest(spec.path)
-    stats = ckpt / runs.VECNORMALIZE if ckpt is not None and hp.normalize else None
+    saved = runs.RunSpec(ckpt, spec.task, spec.algo, spec.seed, hp) if ckpt is not None else None
+    stats = runs.stats_for(saved, run=spec.path) if saved is not None else None
     step = checkpoint.step_of(ckpt) if ckpt is not None else 0
     with _envs(task, algo, hp, spec.seed, step, stats) as (env, eval_env, device):
         if ckpt is None:
             yield Job(algo, hp, build_model(algo, hp, env, spec.seed, device), eval_env, device)
             return
-        model = load_model(runs.RunSpec(ckpt, spec.task, spec.algo, spec.seed, hp), env=env)
+        model = load_model(saved, env=env, device=device, run=spec.path)
         yield Job(algo, hp, model, eval_env, device, checkpoint.restore(ckpt, model))
 
 
 def load(spec: runs.RunSpec, which: str = runs.MODEL, env: VecEnv | None = None) -> BaseAlgorithm:
-    return load_model(spec, env=env, which=which)
+    """The run's model; without ``env``, around an evaluation env built from its folder."""
+    if env is not None:
+        return load_model(spec, env=env, which=which)
+    env = make_vec_env(tasks.get(spec.task), spec.hyperparams, seed=spec.seed, n_envs=1, training=False,
+                       stats=runs.stats_for(spec, which))
+    try:
+        return load_model(spec, env=env, which=which)
+    finally:
+        env.close()
 
 
 def evaluate(spec: runs.RunSpec, episodes: int, which: str, seed: int) -> EvalResult:
     """Rebuild the run's environment from its folder alone (with the normalisation statistics
     that belong to ``which``) and evaluate its saved model on fresh episodes."""
-    stats = runs.stats_file(spec.path, which)
-    if spec.hyperparams.normalize and not stats.is_file():
-        todo = (" (runs made before it was saved with best_model.zip); evaluate model.zip instead (no --best), "
-                "or retrain" if which == runs.BEST_MODEL else "; retrain it")
-        raise ZooError(f"{spec.path} normalises observations but has no {stats.name}{todo}")
+    stats = runs.stats_for(spec, which)
     env = make_vec_env(tasks.get(spec.task), spec.hyperparams, seed=seed, n_envs=1, training=False,
-                       stats=stats if spec.hyperparams.normalize else None)
+                       stats=stats)
     try:
         # HER models need the env at load time (the buffer is rebuilt around it)
         return evaluate_model(load(spec, which, env), env, episodes)
