@@ -83,6 +83,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--episodes", type=positive_int, default=10, help="episodes (default 10)")
     p.add_argument("--best", action="store_true", help="evaluate best_model.zip instead of model.zip")
     p.add_argument("--seed", type=non_negative_int, help="evaluation seed (default: run seed + 20000)")
+    p.add_argument("--onnx", type=Path, help="evaluate this exported file (zoo export) in the run's env instead")
 
     p = sub.add_parser("tasks", help="list every registered task")
     p.add_argument("--refresh", action="store_true", help="rebuild every env for its spaces, not the cache")
@@ -108,6 +109,14 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("show", help="save a PNG of a run: learning curve, and value + policy on grid worlds")
     p.add_argument("run", type=Path, help="run folder printed by `zoo train`")
     p.add_argument("--out", type=Path, help="the .png (default <run>/show.png)")
+
+    p = sub.add_parser("export", help="the deterministic policy as ONNX (normalisation folded in), checked "
+                                      "against the run's own on real rollouts")
+    p.add_argument("run", type=Path, help="run folder")
+    p.add_argument("--out", type=Path, help="the .onnx file (default <run>/policy.onnx); a .json goes beside it")
+    p.add_argument("--best", action="store_true", help="export best_model.zip instead of model.zip")
+    p.add_argument("--steps", type=positive_int, default=2000,
+                   help="rollout steps whose observations the parity check compares (default 2000)")
 
     p = sub.add_parser("convert", help="make a run folder from before safe loading load as data (unpickles: "
                                        "only on files you trust)")
@@ -176,7 +185,12 @@ def _eval(args: argparse.Namespace) -> int:
     from zoo import runs
     from zoo.train import evaluate_run
 
-    result = evaluate_run(args.run, args.episodes, runs.BEST_MODEL if args.best else runs.MODEL, args.seed)
+    if args.onnx is not None:
+        from zoo.export import evaluate_onnx
+
+        result = evaluate_onnx(args.run, args.onnx, args.episodes, args.seed)
+    else:
+        result = evaluate_run(args.run, args.episodes, runs.BEST_MODEL if args.best else runs.MODEL, args.seed)
     print(result.line())
     return 0
 
@@ -212,6 +226,17 @@ def _show(args: argparse.Namespace) -> int:
     from zoo.show import show
 
     print(show(args.run, args.out))
+    return 0
+
+
+def _export(args: argparse.Namespace) -> int:
+    from zoo.export import export
+
+    done = export(args.run, args.out, args.best, args.steps)
+    print(f"parity: {done.observations} observations from rollouts, largest action difference "
+          f"{done.max_diff:.1e} of the action range")
+    print(done.meta)
+    print(done.path)
     return 0
 
 
@@ -269,7 +294,7 @@ def _dashboard(args: argparse.Namespace) -> int:
 
 
 COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "record": _record, "replay": _replay, "show": _show,
-            "convert": _convert, "tune": _tune, "dashboard": _dashboard}
+            "export": _export, "convert": _convert, "tune": _tune, "dashboard": _dashboard}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -298,6 +323,8 @@ def console() -> NoReturn:
     code = main()
     import gc
 
+    if "ale_py" in sys.modules:  # nanobind warns of every ALE object a skipped collection leaves alive
+        gc.collect()
     gc.freeze()
     sys.exit(code)
 

@@ -42,7 +42,8 @@ def load_model(spec: runs.RunSpec, env: VecEnv, which: str = runs.MODEL, device:
     algo = get_algo(spec.algo)
     with warnings.catch_warnings():  # PPO's mini-batch advice concerns training envs, not this one
         warnings.simplefilter("ignore", UserWarning)
-        model = build_model(algo, spec.hyperparams, env, spec.seed, device)
+        # no seed: SB3 would reseed ``env`` with it, replacing the fresh episodes the caller chose
+        model = build_model(algo, spec.hyperparams, env, None, device)
     try:
         weights.load_weights(model, path, run or spec.path)
     except weights.Unsafe:

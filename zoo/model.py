@@ -72,7 +72,7 @@ def resolve_kwargs(hp: Hyperparams, env: VecEnv) -> dict[str, Any]:
     return kwargs
 
 
-def build_model(algo: Algo, hp: Hyperparams, env: VecEnv, seed: int, device: str,
+def build_model(algo: Algo, hp: Hyperparams, env: VecEnv, seed: int | None, device: str,
                 tensorboard_log: str | None = None) -> BaseAlgorithm:
     """Construct the algorithm; SB3's own argument checks become one-line errors."""
     cls = algo.load_class(hp.backend)

@@ -1,0 +1,107 @@
+"""``zoo export``: the ONNX policy acts as the run's own does on real rollouts, plays the same
+episodes under ``zoo eval --onnx``, and runs where neither torch, SB3 nor JAX can be imported."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import pytest
+from gymnasium import spaces
+
+from tests.conftest import assert_one_line_error, run_zoo
+from zoo.errors import ZooError
+from zoo.export import _check_parity
+
+# (task, extra args): PPO on Discrete with normalisation, PPO on Box, DQN, SBX SAC + HER (dict
+# observations), SB3 TQC + HER, and the Atari CNN on frame-stacked uint8 pixels
+RUNS = {
+    "ppo-discrete": ["cartpole", "--steps", "1024", "--set", "normalize=true"],
+    "ppo-box": ["inverted-pendulum", "--algo", "ppo", "--steps", "1024"],
+    "dqn": ["cartpole", "--algo", "dqn", "--steps", "1000"],
+    "sbx-sac-her": ["fetch-reach", "--steps", "1200", "--set", "backend=sbx"],
+    "tqc-her": ["fetch-reach", "--algo", "tqc", "--steps", "1200", "--set", "backend=sb3"],
+    "atari-cnn": ["pong", "--steps", "256", "--set", "n_envs=2"],
+}
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    d = tmp_path_factory.mktemp("export")
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        results = dict(zip(RUNS, pool.map(lambda item: run_zoo("train", *item[1], "--runs-dir", str(d / item[0]),
+                                                                "--quiet"), RUNS.items())))
+    for result in results.values():
+        assert result.returncode == 0, result.stderr
+    return {name: Path(result.stdout.strip().splitlines()[-1]) for name, result in results.items()}
+
+
+@pytest.mark.parametrize("name", list(RUNS))
+def test_export_matches_the_run_and_plays_its_episodes(trained: dict[str, Path], name: str) -> None:
+    run = trained[name]
+    result = run_zoo("export", str(run), "--steps", "250")
+    assert result.returncode == 0, result.stderr
+    assert "parity: 250 observations" in result.stdout
+    meta = json.loads((run / "policy.json").read_text())
+    assert meta["parity"]["max_abs_diff_of_range"] <= meta["parity"]["tolerance"]
+    assert meta["step"] > 0 and meta["output"]["name"] == "action"
+    if name in ("sbx-sac-her", "tqc-her"):
+        assert [i["name"] for i in meta["inputs"]] == ["achieved_goal", "desired_goal", "observation"]
+    if name == "atari-cnn":
+        assert meta["inputs"][0]["dtype"] == "uint8" and meta["inputs"][0]["shape"][1:] == [84, 84, 4]
+    own = run_zoo("eval", str(run), "--episodes", "2")
+    onnx = run_zoo("eval", str(run), "--episodes", "2", "--onnx", str(run / "policy.onnx"))
+    assert own.returncode == 0 and onnx.returncode == 0, own.stderr + onnx.stderr
+    assert onnx.stdout.splitlines()[-1] == own.stdout.splitlines()[-1]  # the same fresh episodes
+
+
+PLAIN = """
+import sys
+for banned in ("torch", "stable_baselines3", "jax", "sbx", "gymnasium", "mujoco"):
+    sys.modules[banned] = None  # any import of them now fails
+import json, numpy as np, onnxruntime as ort
+meta = json.load(open(sys.argv[1]))
+session = ort.InferenceSession(sys.argv[2], providers=["CPUExecutionProvider"])
+feeds = {i["name"]: np.zeros([3, *i["shape"][1:]], dtype=i["dtype"]) for i in meta["inputs"]}
+action = session.run(["action"], feeds)[0]
+low, high = np.array(meta["output"]["low"]), np.array(meta["output"]["high"])
+assert action.shape == (3, *meta["output"]["shape"]) and (action >= low).all() and (action <= high).all()
+print("ok")
+"""
+
+
+def test_the_file_runs_with_onnxruntime_and_numpy_alone(trained: dict[str, Path]) -> None:
+    run = trained["sbx-sac-her"]
+    if not (run / "policy.onnx").is_file():
+        assert run_zoo("export", str(run), "--steps", "200").returncode == 0
+    result = subprocess.run([sys.executable, "-c", PLAIN, str(run / "policy.json"), str(run / "policy.onnx")],
+                            capture_output=True, text=True, timeout=120)
+    assert result.stdout.strip() == "ok", result.stderr
+
+
+def test_parity_check_refuses_a_policy_that_acts_otherwise() -> None:
+    box = spaces.Box(-2.0, 2.0, (3,), np.float32)
+    expected = np.zeros((10, 3), np.float32)
+    assert _check_parity(expected + 1e-5, expected, box, Path("p.onnx")) < 1e-4
+    with pytest.raises(ZooError, match="differ from the run's by up to 2.50e-04 of the action range"):
+        _check_parity(expected + 1e-3, expected, box, Path("p.onnx"))
+    with pytest.raises(ZooError, match="another action than the run's on 1 of 4 observations"):
+        _check_parity(np.array([0, 1, 1, 0]), np.array([0, 1, 1, 1]), spaces.Discrete(2), Path("p.onnx"))
+
+
+def test_export_bad_input_is_one_line(trained: dict[str, Path], tmp_path: Path) -> None:
+    run = trained["dqn"]
+    assert_one_line_error(run_zoo("export", str(run), "--out", str(tmp_path / "p.txt")), "must end in .onnx")
+    assert_one_line_error(run_zoo("export", str(run), "--out", str(tmp_path / "no" / "p.onnx")), "does not exist")
+    assert_one_line_error(run_zoo("eval", str(run), "--onnx", str(tmp_path / "none.onnx")),
+                          f"make it with: zoo export {run}")
+    (tmp_path / "bad.onnx").write_bytes(b"not onnx")
+    assert_one_line_error(run_zoo("eval", str(run), "--onnx", str(tmp_path / "bad.onnx")),
+                          "could not be opened as an ONNX model")
+    tabular = run_zoo("train", "chain", "--algo", "value-iteration", "--runs-dir", str(tmp_path), "--quiet")
+    assert_one_line_error(run_zoo("export", tabular.stdout.strip().splitlines()[-1]), "nothing to export")
+    assert not list(tmp_path.glob("*.onnx.tmp*")) and not (tmp_path / "p.txt").exists()

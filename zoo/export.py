@@ -1,0 +1,274 @@
+"""``zoo export RUN``: the deterministic policy as an ONNX file a robot's computer runs with
+onnxruntime alone (no torch, SB3, JAX or simulator), checked against the run's own policy.
+
+The graph takes the observation exactly as the task's env returns it (dict observations as named
+inputs, frame-stacked pixels as uint8 HxWxC) and returns the action the suite's ``predict`` would
+give: VecNormalize's normalisation and clipping, the image transpose and scaling, the policy, and the
+action squashing, rescaling or clipping to the env's bounds are all inside. SB3 (torch) policies are
+traced as they are; SBX (JAX) SAC/TQC actors are rebuilt in torch from their flax parameters. A JSON
+file beside it says what goes in and out and where it came from. The parity check runs both on
+observations from real rollouts and refuses to write a file that disagrees."""
+
+from __future__ import annotations
+
+import json
+import time
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from gymnasium import spaces
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize
+from torch import nn
+
+import tasks
+from zoo import runs, weights
+from zoo.envs import make_vec_env
+from zoo.errors import ZooError
+from zoo.evaluate import load_model
+
+OPSET = 17
+TOLERANCE = 1e-4  # of the action range; float32 reductions differ between torch and onnxruntime by ~1e-6
+PARITY_STEPS = 2000
+ACTIVATIONS = {"relu": nn.ReLU, "tanh": nn.Tanh, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU, "gelu": nn.GELU,
+               "silu": nn.SiLU}
+
+
+@dataclass(frozen=True)
+class Exported:
+    path: Path
+    meta: Path
+    max_diff: float
+    observations: int
+
+
+class Normalizer(nn.Module):
+    """VecNormalize's ``normalize_obs`` on one array: (obs - mean) / sqrt(var + eps), clipped."""
+
+    def __init__(self, mean: np.ndarray, var: np.ndarray, epsilon: float, clip: float) -> None:
+        super().__init__()
+        self.register_buffer("mean", torch.as_tensor(mean, dtype=torch.float32))
+        self.register_buffer("std", torch.as_tensor(np.sqrt(var + epsilon), dtype=torch.float32))
+        self.clip = float(clip)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return torch.clamp((x - self.mean) / self.std, -self.clip, self.clip)
+
+
+def _normalizers(venv: VecNormalize | None, keys: list[str] | None) -> nn.ModuleDict:
+    out = nn.ModuleDict()
+    if venv is None or not venv.norm_obs:
+        return out
+    if keys is None:
+        out["obs"] = Normalizer(venv.obs_rms.mean, venv.obs_rms.var, venv.epsilon, venv.clip_obs)
+    else:
+        for key in venv.norm_obs_keys:
+            rms = venv.obs_rms[key]
+            out[key] = Normalizer(rms.mean, rms.var, venv.epsilon, venv.clip_obs)
+    return out
+
+
+def _sbx_actor(model: BaseAlgorithm, activation: str) -> nn.Module:
+    """SBX's SquashedGaussianActor (Dense layers, then the mean head) as a torch MLP ending in tanh."""
+    if type(model.policy.actor).__name__ != "SquashedGaussianActor":
+        raise ZooError(f"zoo export handles SBX's SAC and TQC actors; this run's is "
+                       f"{type(model.policy.actor).__name__}: train it with backend: sb3 to export it")
+    params = model.policy.actor_state.params["params"]
+    dense = sorted((k for k in params if k.startswith("Dense_")), key=lambda k: int(k.split("_")[1]))
+    layers: list[nn.Module] = [nn.Flatten()]
+    for i, name in enumerate(dense[:-1]):  # the last is the log-std head, unused when deterministic
+        kernel, bias = np.asarray(params[name]["kernel"]), np.asarray(params[name]["bias"])
+        linear = nn.Linear(*kernel.shape)
+        linear.weight.data = torch.as_tensor(kernel.T.copy(), dtype=torch.float32)
+        linear.bias.data = torch.as_tensor(bias, dtype=torch.float32)
+        layers.append(linear)
+        layers.append(ACTIVATIONS[activation]() if i < len(dense) - 2 else nn.Tanh())
+    return nn.Sequential(*layers)
+
+
+class Deployed(nn.Module):
+    """Raw env observation -> the action the run's policy takes deterministically."""
+
+    def __init__(self, model: BaseAlgorithm, venv: VecNormalize | None, env_space: spaces.Space,
+                 activation: str) -> None:
+        super().__init__()
+        self.keys = list(env_space.spaces) if isinstance(env_space, spaces.Dict) else None
+        self.normalize = _normalizers(venv, self.keys)
+        self.jax = weights.is_jax(model)
+        self.policy = _sbx_actor(model, activation) if self.jax else model.policy
+        seen = model.observation_space  # what the policy was built on (channel-first after VecTransposeImage)
+        self.transpose = (not isinstance(seen, spaces.Dict) and len(seen.shape) == 3
+                          and seen.shape != env_space.shape)
+        space = model.action_space
+        self.discrete = isinstance(space, spaces.Discrete)
+        self.squash = bool(self.jax or getattr(model.policy, "squash_output", False))
+        if not self.discrete:
+            self.register_buffer("low", torch.as_tensor(space.low, dtype=torch.float32))
+            self.register_buffer("high", torch.as_tensor(space.high, dtype=torch.float32))
+
+    def forward(self, *inputs: torch.Tensor) -> torch.Tensor:
+        if self.keys is not None:
+            obs: Any = {k: self.normalize[k](x) if k in self.normalize else x.float()
+                        for k, x in zip(self.keys, inputs)}
+        else:
+            obs = self.normalize["obs"](inputs[0]) if "obs" in self.normalize else inputs[0]
+            if self.transpose:
+                obs = obs.permute(0, 3, 1, 2)
+        if self.jax:
+            flat = torch.cat([obs[k] for k in self.keys], dim=-1) if self.keys is not None else obs
+            action = self.policy(flat.float())
+        else:
+            action = self.policy._predict(obs, deterministic=True)
+        if self.discrete:
+            return action.reshape(-1).to(torch.int64)
+        if self.squash:
+            return self.low + 0.5 * (action + 1.0) * (self.high - self.low)
+        return torch.maximum(torch.minimum(action, self.high), self.low)
+
+
+def _observations(model: BaseAlgorithm, env: VecEnv, steps: int) -> tuple[list[Any], np.ndarray]:
+    """Raw observations of real rollouts (the policy acting, with its own exploration noise so the
+    states are varied) and the deterministic actions SB3's ``predict`` gives for each."""
+    raw, actions = [], []
+    obs = env.reset()
+    for _ in range(steps):
+        original = env.get_original_obs() if isinstance(env, VecNormalize) else obs
+        raw.append(original)
+        actions.append(model.predict(obs, deterministic=True)[0])
+        step_action = model.predict(obs, deterministic=False)[0]
+        obs, *_ = env.step(step_action)
+    return raw, np.concatenate(actions)
+
+
+def _feeds(raw: list[Any], keys: list[str] | None) -> dict[str, np.ndarray]:
+    if keys is not None:
+        return {k: np.concatenate([o[k] for o in raw]).astype(np.float32) for k in keys}
+    batch = np.concatenate(raw)
+    return {"obs": batch if batch.dtype == np.uint8 else batch.astype(np.float32)}
+
+
+def export(run: Path, out: Path | None = None, best: bool = False, steps: int = PARITY_STEPS) -> Exported:
+    spec = runs.load_run(run)
+    if getattr(spec.hyperparams, "backend", None) is None:
+        raise ZooError(f"{run} is a tabular run: its policy is q_table.npy (argmax of a row), nothing to export")
+    which = runs.BEST_MODEL if best else runs.MODEL
+    out = out or run / ("best_policy.onnx" if best else "policy.onnx")
+    if out.suffix != ".onnx":
+        raise ZooError(f"--out {out}: an ONNX file must end in .onnx")
+    if not out.parent.is_dir():
+        raise ZooError(f"--out {out}: folder {out.parent} does not exist")
+    task = tasks.get(spec.task)
+    torch.distributions.Distribution.set_default_validate_args(False)
+    env = make_vec_env(task, spec.hyperparams, spec.seed + runs.FRESH_SEED, n_envs=1, training=False,
+                       stats=runs.stats_for(spec, which))
+    try:
+        model = load_model(spec, env, which, device="cpu")
+        activation = spec.hyperparams.policy_kwargs.activation_fn or ("relu" if weights.is_jax(model) else "")
+        venv = env if isinstance(env, VecNormalize) else None
+        module = Deployed(model, venv, env.observation_space, activation).eval()
+        raw, expected = _observations(model, env, steps)
+    finally:
+        env.close()
+    keys = module.keys
+    feeds = _feeds(raw, keys)
+    names = keys or ["obs"]
+    with runs.atomic_path(out) as tmp, warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the tracer's notes on Python control flow it folded
+        sample = tuple(torch.as_tensor(feeds[n][:2]) for n in names)
+        torch.onnx.export(module, sample, str(tmp), input_names=names, output_names=["action"],
+                          dynamic_axes={n: {0: "batch"} for n in [*names, "action"]}, opset_version=OPSET,
+                          dynamo=False)  # the TorchScript tracer: torch.export needs dynamic_shapes per input
+        got = run_onnx(tmp, feeds)
+        max_diff = _check_parity(got, expected, model.action_space, out)
+    meta = out.with_suffix(".json")
+    with runs.atomic_path(meta) as tmp:
+        tmp.write_text(json.dumps(_meta(spec, which, model, feeds, names, max_diff, len(expected)), indent=2) + "\n")
+    return Exported(out, meta, max_diff, len(expected))
+
+
+def run_onnx(path: Path, feeds: dict[str, np.ndarray]) -> np.ndarray:
+    import onnxruntime as ort
+
+    session = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
+    return session.run(["action"], feeds)[0]
+
+
+def _check_parity(got: np.ndarray, expected: np.ndarray, space: spaces.Space, out: Path) -> float:
+    if isinstance(space, spaces.Discrete):
+        wrong = int(np.sum(got.reshape(-1) != expected.reshape(-1)))
+        if wrong:
+            raise ZooError(f"{out}: the ONNX policy chose another action than the run's on {wrong} of "
+                           f"{len(expected)} observations; not written")
+        return 0.0
+    scale = np.maximum(space.high - space.low, 1e-8)
+    diff = float(np.max(np.abs(got - expected.reshape(got.shape)) / scale))
+    if diff > TOLERANCE:
+        raise ZooError(f"{out}: the ONNX policy's actions differ from the run's by up to {diff:.2e} of the "
+                       f"action range (tolerance {TOLERANCE:g}); not written")
+    return diff
+
+
+def _meta(spec: runs.RunSpec, which: str, model: BaseAlgorithm, feeds: dict[str, np.ndarray],
+          names: list[str], max_diff: float, n: int) -> dict[str, Any]:
+    space = model.action_space
+    action: dict[str, Any] = ({"type": "discrete", "n": int(space.n), "dtype": "int64"}
+                              if isinstance(space, spaces.Discrete) else
+                              {"type": "box", "shape": list(space.shape), "dtype": "float32",
+                               "low": space.low.tolist(), "high": space.high.tolist()})
+    return {"task": spec.task, "algo": spec.algo, "backend": spec.hyperparams.backend,
+            "run": str(spec.path), "model": which, "step": int(model.num_timesteps),
+            "inputs": [{"name": n, "shape": ["batch", *feeds[n].shape[1:]], "dtype": str(feeds[n].dtype)}
+                       for n in names],
+            "output": {"name": "action", **action},
+            "folded_in": [part for part in (
+                "observation normalisation and clipping" if spec.hyperparams.normalize else None,
+                "image transpose and scaling" if feeds[names[0]].dtype == np.uint8 else None,
+                "deterministic policy", "the greedy action" if isinstance(space, spaces.Discrete) else
+                "action squashing, rescaling or clipping to the bounds") if part],
+            "parity": {"observations": n, "max_abs_diff_of_range": max_diff, "tolerance": TOLERANCE},
+            "opset": OPSET, "exported": time.strftime("%Y-%m-%dT%H:%M:%S")}
+
+
+class OnnxPolicy:
+    """An exported file as a policy ``evaluate_policy`` can drive (``predict``), onnxruntime only."""
+
+    def __init__(self, path: Path) -> None:
+        import onnxruntime as ort
+
+        try:
+            self.session = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
+        except Exception as exc:  # onnxruntime raises its own Fail/InvalidProtobuf types
+            raise ZooError(f"{path} could not be opened as an ONNX model ({type(exc).__name__}); "
+                           f"export it again with zoo export RUN") from None
+        self.inputs = {i.name: i.type for i in self.session.get_inputs()}
+
+    def predict(self, observation: Any, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[np.ndarray, None]:
+        if isinstance(observation, dict):
+            feeds = {k: np.asarray(observation[k], dtype=np.float32) for k in self.inputs}
+        else:
+            obs = np.asarray(observation)
+            feeds = {"obs": obs if self.inputs["obs"] == "tensor(uint8)" else obs.astype(np.float32)}
+        return self.session.run(["action"], feeds)[0], None
+
+
+def evaluate_onnx(run: Path, path: Path, episodes: int, seed: int | None = None):
+    """``zoo eval RUN --onnx FILE``: the exported file in the run's real env, on the fresh episodes
+    ``zoo eval RUN`` plays; the env gives raw observations (normalisation is inside the file)."""
+    from zoo.evaluate import evaluate
+
+    if not path.is_file():
+        raise ZooError(f"--onnx {path} does not exist; make it with: zoo export {run}")
+    spec = runs.load_run(run)
+    policy = OnnxPolicy(path)
+    raw = spec.hyperparams.model_copy(update={"normalize": False})
+    fresh = seed if seed is not None else spec.seed + runs.FRESH_SEED
+    env = make_vec_env(tasks.get(spec.task), raw, fresh, n_envs=1, training=False)
+    try:
+        return evaluate(policy, env, episodes)  # type: ignore[arg-type]
+    finally:
+        env.close()
