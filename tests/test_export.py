@@ -14,6 +14,8 @@ import pytest
 from gymnasium import spaces
 
 from tests.conftest import assert_one_line_error, run_zoo
+
+ROOT = Path(__file__).resolve().parents[1]
 from zoo.errors import ZooError
 from zoo.export import _check_parity
 
@@ -59,28 +61,27 @@ def test_export_matches_the_run_and_plays_its_episodes(trained: dict[str, Path],
     assert onnx.stdout.splitlines()[-1] == own.stdout.splitlines()[-1]  # the same fresh episodes
 
 
-PLAIN = """
-import sys
-for banned in ("torch", "stable_baselines3", "jax", "sbx", "gymnasium", "mujoco"):
+RUNNER = """
+import runpy, sys
+for banned in ("torch", "stable_baselines3", "sb3_contrib", "jax", "sbx", "flax"):
     sys.modules[banned] = None  # any import of them now fails
-import json, numpy as np, onnxruntime as ort
-meta = json.load(open(sys.argv[1]))
-session = ort.InferenceSession(sys.argv[2], providers=["CPUExecutionProvider"])
-feeds = {i["name"]: np.zeros([3, *i["shape"][1:]], dtype=i["dtype"]) for i in meta["inputs"]}
-action = session.run(["action"], feeds)[0]
-low, high = np.array(meta["output"]["low"]), np.array(meta["output"]["high"])
-assert action.shape == (3, *meta["output"]["shape"]) and (action >= low).all() and (action <= high).all()
-print("ok")
+sys.argv = ["onnx_runner.py", *sys.argv[1:]]
+runpy.run_path("examples/onnx_runner.py", run_name="__main__")
 """
 
 
-def test_the_file_runs_with_onnxruntime_and_numpy_alone(trained: dict[str, Path]) -> None:
-    run = trained["sbx-sac-her"]
+@pytest.mark.parametrize("name", ["ppo-discrete", "sbx-sac-her"])
+def test_the_runner_steps_the_real_env_with_onnxruntime_alone(trained: dict[str, Path], name: str) -> None:
+    """examples/onnx_runner.py, with torch, SB3 and JAX unimportable, plays the episodes that
+    ``zoo eval --onnx`` plays with the same seed."""
+    run = trained[name]
     if not (run / "policy.onnx").is_file():
         assert run_zoo("export", str(run), "--steps", "200").returncode == 0
-    result = subprocess.run([sys.executable, "-c", PLAIN, str(run / "policy.json"), str(run / "policy.onnx")],
-                            capture_output=True, text=True, timeout=120)
-    assert result.stdout.strip() == "ok", result.stderr
+    result = subprocess.run([sys.executable, "-c", RUNNER, str(run / "policy.onnx"), "--episodes", "3",
+                             "--seed", "7"], capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert result.returncode == 0, result.stderr
+    zoo = run_zoo("eval", str(run), "--episodes", "3", "--seed", "7", "--onnx", str(run / "policy.onnx"))
+    assert result.stdout.strip() == zoo.stdout.strip().splitlines()[-1]
 
 
 def test_parity_check_refuses_a_policy_that_acts_otherwise() -> None:

@@ -17,6 +17,7 @@ from stable_baselines3.common.vec_env import (
 
 from tasks import Task
 from tasks._gym import TrueReward
+from tasks.randomize import Randomized
 from tasks.shaping import Shaped
 from zoo import weights
 from zoo.schema import Hyperparams, NormalizeKwargs
@@ -29,8 +30,12 @@ def _monitor(env: gym.Env) -> gym.Env:
 
 def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = None,
                  training: bool = True, render_mode: str | None = None,
-                 stats: Path | None = None, render_size: tuple[int, int] | None = None) -> VecEnv:
+                 stats: Path | None = None, render_size: tuple[int, int] | None = None,
+                 randomize: bool | None = None) -> VecEnv:
     """Build ``n_envs`` copies of the task, each with a ``Monitor`` on the true reward.
+
+    A config's ``randomize:`` block applies to training envs (and to ``randomize=True`` ones, such
+    as recordings); evaluations see the nominal physics unless asked.
 
     Evaluation envs (``training=False``) never normalise rewards, so returns are the task's own;
     ``stats`` is a saved ``vecnormalize.pkl`` to start from: frozen for evaluation, still updated
@@ -38,6 +43,7 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
     ``DummyVecEnv`` is the default: on a 2-core machine it beats ``SubprocVecEnv``.
     """
     n = n_envs or hp.n_envs
+    randomized = hp.randomize is not None and (training if randomize is None else randomize)
     options: dict[str, Any] = dict(hp.env_kwargs)
     task.resolve_options(options)  # fail on a bad option here, in the parent, with a clear error
 
@@ -47,6 +53,8 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
                             **options)
             if hp.shaping is not None:  # above the true-reward monitor: evaluation stays unshaped
                 env = Shaped(env, hp.shaping.to_shaping(), hp.gamma if hp.gamma is not None else 0.99)
+            if randomized:  # the policy sees (and acts through) the randomised physics and sensors
+                env = Randomized(env, hp.randomize.to_randomization(), task.name)
             env.action_space.seed(seed + rank)
             return env
         return build

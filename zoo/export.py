@@ -81,7 +81,7 @@ def _sbx_actor(model: BaseAlgorithm, activation: str) -> nn.Module:
     dense = sorted((k for k in params if k.startswith("Dense_")), key=lambda k: int(k.split("_")[1]))
     layers: list[nn.Module] = [nn.Flatten()]
     for i, name in enumerate(dense[:-1]):  # the last is the log-std head, unused when deterministic
-        kernel, bias = np.asarray(params[name]["kernel"]), np.asarray(params[name]["bias"])
+        kernel, bias = np.array(params[name]["kernel"]), np.array(params[name]["bias"])
         linear = nn.Linear(*kernel.shape)
         linear.weight.data = torch.as_tensor(kernel.T.copy(), dtype=torch.float32)
         linear.bias.data = torch.as_tensor(bias, dtype=torch.float32)
@@ -219,7 +219,8 @@ def _meta(spec: runs.RunSpec, which: str, model: BaseAlgorithm, feeds: dict[str,
                               if isinstance(space, spaces.Discrete) else
                               {"type": "box", "shape": list(space.shape), "dtype": "float32",
                                "low": space.low.tolist(), "high": space.high.tolist()})
-    return {"task": spec.task, "algo": spec.algo, "backend": spec.hyperparams.backend,
+    return {"task": spec.task, "env_kwargs": dict(spec.hyperparams.env_kwargs),
+            "frame_stack": tasks.get(spec.task).frame_stack, "algo": spec.algo, "backend": spec.hyperparams.backend,
             "run": str(spec.path), "model": which, "step": int(model.num_timesteps),
             "inputs": [{"name": n, "shape": ["batch", *feeds[n].shape[1:]], "dtype": str(feeds[n].dtype)}
                        for n in names],

@@ -83,7 +83,7 @@ def record_episodes(model, task_name: str, hp, path: Path, episodes: int, seed: 
                     size: tuple[int, int] = DEFAULT_SIZE) -> Rollout:
     """Roll ``model`` out deterministically for ``episodes`` episodes into ``path`` (atomically)."""
     task = tasks.get(task_name)
-    env = make_vec_env(task, hp, seed, n_envs=1, training=False, render_mode="rgb_array",
+    env = make_vec_env(task, hp, seed, n_envs=1, training=False, randomize=True, render_mode="rgb_array",
                        stats=stats if hp.normalize else None, render_size=size)
     inner = env.unwrapped.envs[0] if hasattr(env, "unwrapped") else env.envs[0]
     handles = mujoco_handles(inner)
@@ -127,6 +127,8 @@ def record_episodes(model, task_name: str, hp, path: Path, episodes: int, seed: 
                 true = float(info.get("reward_true", shaped[0]))
                 rec.log("reward/true", rr.Scalars(true))
                 rec.log("reward/shaped", rr.Scalars(float(shaped[0])))
+                for key, value in info.get("randomize", {}).items():  # this episode's physics factors
+                    rec.log(f"randomize/{key}", rr.Scalars(float(value)))
                 for key, value in info.items():
                     if key.startswith("reward_") and key != "reward_true" and np.isscalar(value):
                         rec.log(f"reward/{key.removeprefix('reward_')}", rr.Scalars(float(value)))

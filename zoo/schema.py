@@ -98,6 +98,44 @@ class ShapingConfig(_Strict):
                        potential=self.potential)
 
 
+class FactorConfig(_Strict):
+    """One physical parameter of ``randomize:``: a factor around the model's own value."""
+
+    range: tuple[Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)]]
+    dist: Literal["uniform", "log-uniform"] = "uniform"
+    match: str = "*"
+
+    @model_validator(mode="after")
+    def _ordered(self) -> FactorConfig:
+        if self.range[0] > self.range[1]:
+            raise ValueError(f"range {list(self.range)}: give [low, high] with low <= high")
+        return self
+
+
+class RandomizeConfig(_Strict):
+    """``randomize:`` of a config (training envs and recordings; evaluations stay nominal): see
+    ``tasks.randomize``."""
+
+    mass: FactorConfig | None = None
+    friction: FactorConfig | None = None
+    damping: FactorConfig | None = None
+    actuator_gain: FactorConfig | None = None
+    gravity: FactorConfig | None = None
+    obs_noise: Annotated[float, Field(ge=0)] = 0.0
+    action_noise: Annotated[float, Field(ge=0)] = 0.0
+    action_delay: Annotated[int, Field(ge=0, le=50)] = 0
+    obs_delay: Annotated[int, Field(ge=0, le=50)] = 0
+
+    def to_randomization(self):
+        from tasks.randomize import Factor, Randomization
+
+        factors = {name: Factor(f.range[0], f.range[1], f.dist, f.match)
+                   for name in ("mass", "friction", "damping", "actuator_gain", "gravity")
+                   if (f := getattr(self, name)) is not None}
+        return Randomization(**factors, obs_noise=self.obs_noise, action_noise=self.action_noise,
+                             action_delay=self.action_delay, obs_delay=self.obs_delay)
+
+
 class StopWhen(_Strict):
     """``stop_when:``: end training once ``evaluations`` periodic evaluations in a row reach the
     threshold, on the same fresh deterministic episodes that ``evaluations.csv`` records. The
@@ -164,6 +202,7 @@ class Hyperparams(_Strict):
     # train_freq 5, gradient_steps 1. Set it, or train_freq and gradient_steps, not both.
     updates_per_step: Annotated[float, Field(gt=0, le=64)] | None = None
     shaping: ShapingConfig | None = None
+    randomize: RandomizeConfig | None = None  # domain randomisation of the training envs (MuJoCo tasks)
     stop_when: StopWhen | None = None  # end training early once the evaluations say it is solved
     # --- passed to the algorithm -------------------------------------------------------------
     learning_rate: float | str | None = None
@@ -234,10 +273,12 @@ SUITE_KEYS = frozenset({
     "n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "noise_type",
     "noise_std", "vec_env", "eval_freq", "eval_episodes", "checkpoint_freq", "checkpoint_minutes", "record_every",
     "torch_threads", "device", "backend", "updates_per_step", "shaping", "stop_when",
+    "randomize",
 })
 MAX_TRAIN_FREQ = 1000  # updates_per_step down to 1/1000 per env step
 _NESTED = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,
-           "normalize": NormalizeKwargs, "shaping": ShapingConfig, "stop_when": StopWhen}
+           "normalize": NormalizeKwargs, "shaping": ShapingConfig, "stop_when": StopWhen,
+           "randomize": RandomizeConfig}
 
 
 def algo_kwargs(hp: Hyperparams) -> dict[str, Any]:
