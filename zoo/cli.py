@@ -118,6 +118,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--steps", type=positive_int, default=2000,
                    help="rollout steps whose observations the parity check compares (default 2000)")
 
+    p = sub.add_parser("robustness", help="evaluate a run's policy over a sweep of physics values "
+                                          "(robustness.csv and .png)")
+    p.add_argument("run", type=Path, help="run folder")
+    p.add_argument("--vary", action="append", required=True, metavar="PARAM[@NAMES]=LOW:HIGH",
+                   help="a factor range of mass, friction, damping, actuator_gain or gravity, optionally only "
+                        "for elements named like NAMES (fnmatch), e.g. mass@object0=0.5:2; repeat for more")
+    p.add_argument("--points", type=positive_int, default=7, help="factors per parameter (default 7)")
+    p.add_argument("--episodes", type=positive_int, default=20, help="fresh episodes per point (default 20)")
+    p.add_argument("--onnx", type=Path, help="sweep this exported file (zoo export) instead of the saved model")
+
     p = sub.add_parser("convert", help="make a run folder from before safe loading load as data (unpickles: "
                                        "only on files you trust)")
     p.add_argument("run", type=Path, help="run folder")
@@ -240,6 +250,16 @@ def _export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _robustness(args: argparse.Namespace) -> int:
+    from zoo.robustness import parse_vary, robustness
+
+    varies = [parse_vary(v) for v in args.vary]
+    table, plot = robustness(args.run, varies, args.points, args.episodes, args.onnx)
+    print(table)
+    print(plot)
+    return 0
+
+
 def _convert(args: argparse.Namespace) -> int:
     from zoo.convert import convert
 
@@ -294,7 +314,7 @@ def _dashboard(args: argparse.Namespace) -> int:
 
 
 COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "record": _record, "replay": _replay, "show": _show,
-            "export": _export, "convert": _convert, "tune": _tune, "dashboard": _dashboard}
+            "export": _export, "robustness": _robustness, "convert": _convert, "tune": _tune, "dashboard": _dashboard}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,0 +1,35 @@
+"""``zoo robustness``: a saved policy swept over physics factors, one parameter at a time, on the same
+fresh episodes at every point; the sweep sees the physics change, and bad sweeps are one line."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+from tests.conftest import assert_one_line_error, run_zoo
+
+
+def test_a_sweep_writes_its_table_and_plot_and_sees_the_physics(tmp_path: Path) -> None:
+    trained = run_zoo("train", "inverted-pendulum", "--algo", "ppo", "--steps", "2048", "--runs-dir",
+                      str(tmp_path), "--quiet")
+    assert trained.returncode == 0, trained.stderr
+    run = Path(trained.stdout.strip().splitlines()[-1])
+    result = run_zoo("robustness", str(run), "--vary", "gravity=0.25:4", "--vary", "mass@pole=0.5:2",
+                     "--points", "3", "--episodes", "4")
+    assert result.returncode == 0, result.stderr
+    with (run / "robustness.csv").open() as fh:
+        rows = list(csv.DictReader(fh))
+    assert [(r["parameter"], float(r["factor"])) for r in rows] == [
+        ("gravity", 0.25), ("gravity", 2.125), ("gravity", 4.0), ("mass", 0.5), ("mass", 1.25), ("mass", 2.0)]
+    assert rows[3]["match"] == "pole" and rows[0]["match"] == "*" and rows[0]["episodes"] == "4"
+    gravity = [float(r["mean_return"]) for r in rows[:3]]
+    assert gravity[0] > gravity[2], gravity  # a pole falls later under a quarter of the gravity
+    assert (run / "robustness.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert_one_line_error(run_zoo("robustness", str(run), "--vary", "frction=0.5:1.5"),
+                          "unknown parameter 'frction' (did you mean: friction")
+    assert_one_line_error(run_zoo("robustness", str(run), "--vary", "mass=2:1"), "give 0 < LOW < HIGH")
+    assert_one_line_error(run_zoo("robustness", str(run), "--vary", "mass@nothing*=0.5:2"),
+                          "no body of inverted-pendulum matches 'nothing*'")
+    tabular = run_zoo("train", "chain", "--algo", "value-iteration", "--runs-dir", str(tmp_path), "--quiet")
+    assert_one_line_error(run_zoo("robustness", tabular.stdout.strip().splitlines()[-1], "--vary", "mass=0.5:2"),
+                          "has no physics to vary")
