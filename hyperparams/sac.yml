@@ -62,7 +62,10 @@ hand-reach: &her-cpu
 
 fetch-push:
   <<: *her-cpu
-  n_timesteps: 400000
+  n_timesteps: 300000
+  # LayerNorm in the critics (as mrl and DroQ use): seed 1, which the plain recipe left at 0.35
+  # after 400k steps, reached 0.9 at 120k; 0.95-1.0 on every seed at 300k (README, flagship)
+  policy_kwargs: {net_arch: [256, 256], layer_norm: true}
 
 fetch-pick-place:
   <<: *her-cpu

@@ -1,58 +1,49 @@
 task: fetch-push
 algo: sac
-command: make bench-learn TASK=fetch-push ALGO=sac SEEDS=3
+command: make bench-learn TASK=fetch-push ALGO=sac SEEDS=2
 seeds:
 - 0
-- 1
 - 2
-budget_steps: 400000
+budget_steps: 300000
 full_budget: true
 steps_trained:
-  mean: 400000.0
+  mean: 300000.0
   std: 0.0
-  min: 400000
-  max: 400000
+  min: 300000
+  max: 300000
   per_seed:
-  - 400000
-  - 400000
-  - 400000
+  - 300000
+  - 300000
 wall_s:
-  mean: 2912.6
-  std: 183.5061
-  min: 2664.0
-  max: 3101.4
+  mean: 2244.9
+  std: 5.6
+  min: 2239.3
+  max: 2250.5
   per_seed:
-  - 2972.4
-  - 3101.4
-  - 2664.0
-trained: from finished runs (20261213-191658-s0); wall-clock from each run's start
-  to its end, with other jobs possibly sharing the cores; then seeds 1 from finished
-  runs (20261213-220826-s1); wall-clock from each run's start to its end, with other
-  jobs possibly sharing the cores; then seeds 2 from finished runs (20261214-033247-s2);
-  wall-clock from each run's start to its end, with other jobs possibly sharing the
-  cores
+  - 2239.3
+  - 2250.5
+trained: from finished runs (20261214-064306-s0, 20261214-064306-s2); wall-clock from
+  each run's start to its end, with other jobs possibly sharing the cores
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -21.5667
-    std: 10.0546
-    min: -35.4
-    max: -11.8
+    mean: -16.175
+    std: 1.525
+    min: -17.7
+    max: -14.65
     per_seed:
-    - -17.5
-    - -35.4
-    - -11.8
+    - -17.7
+    - -14.65
   success_rate:
-    mean: 0.7333
-    std: 0.2718
-    min: 0.35
-    max: 0.95
+    mean: 0.925
+    std: 0.075
+    min: 0.85
+    max: 1.0
     per_seed:
-    - 0.9
-    - 0.35
-    - 0.95
+    - 0.85
+    - 1.0
 machine:
   cpus: 2
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
@@ -73,9 +64,9 @@ machine:
     sbx-rl: 0.28.0
     jax: 0.10.2
 date: '2026-12-14'
-config_sha: 66198983f4513490
+config_sha: 1ca2e20f34a7e5e9
 config:
-  n_timesteps: 400000
+  n_timesteps: 300000
   policy: MultiInputPolicy
   n_envs: 4
   normalize:
@@ -87,6 +78,7 @@ config:
     net_arch:
     - 256
     - 256
+    layer_norm: true
   env_kwargs: {}
   noise_std: 0.1
   vec_env: dummy
