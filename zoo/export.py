@@ -169,7 +169,7 @@ def export(run: Path, out: Path | None = None, best: bool = False, steps: int = 
         model = load_model(spec, env, which, device="cpu")
         activation = spec.hyperparams.policy_kwargs.activation_fn or ("relu" if weights.is_jax(model) else "")
         venv = env if isinstance(env, VecNormalize) else None
-        module = Deployed(model, venv, env.observation_space, activation).eval()
+        module = Deployed(model, venv, env.observation_space, activation).train(False)  # inference mode
         raw, expected = _observations(model, env, steps)
     finally:
         env.close()
