@@ -38,7 +38,7 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
     as recordings); evaluations see the nominal physics unless asked.
 
     Evaluation envs (``training=False``) never normalise rewards, so returns are the task's own;
-    ``stats`` is a saved ``vecnormalize.pkl`` to start from: frozen for evaluation, still updated
+    ``stats`` is a saved ``vecnormalize.npz (zoo.weights)`` to start from: frozen for evaluation, still updated
     for training (a resumed run).
     ``DummyVecEnv`` is the default: on a 2-core machine it beats ``SubprocVecEnv``.
     """

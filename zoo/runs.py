@@ -2,7 +2,7 @@
 
 ``runs/<task>/<algo>/<timestamp>-s<seed>/`` holds ``config.yml`` (the resolved config),
 ``command.txt``, ``meta.yml`` (seed, package versions, device), ``model.zip``, ``best_model.zip``,
-``vecnormalize.pkl`` and ``best_vecnormalize.pkl`` where used, ``checkpoints/``, ``evaluations.csv``,
+``vecnormalize.npz`` and ``best_vecnormalize.npz`` where used, ``checkpoints/``, ``evaluations.csv``,
 ``status.yml`` and ``tb/`` (TensorBoard); a tabular run holds ``q_table.npy`` instead of the models.
 Every file is written under a temporary name and renamed into place, so a kill never leaves a
 half-written file.
