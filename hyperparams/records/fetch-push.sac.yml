@@ -1,9 +1,10 @@
 task: fetch-push
 algo: sac
-command: make bench-learn TASK=fetch-push ALGO=sac SEEDS=2
+command: make bench-learn TASK=fetch-push ALGO=sac SEEDS=3
 seeds:
 - 0
 - 2
+- 1
 budget_steps: 300000
 full_budget: true
 steps_trained:
@@ -14,35 +15,41 @@ steps_trained:
   per_seed:
   - 300000
   - 300000
+  - 300000
 wall_s:
-  mean: 2244.9
-  std: 5.6
+  mean: 2375.0
+  std: 184.046
   min: 2239.3
-  max: 2250.5
+  max: 2635.2
   per_seed:
   - 2239.3
   - 2250.5
+  - 2635.2
 trained: from finished runs (20261214-064306-s0, 20261214-064306-s2); wall-clock from
-  each run's start to its end, with other jobs possibly sharing the cores
+  each run's start to its end, with other jobs possibly sharing the cores; then seeds
+  1 from finished runs (20261214-072242-s1); wall-clock from each run's start to its
+  end, with other jobs possibly sharing the cores
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -16.175
-    std: 1.525
+    mean: -14.1167
+    std: 3.1661
     min: -17.7
-    max: -14.65
+    max: -10.0
     per_seed:
     - -17.7
     - -14.65
+    - -10.0
   success_rate:
-    mean: 0.925
-    std: 0.075
+    mean: 0.95
+    std: 0.0707
     min: 0.85
     max: 1.0
     per_seed:
     - 0.85
+    - 1.0
     - 1.0
 machine:
   cpus: 2
