@@ -57,4 +57,5 @@ def runs_dir(tmp_path: Path) -> Path:
 def assert_accounted(seconds: dict[str, float], phases: set[str]) -> None:
     """``status.yml``'s ``seconds``: every phase measured, and together they are (nearly) the total."""
     assert set(seconds) == phases | {"total"} and all(v >= 0 for v in seconds.values()), seconds
-    assert -1e-6 <= seconds["total"] - sum(v for k, v in seconds.items() if k != "total") < 0.5, seconds
+    # each phase is written rounded to the millisecond, so their sum may pass the total by 0.5 ms each
+    assert -0.0005 * len(seconds) <= seconds["total"] - sum(v for k, v in seconds.items() if k != "total") < 0.5, seconds
