@@ -6,6 +6,7 @@ from __future__ import annotations
 import warnings
 from pathlib import Path
 from typing import Any
+
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.vec_env import VecEnv

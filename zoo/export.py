@@ -191,10 +191,7 @@ def export(run: Path, out: Path | None = None, best: bool = False, steps: int = 
 
 
 def run_onnx(path: Path, feeds: dict[str, np.ndarray]) -> np.ndarray:
-    import onnxruntime as ort
-
-    session = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
-    return session.run(["action"], feeds)[0]
+    return OnnxPolicy(path).session.run(["action"], feeds)[0]
 
 
 def _check_parity(got: np.ndarray, expected: np.ndarray, space: spaces.Space, out: Path) -> float:

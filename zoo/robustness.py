@@ -17,6 +17,7 @@ from tasks.randomize import PHYSICAL
 from zoo import runs
 from zoo.envs import make_vec_env
 from zoo.errors import ZooError, nearest
+from zoo.evaluate import evaluate, load_model
 from zoo.schema import FactorConfig, RandomizeConfig
 
 CSV, PNG = "robustness.csv", "robustness.png"
@@ -76,11 +77,7 @@ def robustness(run: Path, varies: list[Vary], points: int, episodes: int,
                                n_envs=min(episodes, MAX_ENVS), training=False, randomize=True, stats=stats)
             try:
                 if policy is None:
-                    from zoo.evaluate import load_model
-
                     policy = load_model(spec, env)
-                from zoo.evaluate import evaluate
-
                 result = evaluate(policy, env, episodes)  # type: ignore[arg-type]
             finally:
                 env.close()
