@@ -213,6 +213,7 @@ def test_a_signal_stops_the_study_and_the_interrupted_trial_is_not_scored(tmp_pa
     out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
     assert "interrupted" in err and "Traceback" not in err and "failed with" not in err, err
+    assert "run the same command again" in err and "zoo train --resume" not in err, err  # not the trial's run
     study = optuna.load_study(study_name="cartpole-ppo", storage=optuna.storages.JournalStorage(
         optuna.storages.journal.JournalFileBackend(str(folder / "journal.log"))))
     assert [t.state for t in study.trials] == [TrialState.FAIL]

@@ -196,17 +196,22 @@ def _train(args: argparse.Namespace) -> int:
                  if getattr(args, f)]
         if extra or args.overrides:
             raise ZooError(f"--resume continues a run as it was configured; drop {', '.join(extra) or '--set'}")
-        result = resume(args.resume, quiet=args.quiet, command=["zoo", *args.argv])
-        if result.final is not None:
-            print(f"final: {result.final.line()} at {result.steps:,d} steps")
-        print(result.run)
-        return 130 if result.interrupted else 0
+        return _report(resume(args.resume, quiet=args.quiet, command=["zoo", *args.argv]))
     if not args.task:
         raise ZooError("give a TASK to train (see zoo tasks), or --resume RUN")
     overrides = args.overrides + ([f"record_every={args.record_every}"] if args.record_every is not None else [])
     overrides += [f"{key}={getattr(args, key)}" for key in ("device", "backend") if getattr(args, key)]
-    result = train(args.task, args.algo, args.steps, args.seed, args.runs_dir, overrides,
-                   quiet=args.quiet, command=["zoo", *args.argv], config_file=args.config)
+    return _report(train(args.task, args.algo, args.steps, args.seed, args.runs_dir, overrides,
+                         quiet=args.quiet, command=["zoo", *args.argv], config_file=args.config))
+
+
+def _report(result) -> int:
+    """The end of a `zoo train`: the final evaluation, the run folder, and for an interrupted run the
+    command that resumes it (said here, not by the learner: a tune trial's run is resumed by rerunning
+    the search, not by `zoo train --resume`)."""
+    if result.interrupted:
+        print(f"interrupted at {result.steps:,d} steps; checkpoint saved. Resume with: "
+              f"zoo train --resume {result.run}", file=sys.stderr, flush=True)
     if result.final is not None:
         print(f"final: {result.final.line()} at {result.steps:,d} steps")
     print(result.run)
@@ -342,8 +347,13 @@ def _tune(args: argparse.Namespace) -> int:
                     seeds=args.seeds, metric=args.metric, pruner=args.pruner,
                     evaluations=args.evaluations, multi_objective=args.multi_objective,
                     minutes=args.minutes, baseline=args.baseline, fixed=_fixed(args.fix))
-    study = tune(spec, args.runs_dir, args.study, args.storage, args.resume, args.timeout,
-                 args.heartbeat, args.sampler_seed)
+    try:
+        study = tune(spec, args.runs_dir, args.study, args.storage, args.resume, args.timeout,
+                     args.heartbeat, args.sampler_seed)
+    except KeyboardInterrupt:  # the stopped trial is marked failed; the finished ones are in the study
+        print("zoo tune: interrupted; the study keeps its finished trials: run the same command again "
+              "(or with --resume) to go on with it", file=sys.stderr)
+        return 130
     folder = study_dir(args.runs_dir, study.study_name)
     for path in report(study, folder):
         print(f"wrote {path}")

@@ -6,7 +6,6 @@ from __future__ import annotations
 import contextlib
 import os
 import signal
-import sys
 from collections.abc import Iterator
 from pathlib import Path
 from types import FrameType
@@ -128,8 +127,6 @@ class Job:
         if status == "interrupted":
             saver.save()
             runs.write_status(run, status, model.num_timesteps, phases=phases)
-            print(f"interrupted at {model.num_timesteps:,d} steps; checkpoint saved. Resume with: "
-                  f"zoo train --resume {run}", file=sys.stderr, flush=True)
         else:
             with phases("model_saves"):
                 checkpoint.save_model(model, run)
