@@ -13,6 +13,7 @@ optimum: &optimum "optimum"
 mrl: &mrl "spitis/mrl README"
 mrq: &mrq "MR.Q results files (Fujimoto et al. 2025)"
 tdmpc2-sac: &tdmpc2sac "TD-MPC2 results/sac (Hansen et al. 2024)"
+rlzoo-agents: &rlzooagents "RL Zoo rl-trained-agents evaluations.npz"
 
 references:
   cartpole.ppo: [{value: "500.0 at 100k", source: *rlzoo}]
@@ -63,3 +64,9 @@ pending:
   cheetah-run.sac:
     - {value: "595 (397 – 716) at 500k (SAC, 3 seeds, action repeat 2)", source: *tdmpc2sac}
     - {value: "914 ± 5 at 500k (MR.Q, action repeat 2, 10 seeds)", source: *mrq}
+  # RL Zoo's PPO (its Atari config: 8 envs, n_steps 128, lin 2.5e-4, clip lin 0.1) on
+  # *NoFrameskip-v4 with SB3's AtariWrapper (max-pooled skip 4, no sticky actions); its own
+  # EvalCallback every 10k steps, 10 episodes each, stochastic policy (RL Zoo's deterministic_eval is
+  # off for Atari): the mean of the nine evaluations 1.96M-2.04M
+  pong.ppo: [{value: "17.9 (16.6 – 19.6) at 2M (PongNoFrameskip-v4, one run; 21.0 at 10M)", source: *rlzooagents}]
+  breakout.ppo: [{value: "62 (43 – 80) at 2M (BreakoutNoFrameskip-v4, one run; 386 at 10M)", source: *rlzooagents}]
