@@ -13,6 +13,9 @@ optimum: &optimum "optimum"
 mrl: &mrl "spitis/mrl README"
 mrq: &mrq "MR.Q results files (Fujimoto et al. 2025)"
 tdmpc2-sac: &tdmpc2sac "TD-MPC2 results/sac (Hansen et al. 2024)"
+# RL Zoo's trained agents (DLR-RM/rl-trained-agents) keep the EvalCallback curve each was trained
+# with: <algo>/<env>_1/evaluations.npz, 10k steps apart; "at 300k" is the mean (range) of the five
+# evaluations 280k-320k (20 deterministic episodes each for MuJoCo)
 rlzoo-agents: &rlzooagents "RL Zoo rl-trained-agents evaluations.npz"
 
 references:
@@ -26,8 +29,13 @@ references:
     - {value: "9,635 ± 1,424 at 1M (HalfCheetah-v2)", source: *cleanrl}
     - {value: "≈ 11,250 at 1M", source: *sacpaper}
     - {value: "10,835 ± 1,515 at 300k, 12,940 at 1M (MR.Q, HalfCheetah-v4, 10 seeds)", source: *mrq}
-  hopper.sac: [{value: "2,469 ± 890 at 300k (MR.Q, Hopper-v4, 10 seeds)", source: *mrq}]
-  walker.sac: [{value: "4,509 ± 779 at 300k (MR.Q, Walker2d-v4, 10 seeds)", source: *mrq}]
+    - {value: "7,294 (7,197 – 7,510) at 300k (SAC, RL Zoo's settings, HalfCheetah-v3, one run)", source: *rlzooagents}
+  hopper.sac:
+    - {value: "1,690 (1,246 – 2,264) at 300k (SAC, RL Zoo's settings, Hopper-v3, one run)", source: *rlzooagents}
+    - {value: "2,469 ± 890 at 300k (MR.Q, Hopper-v4, 10 seeds)", source: *mrq}
+  walker.sac:
+    - {value: "626 (531 – 803) at 300k (SAC, RL Zoo's settings, Walker2d-v3, one run)", source: *rlzooagents}
+    - {value: "4,509 ± 779 at 300k (MR.Q, Walker2d-v4, 10 seeds)", source: *mrq}
   cartpole-swingup.sac: [{value: "≈ 845 maximum", source: *curl}]
   fetch-reach.sac:
     - {value: "return −1.66 at 20k (TQC, FetchReach-v1)", source: *rlzoo}
@@ -56,8 +64,12 @@ references:
 # agent steps, where this suite's dm_control tasks act every control step, so at 500k steps those
 # agents have seen twice the simulated time ours have.
 pending:
-  ant.sac: [{value: "4,674 ± 1,190 at 300k (MR.Q, Ant-v4, 10 seeds)", source: *mrq}]
-  humanoid.sac: [{value: "4,997 ± 2,046 at 300k (MR.Q, Humanoid-v4, 10 seeds)", source: *mrq}]
+  ant.sac:
+    - {value: "2,414 (1,373 – 2,953) at 300k (SAC, RL Zoo's settings, Ant-v3, one run)", source: *rlzooagents}
+    - {value: "4,674 ± 1,190 at 300k (MR.Q, Ant-v4, 10 seeds)", source: *mrq}
+  humanoid.sac:
+    - {value: "3,314 (2,205 – 4,198) at 300k (SAC, RL Zoo's settings, Humanoid-v3, one run)", source: *rlzooagents}
+    - {value: "4,997 ± 2,046 at 300k (MR.Q, Humanoid-v4, 10 seeds)", source: *mrq}
   walker-walk.sac:
     - {value: "953 (948 – 957) at 500k (SAC, 3 seeds, action repeat 2)", source: *tdmpc2sac}
     - {value: "979 ± 2 at 500k (MR.Q, action repeat 2, 10 seeds)", source: *mrq}
