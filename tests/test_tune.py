@@ -232,9 +232,10 @@ def test_a_search_by_time_to_success_scores_each_trial_within_its_time_limit(tmp
     """``--minutes``: every trial (and the ``--baseline`` run of the shipped config) stops at the
     limit, however many steps it was allowed, reports for pruning by the share of the limit that has
     passed, and exports the shipped block with its sampled values (no time limit in it); ``--fix``
-    holds the parameters it names at one value."""
+    holds the parameters it names at one value, and ``--enqueue`` runs its trial first."""
     args = ["tune", "cartpole", "--algo", "ppo", "--steps", "1000000", "--evaluations", "100", "--trials", "2",
-            "--minutes", "0.05", "--baseline", "--fix", "net_arch=tiny", "--fix", "n_epochs=5", "--runs-dir", str(tmp_path), "--sampler-seed", "0"]
+            "--minutes", "0.05", "--baseline", "--fix", "net_arch=tiny", "--fix", "n_epochs=5", "--runs-dir", str(tmp_path),
+            "--sampler-seed", "0", "--enqueue", "learning_rate=0.00123,clip_range=0.3"]
     done = run_zoo(*args)
     assert done.returncode == 0, done.stderr
     assert "shipped config: " in done.stdout and "the shipped config scored" in done.stdout
@@ -247,6 +248,8 @@ def test_a_search_by_time_to_success_scores_each_trial_within_its_time_limit(tmp
     assert yaml.safe_load((folder / "study.yml").read_text())["minutes_per_trial"] == 0.05
     study = optuna.load_study(study_name="cartpole-ppo", storage=optuna.storages.JournalStorage(
         optuna.storages.journal.JournalFileBackend(str(folder / "journal.log"))))
+    assert (study.trials[0].params["learning_rate"], study.trials[0].params["clip_range"]) == (0.00123, 0.3)
+    assert study.trials[1].params["learning_rate"] != 0.00123  # the next one is sampled
     for trial in study.trials:  # shares of the limit, each reported once
         assert (trial.params["net_arch"], trial.params["n_epochs"]) == ("tiny", 5)  # --fix holds them
         shares = set(trial.intermediate_values)

@@ -166,6 +166,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--fix", action="append", default=[], metavar="NAME=VALUE",
                    help="hold a search-space parameter at one value (repeatable; names as --describe "
                         "prints them): search around a recipe, e.g. --fix net_arch=medium")
+    p.add_argument("--enqueue", action="append", default=[], metavar="NAME=VALUE[,NAME=VALUE]",
+                   help="run a trial with these values before sampled ones (repeatable, one trial each; "
+                        "names as --describe prints them, the rest sampled), e.g. --enqueue "
+                        "learning_rate=0.002,batch_size_pow=8")
     p.add_argument("--baseline", action="store_true",
                    help="first train the shipped config once with the same budget: the score to beat")
     p.add_argument("--timeout", type=positive_int, help="stop starting trials after this many seconds")
@@ -305,7 +309,7 @@ def _convert(args: argparse.Namespace) -> int:
     return 0
 
 
-def _fixed(pairs: list[str]) -> tuple[tuple[str, object], ...]:
+def _fixed(pairs: list[str], flag: str = "--fix") -> tuple[tuple[str, object], ...]:
     """``--fix NAME=VALUE`` pairs, each value read as YAML (``0.25``, ``medium``, ``true``)."""
     import yaml
 
@@ -315,7 +319,7 @@ def _fixed(pairs: list[str]) -> tuple[tuple[str, object], ...]:
     for pair in pairs:
         name, sep, text = pair.partition("=")
         if not sep or not name or not text:
-            raise ZooError(f"--fix {pair!r}: expected NAME=VALUE, e.g. --fix net_arch=medium")
+            raise ZooError(f"{flag} {pair!r}: expected NAME=VALUE, e.g. {flag} net_arch=medium")
         out.append((name, yaml.safe_load(text)))
     return tuple(out)
 
@@ -346,7 +350,8 @@ def _tune(args: argparse.Namespace) -> int:
     spec = TuneSpec(task=args.task, algo=algo.lower(), trials=args.trials, steps=args.steps,
                     seeds=args.seeds, metric=args.metric, pruner=args.pruner,
                     evaluations=args.evaluations, multi_objective=args.multi_objective,
-                    minutes=args.minutes, baseline=args.baseline, fixed=_fixed(args.fix))
+                    minutes=args.minutes, baseline=args.baseline, fixed=_fixed(args.fix),
+                    enqueued=tuple(_fixed(trial.split(","), "--enqueue") for trial in args.enqueue))
     try:
         study = tune(spec, args.runs_dir, args.study, args.storage, args.resume, args.timeout,
                      args.heartbeat, args.sampler_seed)

@@ -172,12 +172,14 @@ def describe(space: Callable[..., Overrides], goal: bool = False) -> list[str]:
     return [f"{name}: {dist}" for name, dist in distributions(space, goal).items()]
 
 
-def check_fixed(fixed: dict[str, Any], space: Callable[..., Overrides], goal: bool, algo: str) -> None:
-    """``zoo tune --fix NAME=VALUE``: each name is one the space samples, each value one it could."""
+def check_fixed(fixed: dict[str, Any], space: Callable[..., Overrides], goal: bool, algo: str,
+                flag: str = "--fix") -> None:
+    """``zoo tune --fix NAME=VALUE`` (or ``--enqueue``): each name is one the space samples, each
+    value one it could."""
     known = distributions(space, goal)
     for name, value in fixed.items():
         if name not in known:
-            raise ZooError(f"--fix {name}: {algo}'s search space has no parameter {name!r}"
+            raise ZooError(f"{flag} {name}: {algo}'s search space has no parameter {name!r}"
                            f"{nearest(name, list(known))}; zoo tune --describe {algo} lists them")
         dist = known[name]
         if isinstance(dist, CategoricalDistribution):
@@ -185,5 +187,5 @@ def check_fixed(fixed: dict[str, Any], space: Callable[..., Overrides], goal: bo
         else:
             ok = isinstance(value, int | float) and not isinstance(value, bool) and dist.low <= value <= dist.high
         if not ok:
-            raise ZooError(f"--fix {name}={value!r}: outside what the search samples ({dist}); "
+            raise ZooError(f"{flag} {name}={value!r}: outside what the search samples ({dist}); "
                            f"zoo tune --describe {algo} lists the ranges")

@@ -86,6 +86,9 @@ class TuneSpec:
     # search-space parameters held at one value (Optuna's PartialFixedSampler): a search around a
     # recipe rather than over the whole space; names and values as ``zoo tune --describe`` prints them
     fixed: tuple[tuple[str, Any], ...] = ()
+    # trials to run first, each with these values (Optuna's enqueue_trial; what a trial leaves out is
+    # sampled): known configs or the shipped config's neighbours, instead of TPE's random start-up
+    enqueued: tuple[tuple[tuple[str, Any], ...], ...] = ()
 
 
 def score(result: EvalResult, metric: str) -> float:
@@ -286,7 +289,14 @@ def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
     """Run trials until the study holds ``spec.trials`` complete-or-pruned ones (or ``timeout``)."""
     algo = get_algo(spec.algo)
     space = algo.search_space()  # an algorithm without one (the tabular ones) fails here, in one line
-    spaces.check_fixed(dict(spec.fixed), space, tasks.get(spec.task).goal_conditioned, algo.name)
+    goal = tasks.get(spec.task).goal_conditioned
+    spaces.check_fixed(dict(spec.fixed), space, goal, algo.name)
+    for values in spec.enqueued:
+        spaces.check_fixed(dict(values), space, goal, algo.name, flag="--enqueue")
+        clash = [f"{k}={v!r}" for k, v in values if k in dict(spec.fixed) and dict(spec.fixed)[k] != v]
+        if clash:
+            raise ZooError(f"--enqueue {', '.join(clash)}: --fix holds {'that' if len(clash) == 1 else 'those'} "
+                           f"at another value; drop one of the two")
     block = config.block(spec.task, algo)  # so does a task without a config for the algorithm
     heartbeats = storage_url is not None and storage_url.startswith(DB_SCHEMES)
     run_trial = objective(spec, runs_dir, heartbeats, block)  # and a block that does not validate
@@ -297,6 +307,8 @@ def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
     logging.getLogger("optuna.study._optimize").addFilter(QUIET_STOP)  # the logger that reports trials
     study = open_study(spec, runs_dir, name or f"{spec.task}-{spec.algo}", storage_url, resume,
                        heartbeat, seed)
+    for values in spec.enqueued:  # once per study: a rerun of the same command finds them there
+        study.enqueue_trial(dict(values), skip_if_exists=True)
     if spec.baseline:
         baseline(study, spec, block, runs_dir)
     remaining = spec.trials - done_count(study)
