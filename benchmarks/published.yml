@@ -36,6 +36,9 @@ references:
   walker.sac:
     - {value: "626 (531 – 803) at 300k (SAC, RL Zoo's settings, Walker2d-v3, one run)", source: *rlzooagents}
     - {value: "4,509 ± 779 at 300k (MR.Q, Walker2d-v4, 10 seeds)", source: *mrq}
+  ant.sac:
+    - {value: "2,414 (1,373 – 2,953) at 300k (SAC, RL Zoo's settings, Ant-v3, one run)", source: *rlzooagents}
+    - {value: "4,674 ± 1,190 at 300k (MR.Q, Ant-v4, 10 seeds)", source: *mrq}
   cartpole-swingup.sac: [{value: "≈ 845 maximum", source: *curl}]
   fetch-reach.sac:
     - {value: "return −1.66 at 20k (TQC, FetchReach-v1)", source: *rlzoo}
@@ -64,9 +67,6 @@ references:
 # agent steps, where this suite's dm_control tasks act every control step, so at 500k steps those
 # agents have seen twice the simulated time ours have.
 pending:
-  ant.sac:
-    - {value: "2,414 (1,373 – 2,953) at 300k (SAC, RL Zoo's settings, Ant-v3, one run)", source: *rlzooagents}
-    - {value: "4,674 ± 1,190 at 300k (MR.Q, Ant-v4, 10 seeds)", source: *mrq}
   humanoid.sac:
     - {value: "3,314 (2,205 – 4,198) at 300k (SAC, RL Zoo's settings, Humanoid-v3, one run)", source: *rlzooagents}
     - {value: "4,997 ± 2,046 at 300k (MR.Q, Humanoid-v4, 10 seeds)", source: *mrq}

@@ -20,6 +20,8 @@ hopper: &mujoco
 
 walker: *mujoco
 
+ant: *mujoco
+
 # dm_control on the JAX backend (SBX), as half-cheetah
 cartpole-swingup:
   n_timesteps: !!float 1e5

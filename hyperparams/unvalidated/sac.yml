@@ -10,19 +10,15 @@ inverted-pendulum:
   learning_starts: 1000
   eval_freq: 5000
 
-# RL Zoo's MuJoCo settings on the JAX backend, as the validated half-cheetah, hopper and walker
-# (1.65x SB3's updates/s at 256x256 here); validated at 300k steps of n_timesteps, where the MR.Q
-# paper gives numbers (benchmarks/published.yml, pending)
-ant: &mujoco
-  n_timesteps: !!float 1e6
+# RL Zoo's MuJoCo settings on the JAX backend, as the validated half-cheetah, hopper, walker and
+# ant (1.65x SB3's updates/s at 256x256 here); validated at 300k steps of n_timesteps, where RL
+# Zoo's own SAC curve and the MR.Q paper give numbers (benchmarks/published.yml, pending)
+humanoid:
+  n_timesteps: !!float 2e6
   policy: MlpPolicy
   learning_starts: 10000
   eval_freq: 25000
   backend: sbx
-
-humanoid:
-  <<: *mujoco
-  n_timesteps: !!float 2e6
 
 walker-walk:
   policy: MlpPolicy
