@@ -39,6 +39,9 @@ references:
   ant.sac:
     - {value: "2,414 (1,373 – 2,953) at 300k (SAC, RL Zoo's settings, Ant-v3, one run)", source: *rlzooagents}
     - {value: "4,674 ± 1,190 at 300k (MR.Q, Ant-v4, 10 seeds)", source: *mrq}
+  humanoid.sac:
+    - {value: "3,314 (2,205 – 4,198) at 300k (SAC, RL Zoo's settings, Humanoid-v3, one run)", source: *rlzooagents}
+    - {value: "4,997 ± 2,046 at 300k (MR.Q, Humanoid-v4, 10 seeds)", source: *mrq}
   cartpole-swingup.sac: [{value: "≈ 845 maximum", source: *curl}]
   fetch-reach.sac:
     - {value: "return −1.66 at 20k (TQC, FetchReach-v1)", source: *rlzoo}
@@ -67,9 +70,6 @@ references:
 # agent steps, where this suite's dm_control tasks act every control step, so at 500k steps those
 # agents have seen twice the simulated time ours have.
 pending:
-  humanoid.sac:
-    - {value: "3,314 (2,205 – 4,198) at 300k (SAC, RL Zoo's settings, Humanoid-v3, one run)", source: *rlzooagents}
-    - {value: "4,997 ± 2,046 at 300k (MR.Q, Humanoid-v4, 10 seeds)", source: *mrq}
   walker-walk.sac:
     - {value: "953 (948 – 957) at 500k (SAC, 3 seeds, action repeat 2)", source: *tdmpc2sac}
     - {value: "979 ± 2 at 500k (MR.Q, action repeat 2, 10 seeds)", source: *mrq}

@@ -22,6 +22,10 @@ walker: *mujoco
 
 ant: *mujoco
 
+humanoid:
+  <<: *mujoco
+  n_timesteps: !!float 2e6
+
 # dm_control on the JAX backend (SBX), as half-cheetah
 cartpole-swingup:
   n_timesteps: !!float 1e5

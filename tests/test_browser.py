@@ -4,6 +4,7 @@ viewer, so ``zoo replay`` prints the ``&renderer=webgl`` URL for such machines).
 
 from __future__ import annotations
 
+import base64
 import re
 import shutil
 import subprocess
@@ -69,13 +70,17 @@ def test_web_viewer_draws_a_fetch_recording_in_headless_chromium(tmp_path: Path)
         with sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
             page = browser.new_page(viewport=VIEWPORT)
-            page.goto(url)
+            # "commit", not "load": the viewer's wasm took over Playwright's 30 s to load with a core
+            # shared; the polling below waits for what matters, the drawn panels
+            page.goto(url, wait_until="commit", timeout=120_000)
+            cdp = page.context.new_cdp_session(page)
             deadline = time.monotonic() + 240  # about a minute here; the viewer compiles its shaders
             while True:
                 time.sleep(3)
-                # Playwright's default 30 s ran out waiting for fonts once, with both cores busy
-                # (two training runs beside the test suite): the deadline above is the bound
-                page.screenshot(path=str(shot), timeout=120_000)
+                # Chrome's own capture (DevTools protocol), not page.screenshot: Playwright's waits for
+                # web fonts first, and ran past 30 s, then 120 s, with the cores busy beside training
+                # runs; the deadline above is the bound
+                shot.write_bytes(base64.b64decode(cdp.send("Page.captureScreenshot", {"format": "png"})["data"]))
                 panels = _panels(shot)
                 if _drawn(panels) or time.monotonic() > deadline:
                     break

@@ -10,16 +10,6 @@ inverted-pendulum:
   learning_starts: 1000
   eval_freq: 5000
 
-# RL Zoo's MuJoCo settings on the JAX backend, as the validated half-cheetah, hopper, walker and
-# ant (1.65x SB3's updates/s at 256x256 here); validated at 300k steps of n_timesteps, where RL
-# Zoo's own SAC curve and the MR.Q paper give numbers (benchmarks/published.yml, pending)
-humanoid:
-  n_timesteps: !!float 2e6
-  policy: MlpPolicy
-  learning_starts: 10000
-  eval_freq: 25000
-  backend: sbx
-
 walker-walk:
   policy: MlpPolicy
   learning_starts: 5000
