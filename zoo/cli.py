@@ -9,9 +9,12 @@ import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 from zoo import timing  # noqa: F401  (imported first: a run's start-up counts from here)
+
+if TYPE_CHECKING:  # the CLI imports what a command needs only when it runs
+    from zoo.results import TrainResult
 
 EXIT_USAGE = 2
 
@@ -209,7 +212,7 @@ def _train(args: argparse.Namespace) -> int:
                          quiet=args.quiet, command=["zoo", *args.argv], config_file=args.config))
 
 
-def _report(result) -> int:
+def _report(result: TrainResult) -> int:
     """The end of a `zoo train`: the final evaluation, the run folder, and for an interrupted run the
     command that resumes it (said here, not by the learner: a tune trial's run is resumed by rerunning
     the search, not by `zoo train --resume`)."""

@@ -289,11 +289,11 @@ def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
     """Run trials until the study holds ``spec.trials`` complete-or-pruned ones (or ``timeout``)."""
     algo = get_algo(spec.algo)
     space = algo.search_space()  # an algorithm without one (the tabular ones) fails here, in one line
-    goal = tasks.get(spec.task).goal_conditioned
-    spaces.check_fixed(dict(spec.fixed), space, goal, algo.name)
+    goal, fixed = tasks.get(spec.task).goal_conditioned, dict(spec.fixed)
+    spaces.check_fixed(fixed, space, goal, algo.name)
     for values in spec.enqueued:
         spaces.check_fixed(dict(values), space, goal, algo.name, flag="--enqueue")
-        clash = [f"{k}={v!r}" for k, v in values if k in dict(spec.fixed) and dict(spec.fixed)[k] != v]
+        clash = [f"{k}={v!r}" for k, v in values if k in fixed and fixed[k] != v]
         if clash:
             raise ZooError(f"--enqueue {', '.join(clash)}: --fix holds {'that' if len(clash) == 1 else 'those'} "
                            f"at another value; drop one of the two")
