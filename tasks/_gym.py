@@ -105,22 +105,28 @@ class GoalEnvInterface(gym.Wrapper, gym.utils.RecordConstructorArgs):
         return self.env.get_wrapper_attr("compute_reward")(achieved_goal, desired_goal, info)
 
 
-class GoalDistanceReward(gym.Wrapper, gym.utils.RecordConstructorArgs):
-    """The task's reward minus ``weight`` per metre between achieved and desired goal (over the goal
-    coordinates ``dims``, all when None): the sparse goal stays what success means, and every
-    centimetre towards it pays. A function of the two goals only, so HER relabels it as it
-    relabels the sparse reward."""
+def euclidean_gap(achieved_goal: Any, desired_goal: Any, dims: tuple[int, ...] | None = None) -> Any:
+    """Metres between achieved and desired goal over the goal coordinates ``dims`` (all when None)."""
+    gap = np.asarray(achieved_goal) - np.asarray(desired_goal)
+    if dims is not None:
+        gap = gap[..., list(dims)]
+    return np.linalg.norm(gap, axis=-1)
 
-    def __init__(self, env: gym.Env, weight: float, dims: tuple[int, ...] | None = None) -> None:
-        gym.utils.RecordConstructorArgs.__init__(self, weight=weight, dims=dims)
+
+class GoalDistanceReward(gym.Wrapper, gym.utils.RecordConstructorArgs):
+    """The task's reward minus ``weight`` times the ``distance`` between achieved and desired goal
+    (metres over all goal coordinates unless told otherwise): the sparse goal stays what success
+    means, and every step towards it pays. A function of the two goals only, so HER relabels it as
+    it relabels the sparse reward."""
+
+    def __init__(self, env: gym.Env, weight: float,
+                 distance: Callable[[Any, Any], Any] = euclidean_gap) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, weight=weight, distance=distance)
         super().__init__(env)
-        self.weight, self.dims = weight, dims
+        self.weight, self.distance = weight, distance
 
     def _penalty(self, achieved_goal: Any, desired_goal: Any) -> Any:
-        gap = np.asarray(achieved_goal) - np.asarray(desired_goal)
-        if self.dims is not None:
-            gap = gap[..., list(self.dims)]
-        return self.weight * np.linalg.norm(gap, axis=-1)
+        return self.weight * self.distance(achieved_goal, desired_goal)
 
     def compute_reward(self, achieved_goal: Any, desired_goal: Any, info: Any) -> Any:
         sparse = self.env.unwrapped.compute_reward(achieved_goal, desired_goal, info)

@@ -18,7 +18,8 @@ def _build(base: str, render_mode: str | None = None, render_size: tuple[int, in
                         f"between block and target), got {lift_reward}")
     env = _gym.make(f"{base}{'Dense' if dense else ''}-v4", render_mode=render_mode, render_size=render_size)
     # the Real Robot Challenge 2021 winners' reward: sparse in x and y, dense in height
-    return _gym.GoalDistanceReward(env, float(lift_reward), dims=(2,)) if lift_reward else env
+    height_gap = partial(_gym.euclidean_gap, dims=(2,))
+    return _gym.GoalDistanceReward(env, float(lift_reward), height_gap) if lift_reward else env
 
 
 def lift_goal_kind(env: gym.Env, goal: np.ndarray) -> str:

@@ -35,10 +35,24 @@ def manipulate_env_id(obj: str, target: str, dense: bool, touch_sensors: str) ->
 Size = tuple[int, int] | None
 
 
+def manipulate_gap(env: gym.Env, achieved_goal: np.ndarray, desired_goal: np.ndarray) -> np.ndarray:
+    """How far the object is from its target pose as the env's dense reward measures it: 10 per
+    metre of position (where the target has one) plus 1 per radian of rotation. Taken from the env's
+    own goal distance (a private method of Gymnasium-Robotics, pinned), the one success thresholds,
+    so the shaping and the success test can never disagree about which pose is the target."""
+    d_pos, d_rot = env.unwrapped._goal_distance(np.asarray(achieved_goal), np.asarray(desired_goal))
+    return 10.0 * d_pos + d_rot
+
+
 def _manipulate(render_mode: str | None = None, render_size: Size = None, object: str = "block",
-                target: str = "rotate-z", dense: bool = False, touch_sensors: str = "none") -> gym.Env:
-    return _gym.make(manipulate_env_id(object, target, dense, touch_sensors), render_mode=render_mode,
-                     render_size=render_size)
+                target: str = "rotate-z", dense: bool = False, touch_sensors: str = "none",
+                distance_reward: float = 0.0) -> gym.Env:
+    if distance_reward < 0:
+        raise TaskError(f"task option distance_reward must be 0 or more (reward per radian between the "
+                        f"object's orientation and its target), got {distance_reward}")
+    env = _gym.make(manipulate_env_id(object, target, dense, touch_sensors), render_mode=render_mode,
+                    render_size=render_size)
+    return _gym.GoalDistanceReward(env, float(distance_reward), partial(manipulate_gap, env)) if distance_reward else env
 
 
 def _reach(render_mode: str | None = None, render_size: Size = None, dense: bool = False,
@@ -77,7 +91,8 @@ register(Task(
 register(Task(
     name="hand-manipulate", family="dexterous", env_id="HandManipulateBlockRotateZ-v1",
     default_algo="tqc", builder=_manipulate,
-    options={"object": "block", "target": "rotate-z", "dense": False, "touch_sensors": "none"},
+    options={"object": "block", "target": "rotate-z", "dense": False, "touch_sensors": "none",
+             "distance_reward": 0.0},
     success=True, goal_conditioned=True,
     description="Shadow hand: rotate an object (block/egg/pen) in hand to a target pose",
 ))

@@ -172,6 +172,25 @@ def test_hand_reach_distance_reward_pays_for_every_centimetre() -> None:
     env.close()
 
 
+def test_hand_manipulate_distance_reward_is_sparse_plus_weight_times_dense() -> None:
+    """hand-manipulate's distance_reward w: the sparse reward plus w times the env's own dense reward
+    (minus the radians to the target rotation), the same when HER recomputes it for other goals."""
+    hand = tasks.get("hand-manipulate")
+    shaped, sparse, dense = hand.make(distance_reward=0.5), hand.make(), hand.make(dense=True)
+    for env in (shaped, sparse, dense):
+        env.reset(seed=1)
+    action = shaped.action_space.sample()
+    obs, reward, *_ = shaped.step(action)
+    sparse_reward, dense_reward = sparse.step(action)[1], dense.step(action)[1]
+    assert sparse_reward == -1.0 and dense_reward < -0.1
+    assert reward == pytest.approx(sparse_reward + 0.5 * dense_reward)
+    relabelled = shaped.compute_reward(np.stack([obs["achieved_goal"]] * 2),
+                                       np.stack([obs["desired_goal"], obs["achieved_goal"]]), [{}, {}])
+    assert relabelled[0] == pytest.approx(reward) and relabelled[1] == pytest.approx(0.0, abs=1e-6)
+    for env in (shaped, sparse, dense):
+        env.close()
+
+
 def test_unknown_task_and_option_suggest_the_nearest() -> None:
     with pytest.raises(tasks.TaskError, match="did you mean: hand-manipulate"):
         tasks.get("hand-manipulat")
