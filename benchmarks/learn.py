@@ -191,7 +191,8 @@ def main() -> None:
         others = [*old.get("machine_share", {}).get("others_busy_cpus", [None] * len(old["seeds"])), *others]
         solved = solved or old.get("stopped_when")
         timed_out = timed_out or old.get("time_limit")
-        trained = f"{old['trained']}; then seeds {', '.join(map(str, seeds[len(old['seeds']):]))} {trained}"
+        added = seeds[len(old['seeds']):]
+        trained = f"{old['trained']}; then seed{'s' if len(added) > 1 else ''} {', '.join(map(str, added))} {trained}"
     args.seeds = len(seeds)
     command = f"make bench-learn TASK={task.name} ALGO={args.algo} SEEDS={args.seeds}"
     record = {

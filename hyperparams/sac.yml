@@ -81,7 +81,8 @@ hand-reach:
   n_timesteps: 300000
   # the sparse reward minus 10 per metre between fingertips and targets (the task's distance_reward
   # option, relabelled by HER): 0.75 at 60k on 3 seeds where the sparse recipe had 0 to 60k, fresh
-  # 0.90-0.95 at 300k against its 0.70-0.95; thumb-ring goals, learned last, 0.47-0.79 (README, flagship)
+  # 0.90-0.95 at 300k against its 0.70-0.95 (4th seed alone: 0.95 in 24 min); thumb-ring goals, learned
+  # last, 0.24-0.79 (README, flagship)
   env_kwargs: {distance_reward: 10.0}
 
 fetch-push:

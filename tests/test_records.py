@@ -122,6 +122,7 @@ def test_bench_learn_makes_a_record_from_finished_runs(tmp_path: Path) -> None:
     assert result.returncode == 0, result.stderr[-2000:]
     merged = yaml.safe_load((tmp_path / "records" / "chain.q-learning.yml").read_text())
     assert merged["seeds"] == [3, 5, 6] and len(merged["wall_s"]["per_seed"]) == 3
+    assert "; then seed 6 from finished runs" in merged["trained"]
     assert len(merged["machine_share"]["others_busy_cpus"]) == 3
     assert merged["fresh_evaluation"]["return"]["per_seed"] == [7.0, 7.0, 7.0]
     with (tmp_path / "records" / "chain.q-learning.csv").open() as fh:

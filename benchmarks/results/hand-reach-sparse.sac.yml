@@ -33,9 +33,9 @@ machine_share:
   seeds: seeds 0, 1 with other jobs possibly sharing it; seed 3 with the machine to
     itself
 trained: from finished runs (20261213-183630-s0); wall-clock from each run's start
-  to its end, with other jobs possibly sharing the cores; then seeds 1 from finished
+  to its end, with other jobs possibly sharing the cores; then seed 1 from finished
   runs (20261213-200925-s1); wall-clock from each run's start to its end, with other
-  jobs possibly sharing the cores; then seeds 3 from finished runs (20261214-140150-s3);
+  jobs possibly sharing the cores; then seed 3 from finished runs (20261214-140150-s3);
   wall-clock from each run's start to its end
 fresh_evaluation:
   episodes: 20

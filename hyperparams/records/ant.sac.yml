@@ -28,7 +28,7 @@ machine_share:
   - 0.98
   seeds: seeds 0, 1 sharing it with other jobs
 trained: from finished runs (20261215-004431-s0); wall-clock from each run's start
-  to its end; then seeds 1 from finished runs (20261215-013947-s1); wall-clock from
+  to its end; then seed 1 from finished runs (20261215-013947-s1); wall-clock from
   each run's start to its end
 fresh_evaluation:
   episodes: 20

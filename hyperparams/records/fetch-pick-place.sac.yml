@@ -23,7 +23,7 @@ wall_s:
   - 3456.0
   - 5336.5
 trained: from finished runs (20261213-211005-s0); wall-clock from each run's start
-  to its end, with other jobs possibly sharing the cores; then seeds 1 from finished
+  to its end, with other jobs possibly sharing the cores; then seed 1 from finished
   runs (20261214-000609-s1); wall-clock from each run's start to its end, with other
   jobs possibly sharing the cores
 fresh_evaluation:

@@ -36,9 +36,9 @@ machine_share:
   - null
   seeds: seeds 0, 2, 1, 3 with other jobs possibly sharing it
 trained: from finished runs (20261214-064306-s0, 20261214-064306-s2); wall-clock from
-  each run's start to its end, with other jobs possibly sharing the cores; then seeds
+  each run's start to its end, with other jobs possibly sharing the cores; then seed
   1 from finished runs (20261214-072242-s1); wall-clock from each run's start to its
-  end, with other jobs possibly sharing the cores; then seeds 3 from finished runs
+  end, with other jobs possibly sharing the cores; then seed 3 from finished runs
   (20261214-120027-s3); wall-clock from each run's start to its end
 fresh_evaluation:
   episodes: 20

@@ -29,7 +29,7 @@ machine_share:
   seeds: seed 0 with other jobs possibly sharing it; seed 1 sharing it with other
     jobs
 trained: from finished runs (20261213-211005-s0); wall-clock from each run's start
-  to its end, with other jobs possibly sharing the cores; then seeds 1 from finished
+  to its end, with other jobs possibly sharing the cores; then seed 1 from finished
   runs (20261214-122847-s1); wall-clock from each run's start to its end
 fresh_evaluation:
   episodes: 20

@@ -33,9 +33,9 @@ machine_share:
   seeds: seeds 0, 1 with other jobs possibly sharing it; seed 2 with the machine to
     itself
 trained: from finished runs (20261213-181327-s0); wall-clock from each run's start
-  to its end, with other jobs possibly sharing the cores; then seeds 1 from finished
+  to its end, with other jobs possibly sharing the cores; then seed 1 from finished
   runs (20261214-000539-s1); wall-clock from each run's start to its end, with other
-  jobs possibly sharing the cores; then seeds 2 from finished runs (20261214-160150-s2);
+  jobs possibly sharing the cores; then seed 2 from finished runs (20261214-160150-s2);
   wall-clock from each run's start to its end
 fresh_evaluation:
   episodes: 20

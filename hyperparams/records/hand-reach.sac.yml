@@ -1,10 +1,11 @@
 task: hand-reach
 algo: sac
-command: make bench-learn TASK=hand-reach ALGO=sac SEEDS=3 STEPS=300000
+command: make bench-learn TASK=hand-reach ALGO=sac SEEDS=4 STEPS=300000
 seeds:
 - 0
 - 1
 - 2
+- 3
 budget_steps: 300000
 full_budget: true
 steps_trained:
@@ -16,43 +17,49 @@ steps_trained:
   - 300000
   - 300000
   - 300000
+  - 300000
 wall_s:
-  mean: 2105.2667
-  std: 159.3909
-  min: 1879.9
+  mean: 1936.85
+  std: 322.7176
+  min: 1431.6
   max: 2221.9
   per_seed:
   - 1879.9
   - 2221.9
   - 2214.0
+  - 1431.6
 machine_share:
   others_busy_cpus:
   - 1.03
   - 1.19
   - 1.13
-  seeds: seeds 0, 1, 2 sharing it with other jobs
+  - 0.06
+  seeds: seeds 0, 1, 2 sharing it with other jobs; seed 3 with the machine to itself
 trained: from finished runs (20261215-044234-s0, 20261215-051425-s1, 20261215-051706-s2);
+  wall-clock from each run's start to its end; then seed 3 from finished runs (20261215-062257-s3);
   wall-clock from each run's start to its end
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -11.0974
-    std: 1.0403
+    mean: -10.5957
+    std: 1.2517
     min: -12.445
-    max: -9.9122
+    max: -9.0907
     per_seed:
     - -12.445
     - -9.9122
     - -10.9349
+    - -9.0907
   success_rate:
-    mean: 0.9333
-    std: 0.0236
+    mean: 0.9375
+    std: 0.0217
     min: 0.9
     max: 0.95
     per_seed:
     - 0.9
+    - 0.95
     - 0.95
     - 0.95
 machine:
