@@ -129,8 +129,8 @@ class GoalDistanceReward(gym.Wrapper, gym.utils.RecordConstructorArgs):
         return self.weight * self.distance(achieved_goal, desired_goal)
 
     def compute_reward(self, achieved_goal: Any, desired_goal: Any, info: Any) -> Any:
-        sparse = self.env.unwrapped.compute_reward(achieved_goal, desired_goal, info)
-        return sparse - self._penalty(achieved_goal, desired_goal)
+        inner = self.env.get_wrapper_attr("compute_reward")  # the env's own, or another distance term's
+        return inner(achieved_goal, desired_goal, info) - self._penalty(achieved_goal, desired_goal)
 
     def step(self, action: Any) -> tuple[Any, SupportsFloat, bool, bool, dict[str, Any]]:
         obs, reward, terminated, truncated, info = self.env.step(action)  # the env's own compute_reward

@@ -12,14 +12,17 @@ from tasks.registry import Task, TaskError, register
 
 
 def _build(base: str, render_mode: str | None = None, render_size: tuple[int, int] | None = None,
-           dense: bool = False, lift_reward: float = 0.0) -> gym.Env:
-    if lift_reward < 0:
-        raise TaskError(f"task option lift_reward must be 0 or more (reward per metre of height "
-                        f"between block and target), got {lift_reward}")
+           dense: bool = False, distance_reward: float = 0.0, lift_reward: float = 0.0) -> gym.Env:
+    for option, value, per in [("distance_reward", distance_reward, "between the object and its target"),
+                               ("lift_reward", lift_reward, "of height between block and target")]:
+        if value < 0:
+            raise TaskError(f"task option {option} must be 0 or more (reward per metre {per}), got {value}")
     env = _gym.make(f"{base}{'Dense' if dense else ''}-v4", render_mode=render_mode, render_size=render_size)
-    # the Real Robot Challenge 2021 winners' reward: sparse in x and y, dense in height
-    height_gap = partial(_gym.euclidean_gap, dims=(2,))
-    return _gym.GoalDistanceReward(env, float(lift_reward), height_gap) if lift_reward else env
+    if distance_reward:  # the sparse reward plus w times the env's dense one (minus the metres to go)
+        env = _gym.GoalDistanceReward(env, float(distance_reward))
+    if lift_reward:  # the Real Robot Challenge 2021 winners' reward: sparse in x and y, dense in height
+        env = _gym.GoalDistanceReward(env, float(lift_reward), partial(_gym.euclidean_gap, dims=(2,)))
+    return env
 
 
 def lift_goal_kind(env: gym.Env, goal: np.ndarray) -> str:
@@ -41,7 +44,8 @@ for name, base, what in [
     register(Task(
         name=name, family="arm", env_id=f"{base}-v4", default_algo="sac",
         builder=partial(_build, base),
-        options={"dense": False, **({"lift_reward": 0.0} if name == "fetch-pick-place" else {})},
+        options={"dense": False, **({} if name == "fetch-reach" else {"distance_reward": 0.0}),
+                 **({"lift_reward": 0.0} if name == "fetch-pick-place" else {})},
         success=True, goal_conditioned=True, description=what,
         goal_kind=lift_goal_kind if name == "fetch-pick-place" else None,
     ))

@@ -162,6 +162,24 @@ def test_lift_reward_pays_for_height_and_her_relabels_it() -> None:
     lifted.close()
 
 
+def test_fetch_distance_and_lift_terms_add_up_and_her_sees_both() -> None:
+    """fetch-pick-place with both terms: the sparse reward minus w per metre to the target minus v
+    per metre of height to it, on the step and in compute_reward (what HER relabels with) alike."""
+    plain = tasks.get("fetch-pick-place").make()
+    both = tasks.get("fetch-pick-place").make(distance_reward=3.0, lift_reward=2.0)
+    plain.reset(seed=4)
+    obs, _ = both.reset(seed=4)
+    action = np.array([0.0, 0.0, 1.0, 0.0], np.float32)
+    sparse, obs, reward = plain.step(action)[1], *both.step(action)[:2]
+    gap = obs["achieved_goal"] - obs["desired_goal"]
+    assert np.linalg.norm(gap) > 0.05 and abs(gap[2]) > 0.01
+    assert reward == pytest.approx(sparse - 3.0 * np.linalg.norm(gap) - 2.0 * abs(gap[2]))
+    relabelled = both.compute_reward(obs["achieved_goal"][None], obs["desired_goal"][None], [{}])
+    assert relabelled[0] == pytest.approx(reward)
+    plain.close()
+    both.close()
+
+
 def test_hand_reach_distance_reward_pays_for_every_centimetre() -> None:
     env = tasks.get("hand-reach").make(distance_reward=10.0)
     env.reset(seed=2)
