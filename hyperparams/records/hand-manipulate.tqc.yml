@@ -1,10 +1,8 @@
 task: hand-manipulate
 algo: tqc
-command: make bench-learn TASK=hand-manipulate ALGO=tqc SEEDS=3
+command: make bench-learn TASK=hand-manipulate ALGO=tqc SEEDS=1 STEPS=1000000
 seeds:
 - 0
-- 1
-- 2
 budget_steps: 1000000
 full_budget: true
 steps_trained:
@@ -14,51 +12,37 @@ steps_trained:
   max: 1000000
   per_seed:
   - 1000000
-  - 1000000
-  - 1000000
 wall_s:
-  mean: 7400.7667
-  std: 2120.1674
-  min: 4478.8
-  max: 9444.2
+  mean: 7158.3
+  std: 0.0
+  min: 7158.3
+  max: 7158.3
   per_seed:
-  - 8279.3
-  - 9444.2
-  - 4478.8
+  - 7158.3
 machine_share:
   others_busy_cpus:
-  - null
-  - null
-  - 0.0
-  seeds: seeds 0, 1 with other jobs possibly sharing it; seed 2 with the machine to
-    itself
-trained: from finished runs (20261213-181327-s0); wall-clock from each run's start
-  to its end, with other jobs possibly sharing the cores; then seed 1 from finished
-  runs (20261214-000539-s1); wall-clock from each run's start to its end, with other
-  jobs possibly sharing the cores; then seed 2 from finished runs (20261214-160150-s2);
-  wall-clock from each run's start to its end
+  - 1.1
+  seeds: seed 0 sharing it with other jobs
+trained: from finished runs (20261215-064735-s0); wall-clock from each run's start
+  to its end
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -63.0333
-    std: 14.8236
-    min: -81.95
-    max: -45.75
+    mean: -120.0979
+    std: 0.0
+    min: -120.0979
+    max: -120.0979
     per_seed:
-    - -45.75
-    - -81.95
-    - -61.4
+    - -120.0979
   success_rate:
-    mean: 0.4667
-    std: 0.165
-    min: 0.25
-    max: 0.65
+    mean: 0.75
+    std: 0.0
+    min: 0.75
+    max: 0.75
     per_seed:
-    - 0.65
-    - 0.25
-    - 0.5
+    - 0.75
 machine:
   cpus: 2
   platform: Linux-6.18.44-fc-v1782-x86_64-with-glibc2.36
@@ -78,8 +62,8 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-14'
-config_sha: 3a4771dad7c673fc
+date: '2026-12-15'
+config_sha: 1c7569d59d176836
 config:
   n_timesteps: 1000000
   policy: MultiInputPolicy
@@ -95,7 +79,8 @@ config:
     - 256
     - 256
     n_critics: 2
-  env_kwargs: {}
+  env_kwargs:
+    distance_reward: 1.0
   noise_std: 0.1
   vec_env: dummy
   eval_freq: 25000
