@@ -133,7 +133,7 @@ class GoalDistanceReward(gym.Wrapper, gym.utils.RecordConstructorArgs):
         return inner(achieved_goal, desired_goal, info) - self._penalty(achieved_goal, desired_goal)
 
     def step(self, action: Any) -> tuple[Any, SupportsFloat, bool, bool, dict[str, Any]]:
-        obs, reward, terminated, truncated, info = self.env.step(action)  # the env's own compute_reward
+        obs, reward, terminated, truncated, info = self.env.step(action)  # the env's, less any inner term
         reward = float(reward - self._penalty(obs["achieved_goal"], obs["desired_goal"]))
         return obs, reward, terminated, truncated, info
 

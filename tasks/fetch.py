@@ -8,20 +8,18 @@ import gymnasium as gym
 import numpy as np
 
 from tasks import _gym
-from tasks.registry import Task, TaskError, register
+from tasks.registry import Task, register, reward_weight
 
 
 def _build(base: str, render_mode: str | None = None, render_size: tuple[int, int] | None = None,
            dense: bool = False, distance_reward: float = 0.0, lift_reward: float = 0.0) -> gym.Env:
-    for option, value, per in [("distance_reward", distance_reward, "between the object and its target"),
-                               ("lift_reward", lift_reward, "of height between block and target")]:
-        if value < 0:
-            raise TaskError(f"task option {option} must be 0 or more (reward per metre {per}), got {value}")
+    to_target = reward_weight("distance_reward", distance_reward, "per metre between the object and its target")
+    lift = reward_weight("lift_reward", lift_reward, "per metre of height between block and target")
     env = _gym.make(f"{base}{'Dense' if dense else ''}-v4", render_mode=render_mode, render_size=render_size)
-    if distance_reward:  # the sparse reward plus w times the env's dense one (minus the metres to go)
-        env = _gym.GoalDistanceReward(env, float(distance_reward))
-    if lift_reward:  # the Real Robot Challenge 2021 winners' reward: sparse in x and y, dense in height
-        env = _gym.GoalDistanceReward(env, float(lift_reward), partial(_gym.euclidean_gap, dims=(2,)))
+    if to_target:  # the sparse reward plus w times the env's dense one (minus the metres to go)
+        env = _gym.GoalDistanceReward(env, to_target)
+    if lift:  # the Real Robot Challenge 2021 winners' reward: sparse in x and y, dense in height
+        env = _gym.GoalDistanceReward(env, lift, partial(_gym.euclidean_gap, dims=(2,)))
     return env
 
 

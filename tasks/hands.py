@@ -8,7 +8,7 @@ import gymnasium as gym
 import numpy as np
 
 from tasks import _gym
-from tasks.registry import Task, TaskError, register
+from tasks.registry import Task, TaskError, register, reward_weight
 
 _OBJECTS = {"block": "Block", "egg": "Egg", "pen": "Pen"}
 # target option -> env-id fragment; "full" is position and rotation, which the ids spell as nothing.
@@ -47,21 +47,19 @@ def manipulate_gap(env: gym.Env, achieved_goal: np.ndarray, desired_goal: np.nda
 def _manipulate(render_mode: str | None = None, render_size: Size = None, object: str = "block",
                 target: str = "rotate-z", dense: bool = False, touch_sensors: str = "none",
                 distance_reward: float = 0.0) -> gym.Env:
-    if distance_reward < 0:
-        raise TaskError(f"task option distance_reward must be 0 or more (reward per radian between the "
-                        f"object's orientation and its target), got {distance_reward}")
+    weight = reward_weight("distance_reward", distance_reward,
+                           "per radian between the object's orientation and its target")
     env = _gym.make(manipulate_env_id(object, target, dense, touch_sensors), render_mode=render_mode,
                     render_size=render_size)
-    return _gym.GoalDistanceReward(env, float(distance_reward), partial(manipulate_gap, env)) if distance_reward else env
+    return _gym.GoalDistanceReward(env, weight, partial(manipulate_gap, env)) if weight else env
 
 
 def _reach(render_mode: str | None = None, render_size: Size = None, dense: bool = False,
            distance_reward: float = 0.0) -> gym.Env:
-    if distance_reward < 0:
-        raise TaskError(f"task option distance_reward must be 0 or more (reward per metre between the "
-                        f"fingertips and their targets), got {distance_reward}")
+    weight = reward_weight("distance_reward", distance_reward,
+                           "per metre between the fingertips and their targets")
     env = _gym.make(f"HandReach{'Dense' if dense else ''}-v3", render_mode=render_mode, render_size=render_size)
-    return _gym.GoalDistanceReward(env, float(distance_reward)) if distance_reward else env
+    return _gym.GoalDistanceReward(env, weight) if weight else env
 
 
 _FINGERS = ("index", "middle", "ring", "little")  # HandReach's fingertip order: ff, mf, rf, lf, then the thumb

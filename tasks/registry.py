@@ -124,6 +124,13 @@ class Task:
         return _SPACES[self.name]
 
 
+def reward_weight(option: str, value: float, per: str) -> float:
+    """A reward term's weight (a task option such as ``distance_reward``), 0 or more, as a float;
+    ``per`` says what it pays for in the error ("per metre between ...")."""
+    if value < 0:
+        raise TaskError(f"task option {option} must be 0 or more (reward {per}), got {value}")
+    return float(value)
+
 _REGISTRY: dict[str, Task] = {}
 _SPACES: dict[str, tuple[gym.Space, gym.Space]] = {}
 
