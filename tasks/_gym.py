@@ -11,6 +11,8 @@ from typing import Any, SupportsFloat
 import gymnasium as gym
 import numpy as np
 
+from tasks._joint_reads import index_joint_reads
+
 
 def _ale():
     import ale_py
@@ -51,7 +53,8 @@ def make(env_id: str, render_mode: str | None = None, render_size: tuple[int, in
     Heavy simulators (ALE, dm_control, Gymnasium-Robotics) are imported only when one of their
     tasks is built. ``render_size`` (width, height) asks MuJoCo-based envs to render offscreen at
     that size, without shadows or reflections where the env lets us say so (several times faster
-    on a CPU); ALE frames keep the console's own 160x210.
+    on a CPU); ALE frames keep the console's own 160x210. Fetch and Shadow-hand envs read their
+    joints through addresses found once (``tasks._joint_reads``: the same observations, faster).
     """
     for prefix, plugin in _PLUGINS.items():
         if env_id.startswith(prefix):
@@ -65,7 +68,7 @@ def make(env_id: str, render_mode: str | None = None, render_size: tuple[int, in
                                        "render_flag_overrides": {"shadow": False, "reflection": False}}
         elif env_id != "CartPole-v1":
             kwargs.update(width=width, height=height)
-    return gym.make(env_id, render_mode=render_mode, **kwargs)
+    return index_joint_reads(gym.make(env_id, render_mode=render_mode, **kwargs))
 
 
 class SuccessInfo(gym.Wrapper, gym.utils.RecordConstructorArgs):

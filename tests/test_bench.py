@@ -9,6 +9,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from tests.conftest import ROOT
 
 
@@ -68,6 +70,13 @@ def test_startup(tmp_path: Path) -> None:
     timings = rows(tmp_path / "startup.csv")
     assert [r["command"] for r in timings] == ["zoo --help", "zoo tasks (cold cache)", "zoo tasks (warm cache)"]
     assert all(float(r["median_s"]) > 0 for r in timings)
+
+
+def test_joint_reads(tmp_path: Path) -> None:
+    bench("joint_reads", "--tasks", "fetch-push", "--rounds", "1", "--seconds", "0.2", results=tmp_path)
+    (row,) = rows(tmp_path / "joint_reads.csv")
+    assert row["task"] == "fetch-push" and float(row["indexed_steps_per_s"]) > 0
+    assert float(row["speedup"]) == pytest.approx(float(row["indexed_steps_per_s"]) / float(row["by_name_steps_per_s"]), rel=0.01)
 
 
 def test_a_system_that_never_solves_gives_a_bound_not_a_ratio() -> None:

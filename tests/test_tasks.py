@@ -250,3 +250,30 @@ def test_the_adroit_reward_notice_shows_for_adroit_tasks_only() -> None:
     before, _, after = result.stderr.partition("ADROIT NEXT")
     assert "AdroitHandDoorDense" not in before, before
     assert after.count("AdroitHandDoorDense") == 1, after
+
+
+@pytest.mark.parametrize("name", ["fetch-pick-place", "hand-manipulate", "hand-reach"])
+def test_indexed_joint_reads_give_the_library_s_own_observations(name: str) -> None:
+    """tasks._joint_reads: the task's env, reading its joints through addresses found once, gives
+    the observations of the same env made by Gymnasium-Robotics alone, bit for bit, across resets."""
+    from tasks._joint_reads import _IndexedUtils
+
+    env = tasks.get(name).make()
+    base = env.unwrapped
+    assert isinstance(base._utils, _IndexedUtils) and base._utils.qpos is not None
+    own = gym.make(env.spec.id if env.spec else base.spec.id).unwrapped
+    assert not isinstance(own._utils, _IndexedUtils)
+    rng = np.random.default_rng(0)
+    for seed in (1, 2):
+        pairs = [(base.reset(seed=seed)[0], own.reset(seed=seed)[0])]
+        for _ in range(25):
+            action = rng.uniform(-1, 1, base.action_space.shape).astype(np.float32)
+            pairs.append((base.step(action)[0], own.step(action)[0]))
+        for ours, theirs in pairs:
+            assert all(np.array_equal(ours[k], theirs[k]) for k in theirs)
+    # another model or name list than the one indexed goes through the library's own reads
+    other = base._utils.robot_get_obs(own.model, own.data, own._model_names.joint_names)
+    assert all(np.array_equal(a, b) for a, b in zip(other, own._utils.robot_get_obs(
+        own.model, own.data, own._model_names.joint_names)))
+    env.close()
+    own.close()
