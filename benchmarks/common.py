@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import sys
+import time
 from pathlib import Path
 
 from zoo import runs
@@ -19,3 +20,14 @@ def write_csv(name: str, rows: list[dict]) -> Path:
     runs.write_csv(path, rows)  # atomically: a killed benchmark leaves the previous results
     print(f"wrote {path}", file=sys.stderr)
     return path
+
+
+def steps_per_s(env, seconds: float) -> float:
+    """Steps/s of ``env`` (already reset) with random actions for ``seconds``, resetting at episode ends."""
+    n, start = 0, time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+        n += 1
+        if terminated or truncated:
+            env.reset()
+    return n / (time.perf_counter() - start)

@@ -8,26 +8,15 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import time
 import warnings
 
 import numpy as np
 
 import tasks
-from benchmarks.common import write_csv
+from benchmarks.common import steps_per_s, write_csv
 from tasks._joint_reads import _IndexedUtils
 
 TASKS = ("fetch-push", "fetch-pick-place", "hand-reach", "hand-manipulate")
-
-
-def steps_per_s(env, seconds: float) -> float:
-    n, start = 0, time.perf_counter()
-    while time.perf_counter() - start < seconds:
-        _, _, terminated, truncated, _ = env.step(env.action_space.sample())
-        n += 1
-        if terminated or truncated:
-            env.reset()
-    return n / (time.perf_counter() - start)
 
 
 def measure(task: str, rounds: int, seconds: float) -> dict:

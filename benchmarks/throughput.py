@@ -18,7 +18,7 @@ from pathlib import Path
 import torch
 
 import tasks
-from benchmarks.common import RESULTS, write_csv
+from benchmarks.common import RESULTS, steps_per_s, write_csv
 from zoo import config
 from zoo.train import train
 
@@ -40,14 +40,9 @@ def raw_rate(task_name: str, seconds: float = 3.0) -> float:
         warnings.simplefilter("ignore")
         env = tasks.get(task_name).make()
     env.reset(seed=0)
-    n, start = 0, time.perf_counter()
-    while time.perf_counter() - start < seconds:
-        _, _, terminated, truncated, _ = env.step(env.action_space.sample())
-        n += 1
-        if terminated or truncated:
-            env.reset()
+    rate = steps_per_s(env, seconds)
     env.close()
-    return n / (time.perf_counter() - start)
+    return rate
 
 
 def gradient_steps(task: str, algo: str, n_updates: int) -> int:
