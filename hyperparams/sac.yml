@@ -57,8 +57,8 @@ fetch-reach:
 # env step (updates_per_step: 0.25), where RL Zoo's TQC recipe makes one update of 2,048 per step on
 # 3x512 nets (about 30x the gradient work per env step). Plappert et al.'s HER settings otherwise:
 # lr 1e-3, tau 0.05, future strategy with k = 4; gamma 0.95 as RL Zoo's Fetch configs.
-fetch-pick-place: &her-cpu
-  n_timesteps: 500000
+fetch-slide: &her-cpu
+  n_timesteps: 800000
   policy: MultiInputPolicy
   n_envs: 4
   normalize: {norm_obs: true, norm_reward: false}
@@ -76,6 +76,15 @@ fetch-pick-place: &her-cpu
   eval_episodes: 20
   backend: sbx
 
+fetch-pick-place:
+  <<: *her-cpu
+  n_timesteps: 500000
+  # half of the training episodes begin with the block held in the gripper (the HER paper's device for
+  # this task; evaluation episodes always start with it on the table): 0.8 at 200k and 280k steps on
+  # seeds 0 and 1 (seed 1 alone: 36 min), fresh 1.00 on both, where the plain recipe plateaued near
+  # 0.6 with its targets above 15 cm never reached (README, flagship)
+  env_kwargs: {grasp_start: 0.5}
+
 hand-reach:
   <<: *her-cpu
   n_timesteps: 300000
@@ -91,7 +100,3 @@ fetch-push:
   # LayerNorm in the critics (as mrl and DroQ use): seed 1, which the plain recipe left at 0.35
   # after 400k steps, reached 0.9 at 120k; 0.95-1.0 on every seed at 300k (README, flagship)
   policy_kwargs: {net_arch: [256, 256], layer_norm: true}
-
-fetch-slide:
-  <<: *her-cpu
-  n_timesteps: 800000

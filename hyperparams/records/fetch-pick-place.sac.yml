@@ -1,54 +1,65 @@
 task: fetch-pick-place
 algo: sac
-command: make bench-learn TASK=fetch-pick-place ALGO=sac SEEDS=2
+command: make bench-learn TASK=fetch-pick-place ALGO=sac SEEDS=2 STEPS=500000
 seeds:
 - 0
 - 1
 budget_steps: 500000
 full_budget: true
 steps_trained:
-  mean: 500000.0
-  std: 0.0
-  min: 500000
+  mean: 484726.0
+  std: 15274.0
+  min: 469452
   max: 500000
   per_seed:
   - 500000
-  - 500000
+  - 469452
+time_limit: 'time limit: 60 min of wall-clock (stop_when.minutes)'
 wall_s:
-  mean: 4396.25
-  std: 940.25
-  min: 3456.0
-  max: 5336.5
+  mean: 4538.3
+  std: 933.8
+  min: 3604.5
+  max: 5472.1
   per_seed:
-  - 3456.0
-  - 5336.5
-trained: from finished runs (20261213-211005-s0); wall-clock from each run's start
-  to its end, with other jobs possibly sharing the cores; then seed 1 from finished
-  runs (20261214-000609-s1); wall-clock from each run's start to its end, with other
-  jobs possibly sharing the cores
+  - 5472.1
+  - 3604.5
+machine_share:
+  others_busy_cpus:
+  - 0.87
+  - 0.02
+  seeds: seed 0 sharing it with other jobs; seed 1 with the machine to itself
+  core_gflops:
+  - 65.0
+  - 82.7
+  cpu:
+  - AMD EPYC (family 25, model 1; avx2)
+  - AMD EPYC (family 25, model 1; avx2)
+trained: from finished runs (20261217-190522-s0); wall-clock from each run's start
+  to its end; then seed 1 from finished runs (20261217-203716-s1); wall-clock from
+  each run's start to its end
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -22.0
-    std: 0.9
-    min: -22.9
-    max: -21.1
+    mean: -9.4
+    std: 1.05
+    min: -10.45
+    max: -8.35
     per_seed:
-    - -21.1
-    - -22.9
+    - -8.35
+    - -10.45
   success_rate:
-    mean: 0.675
-    std: 0.025
-    min: 0.65
-    max: 0.7
+    mean: 1.0
+    std: 0.0
+    min: 1.0
+    max: 1.0
     per_seed:
-    - 0.7
-    - 0.65
+    - 1.0
+    - 1.0
 machine:
   cpus: 2
-  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36
   python: 3.11.7
   gpu: none used
   packages:
@@ -60,13 +71,13 @@ machine:
     gymnasium-robotics: 1.4.2
     mujoco: 3.11.0
     dm-control: 1.0.44
-    shimmy: 2.0.1
+    shimmy: 2.1.0
     ale-py: 0.12.1
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-14'
-config_sha: 163048dcd33434c4
+date: '2026-12-17'
+config_sha: d68e165ff2ff14b8
 config:
   n_timesteps: 500000
   policy: MultiInputPolicy
@@ -80,7 +91,8 @@ config:
     net_arch:
     - 256
     - 256
-  env_kwargs: {}
+  env_kwargs:
+    grasp_start: 0.5
   noise_std: 0.1
   vec_env: dummy
   eval_freq: 20000
