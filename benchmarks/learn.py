@@ -59,14 +59,35 @@ def check_run(run: Path, task: str, algo: str, data: dict, budget: int) -> int:
     return spec.seed
 
 
+def resumed(run: Path) -> bool:
+    """Whether ``zoo train --resume`` continued this run (it adds a line to ``command.txt``)."""
+    path = run / runs.COMMAND
+    return path.is_file() and "# resumed at step" in path.read_text()
+
+
 def run_wall_s(run: Path) -> float:
-    """Start of the run (meta.yml) to its status file: the wall-clock of a run trained elsewhere."""
+    """Start of the run (meta.yml) to its status file: the wall-clock of a run trained elsewhere. A
+    resumed run (over several sessions, say) counts its training clock instead, which checkpoints
+    carry across a resume: its last evaluation's ``wall_s``, the time a run without the break
+    would have taken (the work redone after the last checkpoint is not counted twice, the time
+    between the processes not at all)."""
+    if resumed(run) and (rows := evaluation_rows(run)) and rows[-1].get("wall_s"):
+        return float(rows[-1]["wall_s"])
     meta = config.read_yaml(run / "meta.yml") if (run / "meta.yml").is_file() else {}
     if isinstance(meta, dict) and "started" in meta:
         started = datetime.datetime.strptime(str(meta["started"]), "%Y-%m-%dT%H:%M:%S%z").timestamp()
     else:  # tabular runs made before they wrote meta.yml: their config file is written at the start
         started = (run / runs.CONFIG).stat().st_mtime
     return (run / STATUS).stat().st_mtime - started
+
+
+def evaluation_rows(run: Path) -> list[dict]:
+    """The run's periodic evaluations (``evaluations.csv``), one mapping per row."""
+    path = run / runs.EVALUATIONS
+    if not path.is_file():
+        return []
+    with path.open() as fh:
+        return list(csv.DictReader(fh))
 
 
 def sharing(seeds: list[int], others: list[float | None]) -> str:
@@ -181,11 +202,12 @@ def main() -> None:
         returns.append(fresh.mean)
         if fresh.successes:
             successes.append(fresh.success_rate)
-        with (run / runs.EVALUATIONS).open() as fh:
-            curves += [{"seed": seed, **row} for row in csv.DictReader(fh)]
+        curves += [{"seed": seed, **row} for row in evaluation_rows(run)]
         print(f"seed {seed}: {fresh.line()} ({walls[-1]:.0f} s)", flush=True)
     trained = (("from finished runs (" + ", ".join(f.name for f in folders) + "); wall-clock from each run's "
-                "start to its end") if folders else "by this command, one seed after another")
+                "start to its end" + "".join(f"; {f.name} resumed: its training clock, carried by its checkpoints"
+                                             for f in folders if resumed(f)))
+               if folders else "by this command, one seed after another")
     if args.add:
         seeds = [*old["seeds"], *seeds]
         walls = [*old["wall_s"]["per_seed"], *walls]

@@ -10,12 +10,13 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
 import yaml
 
-from benchmarks.learn import RECORDS, config_hash
+from benchmarks.learn import RECORDS, config_hash, run_wall_s
 from tests.conftest import ROOT, run_zoo
 from zoo import config, timing
 
@@ -130,6 +131,21 @@ def test_bench_learn_makes_a_record_from_finished_runs(tmp_path: Path) -> None:
         assert {r["seed"] for r in csv.DictReader(fh)} == {"3", "5", "6"}
     again = _bench_learn(tmp_path, "chain", "q-learning", "--from-runs", folders[0], "--episodes", "3", "--add")
     assert again.returncode != 0 and "already has seed(s) [3]" in again.stderr, again.stderr[-500:]
+
+
+def test_a_resumed_run_counts_its_training_clock_not_the_break(tmp_path: Path) -> None:
+    """A run continued in a later session is timed by the clock its checkpoints carried (its last
+    evaluation's wall_s), not from its first start to its end; an unbroken run from start to end."""
+    run = tmp_path / "run"
+    run.mkdir()
+    day_ago = time.time() - 86_400
+    (run / "meta.yml").write_text(f"started: '{time.strftime('%Y-%m-%dT%H:%M:%S%z', time.localtime(day_ago))}'\n")
+    (run / "evaluations.csv").write_text("timesteps,mean_return,wall_s\n1000,1.0,600.5\n2000,2.0,1300.25\n")
+    (run / "command.txt").write_text("zoo train cartpole\n")
+    (run / "status.yml").write_text("status: finished\nsteps: 2000\n")
+    assert 86_000 < run_wall_s(run) < 87_000  # unbroken: first start to the status file
+    (run / "command.txt").write_text("zoo train cartpole\n# resumed at step 1000: zoo train --resume run\n")
+    assert run_wall_s(run) == 1300.25
 
 
 def test_a_run_of_the_same_cadence_in_sb3_terms_matches_the_shipped_config() -> None:
