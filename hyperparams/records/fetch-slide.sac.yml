@@ -1,9 +1,10 @@
 task: fetch-slide
 algo: sac
-command: make bench-learn TASK=fetch-slide ALGO=sac SEEDS=2
+command: make bench-learn TASK=fetch-slide ALGO=sac SEEDS=3
 seeds:
 - 0
 - 1
+- 2
 budget_steps: 800000
 full_budget: true
 steps_trained:
@@ -14,46 +15,61 @@ steps_trained:
   per_seed:
   - 800000
   - 800000
+  - 800000
 wall_s:
-  mean: 5457.45
-  std: 743.75
-  min: 4713.7
+  mean: 5099.5667
+  std: 790.5296
+  min: 4383.8
   max: 6201.2
   per_seed:
   - 6201.2
   - 4713.7
+  - 4383.8
 machine_share:
   others_busy_cpus:
   - null
   - 1.02
+  - 0.01
   seeds: seed 0 with other jobs possibly sharing it; seed 1 sharing it with other
-    jobs
+    jobs; seed 2 with the machine to itself
+  core_gflops:
+  - null
+  - null
+  - 94.3
+  cpu:
+  - null
+  - null
+  - AMD EPYC (family 25, model 1; avx2)
 trained: from finished runs (20261213-211005-s0); wall-clock from each run's start
   to its end, with other jobs possibly sharing the cores; then seed 1 from finished
-  runs (20261214-122847-s1); wall-clock from each run's start to its end
+  runs (20261214-122847-s1); wall-clock from each run's start to its end; then seed
+  2 from finished runs (20261217-220216-s2); wall-clock from each run's start to its
+  end
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -31.2
-    std: 1.85
+    mean: -30.5333
+    std: 1.7806
     min: -33.05
-    max: -29.35
+    max: -29.2
     per_seed:
     - -33.05
     - -29.35
+    - -29.2
   success_rate:
-    mean: 0.625
-    std: 0.075
+    mean: 0.6167
+    std: 0.0624
     min: 0.55
     max: 0.7
     per_seed:
     - 0.55
     - 0.7
+    - 0.6
 machine:
   cpus: 2
-  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36
   python: 3.11.7
   gpu: none used
   packages:
@@ -65,12 +81,12 @@ machine:
     gymnasium-robotics: 1.4.2
     mujoco: 3.11.0
     dm-control: 1.0.44
-    shimmy: 2.0.1
+    shimmy: 2.1.0
     ale-py: 0.12.1
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-14'
+date: '2026-12-17'
 config_sha: 593ab5f22e40a56c
 config:
   n_timesteps: 800000
