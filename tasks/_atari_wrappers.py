@@ -58,10 +58,20 @@ class ClipReward(sb3.ClipRewardEnv, gym.utils.RecordConstructorArgs):
         sb3.ClipRewardEnv.__init__(self, env)
 
 
-def preprocess(env: gym.Env) -> gym.Env:
-    """SB3's ``AtariWrapper`` chain without its frame skip (ALE v5 skips already): no-op starts,
-    end of episode on a lost life, FIRE on reset, 84x84 grey frames, clipped reward."""
-    env = EpisodicLife(NoopReset(env, noop_max=30))
+class MaxAndSkip(sb3.MaxAndSkipEnv, gym.utils.RecordConstructorArgs):
+    """Each action repeated for ``skip`` frames, the observation the maximum of the last two."""
+
+    def __init__(self, env: gym.Env, skip: int = 4) -> None:
+        gym.utils.RecordConstructorArgs.__init__(self, skip=skip)
+        sb3.MaxAndSkipEnv.__init__(self, env, skip=skip)
+
+
+def preprocess(env: gym.Env, skip: int = 1) -> gym.Env:
+    """SB3's ``AtariWrapper`` chain: no-op starts, the max-pooled frame skip where ``skip`` > 1 (ALE
+    v5 skips already, so it is 1 there), end of episode on a lost life, FIRE on reset, 84x84 grey
+    frames, clipped reward."""
+    env = NoopReset(env, noop_max=30)
+    env = EpisodicLife(MaxAndSkip(env, skip=skip) if skip > 1 else env)
     if "FIRE" in env.unwrapped.get_action_meanings():
         env = FireReset(env)
     return ClipReward(Warp(env, width=84, height=84))

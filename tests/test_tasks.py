@@ -83,6 +83,35 @@ def test_atari_uses_no_double_frame_skip() -> None:
     env.close()
 
 
+def _wrapper_names(env: gym.Env) -> list[str]:
+    names, layer = [], env
+    while isinstance(layer, gym.Wrapper):
+        names.append(type(layer).__name__)
+        layer = layer.env
+    return names
+
+
+def test_atari_noframeskip_v4_protocol_is_sb3s_atari_wrapper() -> None:
+    """The published numbers' protocol: single frames, no sticky actions, SB3's max-pooled skip of
+    4 between the no-op starts and the life-loss episodes (AtariWrapper's order)."""
+    env = tasks.get("breakout").make(protocol="noframeskip-v4")
+    kwargs = env.unwrapped.spec.kwargs
+    assert kwargs["frameskip"] == 1 and kwargs["repeat_action_probability"] == 0.0
+    names = _wrapper_names(env)
+    assert names.index("EpisodicLife") < names.index("MaxAndSkip") < names.index("NoopReset"), names
+    env.reset(seed=3)
+    frame = env.unwrapped.ale.getEpisodeFrameNumber()
+    env.step(0)
+    assert env.unwrapped.ale.getEpisodeFrameNumber() - frame == 4  # one agent step, 4 emulator frames
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        gym_check_env(env, skip_render_check=True)  # the spec re-creates the same chain
+    env.close()
+    assert "MaxAndSkip" not in _wrapper_names(tasks.get("breakout").make())  # v5, the default, skips itself
+    with pytest.raises(tasks.TaskError, match="protocol must be one of v5, noframeskip-v4, got 'v4'"):
+        tasks.get("pong").make(protocol="v4")
+
+
 def test_every_hand_manipulate_variant_is_a_real_env_id() -> None:
     from tasks import _gym  # registers gymnasium_robotics
 
