@@ -69,26 +69,22 @@ def test_every_task_builds_resets_and_steps(name: str) -> None:
     env.close()
 
 
-def test_atari_uses_no_double_frame_skip() -> None:
-    env = tasks.get("pong").make()
-    ale_env = env.unwrapped
-    assert ale_env._frameskip == 4  # ALE v5 repeats each action 4 frames itself
-    names = []
-    layer = env
-    while isinstance(layer, gym.Wrapper):
-        names.append(type(layer).__name__)
-        layer = layer.env
-    assert "MaxAndSkipEnv" not in names, names
-    assert env.observation_space.shape == (84, 84, 1)
-    env.close()
-
-
 def _wrapper_names(env: gym.Env) -> list[str]:
     names, layer = [], env
     while isinstance(layer, gym.Wrapper):
         names.append(type(layer).__name__)
         layer = layer.env
     return names
+
+
+def test_atari_uses_no_double_frame_skip() -> None:
+    env = tasks.get("pong").make()
+    ale_env = env.unwrapped
+    assert ale_env._frameskip == 4  # ALE v5 repeats each action 4 frames itself
+    names = _wrapper_names(env)
+    assert not {"MaxAndSkipEnv", "MaxAndSkip"} & set(names), names  # SB3's skip, or the suite's re-creatable one
+    assert env.observation_space.shape == (84, 84, 1)
+    env.close()
 
 
 def test_atari_noframeskip_v4_protocol_is_sb3s_atari_wrapper() -> None:
