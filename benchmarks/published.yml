@@ -17,6 +17,12 @@ tdmpc2-sac: &tdmpc2sac "TD-MPC2 results/sac (Hansen et al. 2024)"
 # with: <algo>/<env>_1/evaluations.npz, 10k steps apart; "at 300k" is the mean (range) of the five
 # evaluations 280k-320k (20 deterministic episodes each for MuJoCo)
 rlzoo-agents: &rlzooagents "RL Zoo rl-trained-agents evaluations.npz"
+# MR.Q: facebookresearch/MRQ results/gym_results.txt and dmc_results.txt, evaluation return of
+# each of 10 seeds every 5k steps, mean ± std here; Gym v4 envs, DMC with action repeat 2 (its
+# steps are agent steps, 2 physics control steps each). TD-MPC2's SAC baseline:
+# nicklashansen/tdmpc2 results/sac/*.csv, 3 seeds every 100k steps, mean (min - max); its DMC
+# wrapper repeats each action twice and counts agent steps, as the suite's walker-walk and
+# cheetah-run configs do (action_repeat: 2), so their 500k steps are the same 1M simulator steps.
 
 references:
   cartpole.ppo: [{value: "500.0 at 100k", source: *rlzoo}]
@@ -43,6 +49,12 @@ references:
     - {value: "3,314 (2,205 – 4,198) at 300k (SAC, RL Zoo's settings, Humanoid-v3, one run)", source: *rlzooagents}
     - {value: "4,997 ± 2,046 at 300k (MR.Q, Humanoid-v4, 10 seeds)", source: *mrq}
   cartpole-swingup.sac: [{value: "≈ 845 maximum", source: *curl}]
+  walker-walk.sac:
+    - {value: "953 (948 – 957) at 500k (SAC, 3 seeds, action repeat 2)", source: *tdmpc2sac}
+    - {value: "979 ± 2 at 500k (MR.Q, action repeat 2, 10 seeds)", source: *mrq}
+  cheetah-run.sac:
+    - {value: "595 (397 – 716) at 500k (SAC, 3 seeds, action repeat 2)", source: *tdmpc2sac}
+    - {value: "914 ± 5 at 500k (MR.Q, action repeat 2, 10 seeds)", source: *mrq}
   fetch-reach.sac:
     - {value: "return −1.66 at 20k (TQC, FetchReach-v1)", source: *rlzoo}
     - {value: "success ≈ 1.0", source: *plappert}
@@ -62,20 +74,8 @@ references:
 
 # References read for configs that have no record yet (issue: locomotion, dm_control, Adroit and
 # Atari at budgets this machine can run). Each moves up to `references` with its record; the
-# tests check that every entry there names a recorded config. MR.Q: facebookresearch/MRQ
-# results/gym_results.txt and dmc_results.txt, evaluation return of each of 10 seeds every 5k
-# steps, mean ± std here; Gym v4 envs, DMC with action repeat 2 (its steps are agent steps, 2
-# physics control steps each). TD-MPC2's SAC baseline: nicklashansen/tdmpc2 results/sac/*.csv, 3
-# seeds every 100k steps, mean (min - max); its DMC wrapper repeats each action twice and counts
-# agent steps, where this suite's dm_control tasks act every control step, so at 500k steps those
-# agents have seen twice the simulated time ours have.
+# tests check that every entry there names a recorded config.
 pending:
-  walker-walk.sac:
-    - {value: "953 (948 – 957) at 500k (SAC, 3 seeds, action repeat 2)", source: *tdmpc2sac}
-    - {value: "979 ± 2 at 500k (MR.Q, action repeat 2, 10 seeds)", source: *mrq}
-  cheetah-run.sac:
-    - {value: "595 (397 – 716) at 500k (SAC, 3 seeds, action repeat 2)", source: *tdmpc2sac}
-    - {value: "914 ± 5 at 500k (MR.Q, action repeat 2, 10 seeds)", source: *mrq}
   # RL Zoo's PPO (its Atari config: 8 envs, n_steps 128, lin 2.5e-4, clip lin 0.1) on
   # *NoFrameskip-v4 with SB3's AtariWrapper (max-pooled skip 4, no sticky actions); its own
   # EvalCallback every 10k steps, 10 episodes each, stochastic policy (RL Zoo's deterministic_eval is

@@ -35,6 +35,20 @@ cartpole-swingup:
   eval_freq: 10000
   backend: sbx
 
+# dm_control at the protocol of the published state-based numbers (MR.Q, TD-MPC2's SAC baseline):
+# each action held for 2 simulator steps, 500k decisions (1M simulator steps), returns on the task's
+# own 0-1,000 scale; validated at 500k (README, results table; published beside it at the same budget)
+walker-walk: &dmc
+  policy: MlpPolicy
+  env_kwargs: {action_repeat: 2}
+  learning_starts: 5000
+  batch_size: 256
+  eval_freq: 10000
+  backend: sbx
+  n_timesteps: !!float 5e5
+
+cheetah-run: *dmc
+
 fetch-reach:
   n_timesteps: !!float 1e4
   policy: MultiInputPolicy

@@ -222,7 +222,7 @@ def test_the_expected_wall_clock_is_that_of_the_seeds_timed_alone() -> None:
 
 
 def test_training_an_unvalidated_config_says_so(tmp_path: Path) -> None:
-    task, algo = "walker-walk", "sac"  # not yet run here
+    task, algo = "inverted-pendulum", "sac"  # not yet run here (its PPO and TRPO configs are)
     assert (task, algo) in UNVALIDATED
     result = run_zoo("train", task, "--algo", algo, "--steps", "200", "--runs-dir", str(tmp_path))
     assert result.returncode == 0, result.stderr[-2000:]

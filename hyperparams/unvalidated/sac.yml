@@ -10,20 +10,6 @@ inverted-pendulum:
   learning_starts: 1000
   eval_freq: 5000
 
-# dm_control at the protocol of the published state-based numbers (MR.Q, TD-MPC2's SAC baseline):
-# each action held for 2 simulator steps, 500k decisions (1M simulator steps), returns on the task's
-# own 0-1,000 scale
-walker-walk: &dmc
-  policy: MlpPolicy
-  env_kwargs: {action_repeat: 2}
-  learning_starts: 5000
-  batch_size: 256
-  eval_freq: 10000
-  backend: sbx
-  n_timesteps: !!float 5e5
-
-cheetah-run: *dmc
-
 # The Fetch recipe of hyperparams/sac.yml (SBX, 4 envs, 2x256, batch 512, updates_per_step 0.25),
 # not yet run on the hand (hyperparams/tqc.yml holds its validated TQC recipe).
 hand-manipulate:
