@@ -31,13 +31,18 @@ hand-manipulate:
   eval_episodes: 20
   backend: sbx
 
+# Adroit (dense v1 rewards, no demonstrations): RL Zoo's MuJoCo SAC settings on the JAX backend (SBX),
+# one update of 256 per env step; 500k steps (about 1 h 45 min a seed pinned to one core), success
+# rate on 20 episodes every 25k steps
 adroit-door: &adroit
-  n_timesteps: !!float 1e6
+  n_timesteps: !!float 5e5
   policy: MlpPolicy
   learning_starts: 10000
   batch_size: 256
   policy_kwargs: {net_arch: [256, 256]}
   eval_freq: 25000
+  eval_episodes: 20
+  backend: sbx
 
 adroit-hammer: *adroit
 adroit-pen: *adroit
