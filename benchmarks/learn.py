@@ -53,9 +53,15 @@ def check_run(run: Path, task: str, algo: str, data: dict, budget: int) -> int:
     if records.comparable({**trained, "n_timesteps": budget}) != records.comparable({**data, "n_timesteps": budget}):
         raise ZooError(f"{run} was not trained with the shipped {algo} config for {task}; retrain it")
     status = runs.read_status(run)
-    if status.get("status") != "finished" or trained["n_timesteps"] != budget:
+    limit = (trained.get("stop_when") or {}).get("steps")
+    cut = limit == budget and trained["n_timesteps"] == data["n_timesteps"] and status.get("steps") == budget
+    if status.get("status") != "finished" or not (trained["n_timesteps"] == budget or cut):
         raise ZooError(f"{run} did not finish a {budget}-step run (status: {status or 'none'}); "
                        f"pass --steps with the budget it was trained for, or resume it")
+    if budget < data["n_timesteps"] and not cut and (moving := records.scheduled(data)):
+        raise ZooError(f"{run} trained n_timesteps={budget:,d}, so its {', '.join(moving)} ran over {budget:,d} "
+                       f"steps, not the config's {data['n_timesteps']:,d}; for the config's first {budget:,d} "
+                       f"steps train it with --set stop_when.steps={budget}")
     return spec.seed
 
 
@@ -189,7 +195,10 @@ def main() -> None:
             run, wall = folders[k], run_wall_s(folders[k])
         else:
             start = time.perf_counter()
-            run = train(task.name, args.algo, steps=budget, seed=seed, runs_dir=args.runs_dir, quiet=True).run
+            # a budget below the config's: its first `budget` steps, schedules over its n_timesteps
+            short = [f"stop_when.steps={budget}"] if budget < data["n_timesteps"] else []
+            run = train(task.name, args.algo, steps=None if short else budget, seed=seed, runs_dir=args.runs_dir,
+                        overrides=short, quiet=True).run
             wall = time.perf_counter() - start
         walls.append(wall)
         status = runs.read_status(run)
@@ -197,7 +206,8 @@ def main() -> None:
         for key in MACHINE_KEYS:
             machine[key].append(status.get("machine", {}).get(key))
         solved = solved or status.get("solved")
-        timed_out = timed_out or status.get("timed_out")
+        if int(status["steps"]) < budget:  # a limit below the budget (a step limit at it is the budget)
+            timed_out = timed_out or status.get("timed_out")
         fresh = evaluate_run(run, args.episodes, seed=EVAL_SEED + seed)
         returns.append(fresh.mean)
         if fresh.successes:

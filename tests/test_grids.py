@@ -86,6 +86,16 @@ def test_a_learner_stops_once_solved_and_keeps_the_optimal_table(tmp_path: Path)
     assert evaluate_run(result.run, episodes=5, seed=777).mean == best  # the saved table, fresh episodes
 
 
+def test_a_learner_stops_at_a_step_limit_with_its_exploration_over_the_whole_budget(tmp_path: Path) -> None:
+    """``stop_when.steps`` on a table learner: it stops at the first episode end at or past the limit,
+    evaluates there, and says so; its exploration schedule is still that of the config's 2,000 steps."""
+    result = train("chain", "q-learning", runs_dir=tmp_path, quiet=True, overrides=["stop_when.steps=700"])
+    assert result.timed_out == "step limit: 700 env steps (stop_when.steps)" and result.solved is None
+    assert 700 <= result.steps < 2000
+    assert result.evaluations[-1][0] == result.steps  # the evaluation at the limit
+    assert runs.read_status(result.run)["timed_out"] == result.timed_out
+    assert config.read_yaml(result.run / runs.CONFIG)["hyperparams"]["n_timesteps"] == 2000
+
 def test_q_learning_through_the_cli_and_show(tmp_path: Path) -> None:
     result = run_zoo("train", "mine-field", "--algo", "q-learning", "--runs-dir", str(tmp_path), "--quiet")
     assert result.returncode == 0, result.stderr

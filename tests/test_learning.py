@@ -86,3 +86,26 @@ def test_a_time_limit_ends_a_run_with_an_evaluation_at_the_limit(tmp_path: Path)
     assert (status["status"], status["steps"], status["timed_out"]) == ("finished", result.steps, result.timed_out)
     resumed = run_zoo("train", "--resume", str(result.run))
     assert_one_line_error(resumed, f"already finished (stopped by its {result.timed_out} at {result.steps} steps)")
+
+
+def test_a_step_limit_ends_a_run_early_with_its_schedules_over_the_whole_budget(tmp_path: Path) -> None:
+    """``stop_when.steps``: PPO's linear learning rate and clip range (cartpole's ``lin_`` settings)
+    still run over the config's 100k steps, so a run stopped at 16k is the first 16k of the config's
+    run (as a published curve read there is), not a 16k run annealed to zero; it evaluates at the
+    limit, says why it stopped, and is finished."""
+    result = train("cartpole", runs_dir=tmp_path, quiet=True,
+                   overrides=["stop_when.steps=16000", "stop_when.mean_return=null", "eval_freq=50000"])
+    assert result.timed_out == "step limit: 16,000 env steps (stop_when.steps)" and result.steps == 16000
+    rows = list(csv.DictReader((result.run / runs.EVALUATIONS).open()))
+    assert [int(r["timesteps"]) for r in rows] == [16000]  # the evaluation at the limit
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    (events,) = (result.run / "tb").rglob("events*")
+    acc = EventAccumulator(str(events))
+    acc.Reload()
+    last = acc.Scalars("train/learning_rate")[-1].value  # lin_0.001 at the last update before 16k
+    assert 0.001 * (1 - 16000 / 100_000) < last < 0.001 * (1 - 15000 / 100_000), last
+    status = runs.read_status(result.run)
+    assert (status["status"], status["steps"], status["timed_out"]) == ("finished", 16000, result.timed_out)
+    resumed = run_zoo("train", "--resume", str(result.run))
+    assert_one_line_error(resumed, f"already finished (stopped by its {result.timed_out} at 16000 steps)")

@@ -80,6 +80,31 @@ def test_bench_learn_writes_a_complete_record(tmp_path: Path) -> None:
         rows = list(csv.DictReader(fh))
     assert {r["seed"] for r in rows} == {"0", "1"} and "mean_return" in rows[0]
     assert (tmp_path / "records" / "cartpole.ppo.png").read_bytes()[:4] == b"\x89PNG"
+    # a budget below the config's 100k is its first 1,024 steps: PPO's lin_ schedules over the 100k
+    (run,) = (tmp_path / "runs" / "cartpole" / "ppo").glob("*-s0")
+    trained = yaml.safe_load((run / "config.yml").read_text())["hyperparams"]
+    assert trained["n_timesteps"] == 100_000 and trained["stop_when"]["steps"] == 1024
+    assert "time_limit" not in record and record["steps_trained"]["per_seed"] == [1024, 1024]
+
+
+def test_a_short_record_of_a_scheduled_config_is_the_start_of_its_run(tmp_path: Path) -> None:
+    """A run trained with fewer n_timesteps anneals cartpole's lin_ learning rate and clip range to
+    zero within them: another training than the config's first steps, so it makes no record; the
+    same budget as a step limit (schedules over the config's 100k) does."""
+    made = {}
+    for name, args in [("short", ("--steps", "2048")), ("cut", ("--set", "stop_when.steps=2048"))]:
+        out = run_zoo("train", "cartpole", *args, "--runs-dir", str(tmp_path / name))
+        assert out.returncode == 0, out.stderr[-2000:]
+        made[name] = out.stdout.strip().splitlines()[-1].split()[-1]
+    refused = _bench_learn(tmp_path, "cartpole", "ppo", "--steps", "2048", "--from-runs", made["short"])
+    assert refused.returncode != 0 and len(refused.stderr.strip().splitlines()) == 1, refused.stderr[-500:]
+    assert ("its learning_rate, clip_range ran over 2,048 steps, not the config's 100,000; for the config's "
+            "first 2,048 steps train it with --set stop_when.steps=2048") in refused.stderr
+    made_record = _bench_learn(tmp_path, "cartpole", "ppo", "--steps", "2048", "--from-runs", made["cut"],
+                               "--episodes", "2")
+    assert made_record.returncode == 0, made_record.stderr[-2000:]
+    record = yaml.safe_load((tmp_path / "records" / "cartpole.ppo.yml").read_text())
+    assert record["budget_steps"] == 2048 and record["full_budget"] is False and "time_limit" not in record
 
 
 def test_bench_learn_makes_a_record_from_finished_runs(tmp_path: Path) -> None:

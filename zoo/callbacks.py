@@ -123,7 +123,7 @@ class Evaluation(BaseCallback):
         self.on_eval = on_eval
         self.stop_when = stop_when
         self.solved: str | None = None  # set when stop_when's threshold ended training
-        self.timed_out: str | None = None  # set when stop_when's time limit did
+        self.timed_out: str | None = None  # set when stop_when's time or step limit did
         self.shaped, self.alarm = shaped, alarm
         self.history: list[tuple[int, EvalResult]] = []
         self.eval_env = eval_env
@@ -143,10 +143,11 @@ class Evaluation(BaseCallback):
             if self.stop_when is not None and self.stop_when.reached(self.rows):
                 self.solved = self.stop_when.describe()
                 return False  # SB3 ends learn() here
-        if self.stop_when is not None and self.stop_when.out_of_time(time.monotonic() - self.start):
+        if self.stop_when is not None and (self.stop_when.out_of_time(time.monotonic() - self.start)
+                                           or self.stop_when.out_of_steps(self.num_timesteps)):
             if self.last_eval != self.num_timesteps:
-                self.run_evaluation()  # what the run reached within its time limit
-            self.timed_out = self.stop_when.describe_limit()
+                self.run_evaluation()  # what the run reached within its limit
+            self.timed_out = self.stop_when.describe_limit(self.num_timesteps)
             return False
         return True
 

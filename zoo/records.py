@@ -23,16 +23,25 @@ def digest(data: dict[str, Any]) -> str:
 def comparable(data: dict[str, Any]) -> dict[str, Any]:
     """A resolved config with its update cadence in SB3's terms, so that ``updates_per_step: 0.05``
     with 4 envs and ``train_freq: 5, gradient_steps: 1`` (the same training) compare equal, and
-    without a time limit (``stop_when.minutes``): like the step count, it bounds how long a run
-    trains, not how it learns (a record says per seed where one stopped a run)."""
+    without the limits of ``stop_when`` (``minutes``, ``steps``): like the step count, they bound how
+    long a run trains, not how it learns (a record says per seed where one stopped a run)."""
     data = dict(data)
     ratio = data.pop("updates_per_step", None)
     if ratio is not None:
         data["train_freq"], data["gradient_steps"] = schema.cadence(ratio, data.get("n_envs", 1))
-    stop = {k: v for k, v in (data.pop("stop_when", None) or {}).items() if k != "minutes"}
+    stop = {k: v for k, v in (data.pop("stop_when", None) or {}).items() if k not in ("minutes", "steps")}
     if stop.get("mean_return") is not None or stop.get("success_rate") is not None:
         data["stop_when"] = stop  # a threshold, without which `evaluations` means nothing
     return data
+
+
+def scheduled(data: dict[str, Any]) -> list[str]:
+    """The settings of a resolved config that change over ``n_timesteps`` (``lin_`` schedules, SB3's
+    ``exploration_fraction``, a table learner's exploration decay): where a config has any, a run
+    with fewer ``n_timesteps`` is another training, not the start of the config's own run."""
+    keys = [key for key, value in data.items() if isinstance(value, str) and value.startswith("lin_")]
+    keys += [key for key in ("exploration_fraction", "exploration") if data.get(key) is not None]
+    return keys
 
 
 def read(task: str, algo: str, directory: Path = RECORDS_DIR) -> dict[str, Any] | None:

@@ -59,4 +59,4 @@ class TrainResult:
     record_seconds: float = 0.0  # wall time spent recording Rerun episodes during training
     updates: int = 0  # SB3's ``_n_updates``: gradient steps off-policy, epochs for PPO/A2C-style
     solved: str | None = None  # why it ended before its budget (``stop_when``), None when it did not
-    timed_out: str | None = None  # the time limit that ended it (``stop_when.minutes``), None when none did
+    timed_out: str | None = None  # the limit that ended it (``stop_when.minutes`` or ``.steps``), None when none did

@@ -140,20 +140,25 @@ class RandomizeConfig(_Strict):
 class StopWhen(_Strict):
     """``stop_when:``: end training once ``evaluations`` periodic evaluations in a row reach the
     threshold, on the same fresh deterministic episodes that ``evaluations.csv`` records (the
-    threshold is named by its column there: ``mean_return`` or ``success_rate``), or once the run
-    has trained for ``minutes`` of wall-clock, whichever comes first. At the time limit the run
-    evaluates once more, so its last row is what it reached within the limit."""
+    threshold is named by its column there: ``mean_return`` or ``success_rate``), once the run
+    has trained for ``minutes`` of wall-clock, or at ``steps`` env steps, whichever comes first.
+    ``steps`` ends a run early while its schedules (``lin_`` learning rates and clip ranges,
+    exploration) still run over ``n_timesteps``: 2M steps of a 10M config are the first 2M of
+    that config's run, as a published curve read at 2M is. At either limit the run evaluates once
+    more, so its last row is what it reached within the limit."""
 
     mean_return: float | None = None
     success_rate: UnitFloat | None = None
     evaluations: PositiveInt = 3
     minutes: PositiveFloat | None = None
+    steps: PositiveInt | None = None
 
     @model_validator(mode="after")
     def _one_threshold(self) -> StopWhen:
-        if self.mean_return is None and self.success_rate is None and self.minutes is None:
+        if (self.mean_return is None and self.success_rate is None and self.minutes is None
+                and self.steps is None):
             raise ValueError("give a threshold: mean_return or success_rate (and optionally evaluations), "
-                             "or a time limit: minutes")
+                             "or a limit: minutes or steps")
         if self.mean_return is not None and self.success_rate is not None:
             raise ValueError("give one threshold, mean_return or success_rate, not both (to replace the "
                              "config's, set the other to null: --set stop_when.mean_return=null)")
@@ -178,10 +183,17 @@ class StopWhen(_Strict):
     def out_of_time(self, trained_s: float) -> bool:
         return self.minutes is not None and trained_s >= 60.0 * self.minutes
 
+    def out_of_steps(self, steps: int) -> bool:
+        return self.steps is not None and steps >= self.steps
+
     def describe(self) -> str:
         return f"{self.column} >= {self.threshold:g} in {self.evaluations} evaluations in a row"
 
-    def describe_limit(self) -> str:
+    def describe_limit(self, steps: int | None = None) -> str:
+        """The limit that ended a run that has trained ``steps``: the step limit where it reached
+        it, else the time limit."""
+        if steps is not None and self.out_of_steps(steps):
+            return f"step limit: {self.steps:,d} env steps (stop_when.steps)"
         return f"time limit: {self.minutes:g} min of wall-clock (stop_when.minutes)"
 
 

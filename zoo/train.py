@@ -91,6 +91,9 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     stop = hp.stop_when
     if stop is not None and stop.success_rate is not None and not task.success:
         raise ZooError(f"stop_when: {task.name} has no success signal; stop on mean_return instead")
+    if stop is not None and stop.steps is not None and stop.steps >= hp.n_timesteps:
+        raise ZooError(f"stop_when.steps ({stop.steps:,d}) must be below n_timesteps ({hp.n_timesteps:,d}), "
+                       f"whose schedules it cuts short; to train {stop.steps:,d} steps, set --steps instead")
     _say_what_to_expect(task.name, algo.name, cfg, quiet or resolved is not None or config_file is not None)
     with learner(algo).prepare(task, algo, hp, seed) as job:
         spec = runs.RunSpec(runs.new_run_dir(runs_dir, task.name, algo.name, seed), task.name, algo.name,

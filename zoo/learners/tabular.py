@@ -88,7 +88,8 @@ class Job:
                 on_eval(result, step)
             if hp.stop_when is not None and hp.stop_when.reached(rows):
                 raise _Solved(Q)
-            if hp.stop_when is not None and hp.stop_when.out_of_time(time.monotonic() - start):
+            if hp.stop_when is not None and (hp.stop_when.out_of_time(time.monotonic() - start)
+                                             or hp.stop_when.out_of_steps(step)):
                 raise _Solved(Q, timed_out=True)  # checked at evaluations: a table's updates are cheap
 
         if algo.solver:
@@ -102,7 +103,8 @@ class Job:
 
             def hook(step: int, Q: np.ndarray) -> None:
                 nonlocal next_eval
-                if step >= next_eval or step >= hp.n_timesteps:
+                if step >= next_eval or step >= hp.n_timesteps or (
+                        hp.stop_when is not None and hp.stop_when.out_of_steps(step)):
                     next_eval += hp.eval_freq
                     record(step, Q)
 
@@ -115,7 +117,7 @@ class Job:
             except _Solved as stop:
                 Q = stop.Q
                 if stop.timed_out:
-                    timed_out = hp.stop_when.describe_limit()
+                    timed_out = hp.stop_when.describe_limit(int(rows[-1]["timesteps"]))
                 else:
                     solved = hp.stop_when.describe()
         phases.loop_ended()
