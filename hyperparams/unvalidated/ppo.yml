@@ -62,8 +62,14 @@ cheetah-run:
   <<: *dmc
   n_timesteps: !!float 1e6
 
+# RL Zoo's Atari PPO on the protocol of its published curves (NoFrameskip-v4: single emulator
+# frames, SB3's max-pooled skip of 4, no sticky actions); `--set env_kwargs.protocol=v5` trains on
+# ALE v5's own 4-frame repeat with sticky actions (0.25) instead. Its schedules run over the 10M
+# steps; its records are read at 2M with `--set stop_when.steps=2000000` (the first 2M of this run,
+# as RL Zoo's curve at 2M is)
 pong: &atari
   n_timesteps: !!float 1e7
+  env_kwargs: {protocol: noframeskip-v4}
   policy: CnnPolicy
   n_envs: 8
   n_steps: 128
