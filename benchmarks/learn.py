@@ -137,7 +137,8 @@ def plot(curves: list[dict], path: Path, title: str, metric: str) -> None:
     figures.save_png(fig, path, dpi=110)
 
 
-def earlier_record(stem: str, digest: str, budget: int, episodes: int, seeds: list[int]) -> tuple[dict, list[dict]]:
+def earlier_record(stem: str, digest: str, budget: int, episodes: int, seeds: list[int],
+                   stochastic: bool) -> tuple[dict, list[dict]]:
     """The record (and its curves) that ``--add`` extends; it must be of the same config, budget and
     evaluation, and hold none of ``seeds``."""
     path = RECORDS / f"{stem}.yml"
@@ -150,6 +151,10 @@ def earlier_record(stem: str, digest: str, budget: int, episodes: int, seeds: li
     if old["fresh_evaluation"]["episodes"] != episodes:
         raise ZooError(f"--add: {path} evaluated {old['fresh_evaluation']['episodes']} episodes per seed; "
                        f"pass --episodes {old['fresh_evaluation']['episodes']}")
+    if ("stochastic_return" in old["fresh_evaluation"]) != stochastic:
+        flag = "pass --stochastic" if not stochastic else "leave out --stochastic"
+        raise ZooError(f"--add: {path} {'has' if not stochastic else 'has no'} a stochastic evaluation per seed; "
+                       f"{flag}, as its seeds were made")
     if set(old["seeds"]) & set(seeds):
         raise ZooError(f"--add: {path} already has seed(s) {sorted(set(old['seeds']) & set(seeds))}")
     with (RECORDS / f"{stem}.csv").open() as fh:
@@ -168,6 +173,9 @@ def main() -> None:
     parser.add_argument("--from-runs", type=Path, nargs="+", metavar="RUN",
                         help="make the record from these finished runs of the shipped config (one per "
                              "seed, trained side by side, say) instead of training")
+    parser.add_argument("--stochastic", action="store_true",
+                        help="also evaluate each seed with actions sampled from its policy, the protocol of "
+                             "RL Zoo's Atari numbers (fresh_evaluation.stochastic_return)")
     parser.add_argument("--add", action="store_true",
                         help="add these seeds to the existing record of the same config and budget "
                              "(seeds gathered over several sessions) instead of replacing it")
@@ -185,8 +193,8 @@ def main() -> None:
         seeds, folders = list(range(args.first_seed, args.first_seed + args.seeds)), []
     stem = f"{task.name}.{args.algo}"
     if args.add:  # before any training: a record that cannot take these seeds is said at once
-        old, old_curves = earlier_record(stem, digest, budget, args.episodes, seeds)
-    walls, returns, successes, curves, trained_steps = [], [], [], [], []
+        old, old_curves = earlier_record(stem, digest, budget, args.episodes, seeds, args.stochastic)
+    walls, returns, successes, curves, trained_steps, sampled = [], [], [], [], [], []
     # per seed, what each run's status.yml says of its machine (zoo.timing; None: not measured)
     machine: dict[str, list] = {key: [] for key in MACHINE_KEYS}
     solved = timed_out = None
@@ -212,8 +220,11 @@ def main() -> None:
         returns.append(fresh.mean)
         if fresh.successes:
             successes.append(fresh.success_rate)
+        if args.stochastic:  # the same fresh episodes, actions sampled
+            sampled.append(evaluate_run(run, args.episodes, seed=EVAL_SEED + seed, deterministic=False).mean)
         curves += [{"seed": seed, **row} for row in evaluation_rows(run)]
-        print(f"seed {seed}: {fresh.line()} ({walls[-1]:.0f} s)", flush=True)
+        print(f"seed {seed}: {fresh.line()} ({walls[-1]:.0f} s)"
+              + (f"; actions sampled: return {sampled[-1]:.2f}" if args.stochastic else ""), flush=True)
     trained = (("from finished runs (" + ", ".join(f.name for f in folders) + "); wall-clock from each run's "
                 "start to its end" + "".join(f"; {f.name} resumed: its training clock, carried by its checkpoints"
                                              for f in folders if resumed(f)))
@@ -224,6 +235,8 @@ def main() -> None:
         returns = [*old["fresh_evaluation"]["return"]["per_seed"], *returns]
         if successes:
             successes = [*old["fresh_evaluation"]["success_rate"]["per_seed"], *successes]
+        if sampled:
+            sampled = [*old["fresh_evaluation"]["stochastic_return"]["per_seed"], *sampled]
         curves = [*old_curves, *curves]
         trained_steps = [*old.get("steps_trained", {}).get("per_seed", [budget] * len(old["seeds"])), *trained_steps]
         machine = {key: [*old.get("machine_share", {}).get(key, [None] * len(old["seeds"])), *values]
@@ -252,7 +265,9 @@ def main() -> None:
         "trained": trained,
         "fresh_evaluation": {"episodes": args.episodes, "seeds": f"{EVAL_SEED} + training seed",
                              "deterministic": True, "return": spread(returns),
-                             **({"success_rate": spread(successes)} if successes else {})},
+                             **({"success_rate": spread(successes)} if successes else {}),
+                             # the same evaluation seeds with actions sampled from the policy (--stochastic)
+                             **({"stochastic_return": spread(sampled)} if sampled else {})},
         "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "python": platform.python_version(),
                     "gpu": "none used" if data.get("device", "auto") != "cuda" else "cuda",
                     "packages": runs.package_versions()},

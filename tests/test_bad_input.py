@@ -85,6 +85,8 @@ def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
         (["eval", str(d / "corrupt-model")], "could not be loaded"),
         (["eval", str(d / "bad-config")], "config.yml: not valid YAML"),
         (["eval", str(run), "--episodes", "0"], "expected a positive whole number, got '0'"),
+        (["eval", str(run), "--onnx", str(d / "policy.onnx"), "--stochastic"],
+         "--onnx holds the deterministic policy, with no actions to sample"),
         (["convert", str(d / "nowhere")], "does not exist"),
         (["convert", str(d / "foreign")], "is not a run folder (no config.yml)"),
         # tune
@@ -103,6 +105,7 @@ def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
         (["tune", "mine-field", "--algo", "q-learning"], "zoo tune has no search space for q-learning (tabular)"),
         (["train", "--resume", str(d / "tabular-killed")], "is a tabular run, which has no checkpoints"),
         (["eval", str(d / "tabular-killed"), "--best"], "it keeps one table (q_table.npy), no best_model.zip"),
+        (["eval", str(d / "tabular-killed"), "--stochastic"], "table's policy is greedy, with no actions to sample"),
         (["tune", "--export", str(d / "nowhere")], "is neither a run folder, a study folder nor a study"),
         (["tune", "--describe", "ppx"], "unknown algorithm 'ppx'"),
         # record and replay

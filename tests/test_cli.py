@@ -43,6 +43,19 @@ def test_eval_from_the_folder_alone(tiny_run: Path, tmp_path: Path) -> None:
     assert "over 3 episodes" in result.stdout
 
 
+def test_eval_can_sample_the_policys_actions(tiny_run: Path) -> None:
+    """``--stochastic`` samples actions (RL Zoo's Atari protocol) on the same fresh episodes that
+    the deterministic evaluation replays exactly."""
+    from zoo.train import evaluate_run
+
+    greedy = evaluate_run(tiny_run, 5)
+    assert evaluate_run(tiny_run, 5) == greedy  # the same fresh episodes, the same actions
+    assert evaluate_run(tiny_run, 5, deterministic=False).lengths != greedy.lengths
+    result = run_zoo("eval", str(tiny_run), "--episodes", "2", "--stochastic")
+    assert result.returncode == 0, result.stderr
+    assert "over 2 episodes (actions sampled from the policy)" in result.stdout
+
+
 def test_tasks_table_lists_every_task(tmp_path: Path) -> None:
     cache = {"XDG_CACHE_HOME": str(tmp_path)}
     result = run_zoo("tasks", env=cache)  # builds every env for its spaces and caches them

@@ -70,11 +70,19 @@ def _bench_learn(tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
 
 def test_bench_learn_writes_a_complete_record(tmp_path: Path) -> None:
     result = _bench_learn(tmp_path, "cartpole", "ppo", "--seeds", "2", "--steps", "1024", "--episodes", "2",
-                          "--runs-dir", str(tmp_path / "runs"))
+                          "--runs-dir", str(tmp_path / "runs"), "--stochastic")
     assert result.returncode == 0, result.stderr[-2000:]
     record = yaml.safe_load((tmp_path / "records" / "cartpole.ppo.yml").read_text())
     assert record["seeds"] == [0, 1] and record["budget_steps"] == 1024 and record["full_budget"] is False
     assert set(record["fresh_evaluation"]["return"]) == {"mean", "std", "min", "max", "per_seed"}
+    # --stochastic: the same evaluation seeds with sampled actions, beside the deterministic return
+    assert len(record["fresh_evaluation"]["stochastic_return"]["per_seed"]) == 2
+    assert "actions sampled: return" in result.stdout
+    # a seed added later is evaluated as the record's seeds were, or refused before it trains
+    refused = _bench_learn(tmp_path, "cartpole", "ppo", "--seeds", "1", "--first-seed", "2", "--steps", "1024",
+                           "--episodes", "2", "--runs-dir", str(tmp_path / "runs"), "--add")
+    assert refused.returncode != 0 and "has a stochastic evaluation per seed; pass --stochastic" in refused.stderr
+    assert not list((tmp_path / "runs" / "cartpole" / "ppo").glob("*-s2")), "it trained before refusing"
     assert record["config_sha"] == config_hash("cartpole", "ppo")[1]
     with (tmp_path / "records" / "cartpole.ppo.csv").open() as fh:
         rows = list(csv.DictReader(fh))

@@ -97,6 +97,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--best", action="store_true", help="evaluate best_model.zip instead of model.zip")
     p.add_argument("--seed", type=non_negative_int, help="evaluation seed (default: run seed + 20000)")
     p.add_argument("--onnx", type=Path, help="evaluate this exported file (zoo export) in the run's env instead")
+    p.add_argument("--stochastic", action="store_true",
+                   help="sample each action from the policy instead of taking its most likely one (the "
+                        "protocol of RL Zoo's Atari numbers and CleanRL's episodic returns)")
 
     p = sub.add_parser("tasks", help="list every registered task")
     p.add_argument("--refresh", action="store_true", help="rebuild every env for its spaces, not the cache")
@@ -227,15 +230,19 @@ def _report(result: TrainResult) -> int:
 
 def _eval(args: argparse.Namespace) -> int:
     from zoo import runs
+    from zoo.errors import ZooError
     from zoo.train import evaluate_run
 
     if args.onnx is not None:
         from zoo.export import evaluate_onnx
 
+        if args.stochastic:
+            raise ZooError("--onnx holds the deterministic policy, with no actions to sample; leave out --stochastic")
         result = evaluate_onnx(args.run, args.onnx, args.episodes, args.seed)
     else:
-        result = evaluate_run(args.run, args.episodes, runs.BEST_MODEL if args.best else runs.MODEL, args.seed)
-    print(result.line())
+        result = evaluate_run(args.run, args.episodes, runs.BEST_MODEL if args.best else runs.MODEL, args.seed,
+                              deterministic=not args.stochastic)
+    print(result.line() + (" (actions sampled from the policy)" if args.stochastic else ""))
     if kinds := result.goal_line():
         print(kinds)
     return 0

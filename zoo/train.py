@@ -135,8 +135,10 @@ def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None)
                                quiet)
 
 
-def evaluate_run(path: Path, episodes: int, which: str = runs.MODEL, seed: int | None = None) -> EvalResult:
-    """Evaluate a run's saved policy on fresh episodes, from its folder alone."""
+def evaluate_run(path: Path, episodes: int, which: str = runs.MODEL, seed: int | None = None,
+                 deterministic: bool = True) -> EvalResult:
+    """Evaluate a run's saved policy on fresh episodes, from its folder alone: its most likely
+    actions, or with ``deterministic`` off actions sampled from it (RL Zoo's Atari protocol)."""
     spec = runs.load_run(path)
     fresh = seed if seed is not None else spec.seed + runs.FRESH_SEED
-    return learner(get_algo(spec.algo)).evaluate(spec, episodes, which, fresh)
+    return learner(get_algo(spec.algo)).evaluate(spec, episodes, which, fresh, deterministic)

@@ -66,7 +66,8 @@ cheetah-run:
 # frames, SB3's max-pooled skip of 4, no sticky actions); `--set env_kwargs.protocol=v5` trains on
 # ALE v5's own 4-frame repeat with sticky actions (0.25) instead. Its schedules run over the 10M
 # steps; its records are read at 2M with `--set stop_when.steps=2000000` (the first 2M of this run,
-# as RL Zoo's curve at 2M is)
+# as RL Zoo's curve at 2M is) and evaluated both ways, deterministic and, as RL Zoo evaluates Atari,
+# with sampled actions (`benchmarks.learn --stochastic`)
 pong: &atari
   n_timesteps: !!float 1e7
   env_kwargs: {protocol: noframeskip-v4}

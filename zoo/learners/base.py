@@ -37,8 +37,9 @@ class Learner(Protocol):
     def resume(self, spec: RunSpec) -> AbstractContextManager[Job]:
         """Rebuild an interrupted run from its folder, at its latest checkpoint."""
 
-    def evaluate(self, spec: RunSpec, episodes: int, which: str, seed: int) -> EvalResult:
-        """Fresh episodes of the saved policy ``which`` of a run folder."""
+    def evaluate(self, spec: RunSpec, episodes: int, which: str, seed: int, deterministic: bool = True) -> EvalResult:
+        """Fresh episodes of the saved policy ``which`` of a run folder; ``deterministic`` off
+        samples the policy's actions instead of taking the most likely one."""
 
     def load(self, spec: RunSpec, which: str) -> Any:
         """The saved policy ``which`` of a run folder (an SB3 model, or a Q table)."""

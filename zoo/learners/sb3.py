@@ -201,14 +201,15 @@ def load(spec: runs.RunSpec, which: str = runs.MODEL, env: VecEnv | None = None)
         env.close()
 
 
-def evaluate(spec: runs.RunSpec, episodes: int, which: str, seed: int) -> EvalResult:
+def evaluate(spec: runs.RunSpec, episodes: int, which: str, seed: int, deterministic: bool = True) -> EvalResult:
     """Rebuild the run's environment from its folder alone (with the normalisation statistics
-    that belong to ``which``) and evaluate its saved model on fresh episodes."""
+    that belong to ``which``) and evaluate its saved model on fresh episodes, taking the policy's
+    most likely action or, without ``deterministic``, sampling it."""
     stats = runs.stats_for(spec, which)
     env = make_vec_env(tasks.get(spec.task), spec.hyperparams, seed=seed, n_envs=1, training=False,
                        stats=stats)
     try:
         # HER models need the env at load time (the buffer is rebuilt around it)
-        return evaluate_model(load(spec, which, env), env, episodes)
+        return evaluate_model(load(spec, which, env), env, episodes, deterministic)
     finally:
         env.close()

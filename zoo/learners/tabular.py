@@ -185,5 +185,8 @@ def load(spec: runs.RunSpec, which: str = runs.MODEL) -> np.ndarray:
         raise ZooError(f"{path} could not be loaded ({type(exc).__name__}); retrain the run") from None
 
 
-def evaluate(spec: runs.RunSpec, episodes: int, which: str, seed: int) -> EvalResult:
+def evaluate(spec: runs.RunSpec, episodes: int, which: str, seed: int, deterministic: bool = True) -> EvalResult:
+    if not deterministic:
+        raise ZooError(f"{spec.path}: a {spec.algo} table's policy is greedy, with no actions to sample; "
+                       f"evaluate it without --stochastic")
     return evaluate_table(tasks.get(spec.task), load(spec, which), episodes, seed, get_algo(spec.algo))
