@@ -62,8 +62,10 @@ def rows(records: Path = RECORDS) -> list[str]:
         success = _spread(fresh["success_rate"]) if "success_rate" in fresh else "—"
         ref = refs.get(f"{r['task']}.{r['algo']}") or refs.get(r["task"]) or []
         published = "; ".join(f"{x['value']} ({x['source']})" for x in ref) or "—"
+        returns = _spread(fresh["return"]) + (f"; actions sampled: {_spread(fresh['stochastic_return'])}"
+                                              if "stochastic_return" in fresh else "")
         out.append(f"| {r['task']} | {r['algo']} | {budget} | {len(r['seeds'])} | {_wall(r)} | "
-                   f"{_spread(fresh['return'])} | {success} | {published} |")
+                   f"{returns} | {success} | {published} |")
     return out
 
 
