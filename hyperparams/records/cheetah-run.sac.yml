@@ -1,8 +1,9 @@
 task: cheetah-run
 algo: sac
-command: make bench-learn TASK=cheetah-run ALGO=sac SEEDS=1
+command: make bench-learn TASK=cheetah-run ALGO=sac SEEDS=2
 seeds:
 - 0
+- 1
 budget_steps: 500000
 full_budget: true
 steps_trained:
@@ -12,34 +13,42 @@ steps_trained:
   max: 500000
   per_seed:
   - 500000
+  - 500000
 wall_s:
-  mean: 6171.1
-  std: 0.0
+  mean: 6184.15
+  std: 13.05
   min: 6171.1
-  max: 6171.1
+  max: 6197.2
   per_seed:
   - 6171.1
+  - 6197.2
 machine_share:
   others_busy_cpus:
   - 1.01
-  seeds: seed 0 sharing it with other jobs
+  - 1.03
+  seeds: seeds 0, 1 sharing it with other jobs
   core_gflops:
   - 90.3
+  - 90.8
   cpu:
   - AMD EPYC (family 25, model 1; avx2)
+  - AMD EPYC (family 25, model 1; avx2)
 trained: 'from finished runs (20261217-231545-s0); wall-clock from each run''s start
-  to its end; 20261217-231545-s0 resumed: its training clock, carried by its checkpoints'
+  to its end; 20261217-231545-s0 resumed: its training clock, carried by its checkpoints;
+  then seed 1 from finished runs (20261218-062211-s1); wall-clock from each run''s
+  start to its end'
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: 793.7654
-    std: 0.0
-    min: 793.7654
+    mean: 788.4727
+    std: 5.2927
+    min: 783.18
     max: 793.7654
     per_seed:
     - 793.7654
+    - 783.18
 machine:
   cpus: 2
   platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36

@@ -1,8 +1,9 @@
 task: walker-walk
 algo: sac
-command: make bench-learn TASK=walker-walk ALGO=sac SEEDS=1
+command: make bench-learn TASK=walker-walk ALGO=sac SEEDS=2
 seeds:
 - 0
+- 1
 budget_steps: 500000
 full_budget: true
 steps_trained:
@@ -12,34 +13,42 @@ steps_trained:
   max: 500000
   per_seed:
   - 500000
+  - 500000
 wall_s:
-  mean: 6500.2
-  std: 0.0
+  mean: 6546.45
+  std: 46.25
   min: 6500.2
-  max: 6500.2
+  max: 6592.7
   per_seed:
   - 6500.2
+  - 6592.7
 machine_share:
   others_busy_cpus:
   - 0.91
-  seeds: seed 0 sharing it with other jobs
+  - 1.01
+  seeds: seeds 0, 1 sharing it with other jobs
   core_gflops:
   - 92.9
+  - 86.9
   cpu:
   - AMD EPYC (family 25, model 1; avx2)
+  - AMD EPYC (family 25, model 1; avx2)
 trained: 'from finished runs (20261217-231545-s0); wall-clock from each run''s start
-  to its end; 20261217-231545-s0 resumed: its training clock, carried by its checkpoints'
+  to its end; 20261217-231545-s0 resumed: its training clock, carried by its checkpoints;
+  then seed 1 from finished runs (20261218-062211-s1); wall-clock from each run''s
+  start to its end'
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: 959.4319
-    std: 0.0
-    min: 959.4319
+    mean: 864.8477
+    std: 94.5842
+    min: 770.2636
     max: 959.4319
     per_seed:
     - 959.4319
+    - 770.2636
 machine:
   cpus: 2
   platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36
