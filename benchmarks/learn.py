@@ -152,9 +152,9 @@ def earlier_record(stem: str, digest: str, budget: int, episodes: int, seeds: li
         raise ZooError(f"--add: {path} evaluated {old['fresh_evaluation']['episodes']} episodes per seed; "
                        f"pass --episodes {old['fresh_evaluation']['episodes']}")
     if ("stochastic_return" in old["fresh_evaluation"]) != stochastic:
-        flag = "pass --stochastic" if not stochastic else "leave out --stochastic"
-        raise ZooError(f"--add: {path} {'has' if not stochastic else 'has no'} a stochastic evaluation per seed; "
-                       f"{flag}, as its seeds were made")
+        had, flag = ("has no", "leave out") if stochastic else ("has", "pass")
+        raise ZooError(f"--add: {path} {had} a stochastic evaluation per seed; {flag} --stochastic, "
+                       f"as its seeds were made")
     if set(old["seeds"]) & set(seeds):
         raise ZooError(f"--add: {path} already has seed(s) {sorted(set(old['seeds']) & set(seeds))}")
     with (RECORDS / f"{stem}.csv").open() as fh:

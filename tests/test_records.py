@@ -78,9 +78,9 @@ def test_bench_learn_writes_a_complete_record(tmp_path: Path) -> None:
     # --stochastic: the same evaluation seeds with sampled actions, beside the deterministic return
     assert len(record["fresh_evaluation"]["stochastic_return"]["per_seed"]) == 2
     assert "actions sampled: return" in result.stdout
-    from benchmarks.records_table import rows
+    from benchmarks import records_table
 
-    (row,) = rows(tmp_path / "records")
+    (row,) = records_table.rows(tmp_path / "records")
     assert "; actions sampled: " in row  # the results table shows both
     # a seed added later is evaluated as the record's seeds were, or refused before it trains
     refused = _bench_learn(tmp_path, "cartpole", "ppo", "--seeds", "1", "--first-seed", "2", "--steps", "1024",

@@ -234,10 +234,10 @@ def _eval(args: argparse.Namespace) -> int:
     from zoo.train import evaluate_run
 
     if args.onnx is not None:
-        from zoo.export import evaluate_onnx
-
         if args.stochastic:
             raise ZooError("--onnx holds the deterministic policy, with no actions to sample; leave out --stochastic")
+        from zoo.export import evaluate_onnx
+
         result = evaluate_onnx(args.run, args.onnx, args.episodes, args.seed)
     else:
         result = evaluate_run(args.run, args.episodes, runs.BEST_MODEL if args.best else runs.MODEL, args.seed,
