@@ -12,6 +12,12 @@ handed over.
 
 Writes ``benchmarks/results/default_job.csv`` (one row per run), ``default_job_summary.csv`` and
 ``default_job.md`` (the table in README.md). ``python -m benchmarks.default_job --tasks cartpole``.
+
+``--steps N`` gives both systems the same shorter budget (the suite's ``--steps``, RL Zoo's ``-n``)
+where a default job is longer than a sitting: half-cheetah's 1M steps are hours for each. Its rows
+say the budget. Past their random warm-up steps both spend each step alike (one env step, one
+update), so the ratio at N steps tells the full job's but for the share start-up has in each; it is
+a shorter job, not the default one, and the table says so.
 """
 
 from __future__ import annotations
@@ -38,24 +44,26 @@ TASKS = ("cartpole", "fetch-reach", "half-cheetah")
 FINAL = re.compile(r"final: return (-?[\d.]+) ± [\d.]+ over \d+ episodes(?:, success ([\d.]+))?")
 
 
-def command(system: str, task: str, seed: int, tmp: Path) -> list[str]:
+def command(system: str, task: str, seed: int, tmp: Path, steps: int | None = None) -> list[str]:
     if system == "suite":
-        return [sys.executable, "-m", "zoo.cli", "train", task, "--seed", str(seed), "--runs-dir", str(tmp)]
-    return rlzoo_command(CASES[task].algo, CASES[task], seed, tmp)
+        budget = ["--steps", str(steps)] if steps else []
+        return [sys.executable, "-m", "zoo.cli", "train", task, "--seed", str(seed), "--runs-dir", str(tmp), *budget]
+    return rlzoo_command(CASES[task].algo, CASES[task], seed, tmp) + (["-n", str(steps)] if steps else [])
 
 
-def run(system: str, task: str, seed: int) -> dict:
+def run(system: str, task: str, seed: int, steps: int | None = None) -> dict:
     """One whole process, timed; the suite's phases read from its run folder."""
     with tempfile.TemporaryDirectory() as tmp:
         env = {**os.environ, "PYTHONUNBUFFERED": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
         start = time.monotonic()
-        out = subprocess.run(command(system, task, seed, Path(tmp)), cwd=ROOT, env=env, capture_output=True,
+        out = subprocess.run(command(system, task, seed, Path(tmp), steps), cwd=ROOT, env=env, capture_output=True,
                              text=True, check=False)
         seconds = time.monotonic() - start
         if out.returncode != 0:
             raise SystemExit(f"{system} on {task} (seed {seed}) failed: "
                              f"{(out.stderr.strip().splitlines() or ['no output'])[-1]}")
-        row = {"task": task, "system": system, "algo": CASES[task].algo, "seed": seed, "seconds": round(seconds, 1)}
+        row = {"task": task, "budget": steps or "default", "system": system, "algo": CASES[task].algo, "seed": seed,
+               "seconds": round(seconds, 1)}
         if system == "suite":
             status = yaml.safe_load(next(Path(tmp).glob("*/*/*/status.yml")).read_text())
             spent = status.get("seconds", {})
@@ -70,13 +78,14 @@ def run(system: str, task: str, seed: int) -> dict:
 
 
 def summarise(rows: list[dict]) -> list[dict]:
-    """Per task: each system's median seconds and range, and the suite's median over RL Zoo's."""
+    """Per task and budget: each system's median seconds and range, and the suite's median over RL Zoo's."""
     out = []
-    for task in dict.fromkeys(r["task"] for r in rows):
-        mine = {s: [r for r in rows if r["task"] == task and r["system"] == s] for s in ("suite", "rlzoo")}
+    for task, budget in dict.fromkeys((r["task"], r.get("budget", "default")) for r in rows):
+        mine = {s: [r for r in rows if (r["task"], r.get("budget", "default")) == (task, budget) and r["system"] == s]
+                for s in ("suite", "rlzoo")}
         medians = {s: statistics.median(r["seconds"] for r in v) for s, v in mine.items() if v}
         suite = mine["suite"]
-        row = {"task": task, "seeds": len(suite), **{f"{s}_median_s": m for s, m in medians.items()},
+        row = {"task": task, "budget": budget, "seeds": len(suite), **{f"{s}_median_s": m for s, m in medians.items()},
                **{f"{s}_range_s": f"{min(r['seconds'] for r in v):.1f}-{max(r['seconds'] for r in v):.1f}"
                   for s, v in mine.items() if v},
                "ratio": round(medians["suite"] / medians["rlzoo"], 2) if len(medians) == 2 else ""}
@@ -96,7 +105,8 @@ def markdown(summary: list[dict], machine: str) -> str:
     for r in summary:
         parts = ", ".join(f"{r[p]:.1f}" for p in ("start_up", "training", "evaluation"))
         parts += f", {r['model_saves'] + r['checkpoints']:.1f}, {r['tensorboard']:.1f}, {r['exit']:.1f}"
-        lines.append(f"| {r['task']} | {r['seeds']} | {r.get('suite_median_s', 0):.1f} ({r.get('suite_range_s', '')}) | "
+        name = r["task"] if r.get("budget", "default") == "default" else f"{r['task']} ({int(r['budget']):,d} steps each)"
+        lines.append(f"| {name} | {r['seeds']} | {r.get('suite_median_s', 0):.1f} ({r.get('suite_range_s', '')}) | "
                      f"{r.get('rlzoo_median_s', 0):.1f} ({r.get('rlzoo_range_s', '')}) | {r['ratio']} | "
                      f"{r.get('suite_steps', '')} | {parts} |")
     return "\n".join(lines) + "\n"
@@ -108,8 +118,11 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, default=3, help="how many seeds (default 3)")
     parser.add_argument("--systems", nargs="*", default=["suite", "rlzoo"], choices=["suite", "rlzoo"])
     parser.add_argument("--first-seed", type=int, default=0, help="seeds FIRST..FIRST+N-1 (default 0)")
+    parser.add_argument("--steps", type=int, help="the same shorter budget for both systems (default: their own)")
     parser.add_argument("--combine", nargs="*", metavar="CSV", help="run nothing: merge earlier default_job CSVs")
     args = parser.parse_args()
+    if args.steps is not None and args.steps < 1:
+        parser.error(f"--steps must be a positive number of env steps, not {args.steps}")
     if args.combine:
         return _write([_typed(r) for path in args.combine for r in csv.DictReader(Path(path).open())])
     if "rlzoo" in args.systems:
@@ -118,7 +131,7 @@ def main() -> None:
     for task in args.tasks:
         for seed in range(args.first_seed, args.first_seed + args.seeds):
             for system in args.systems:
-                rows.append(run(system, task, seed))
+                rows.append(run(system, task, seed, args.steps))
                 print(rows[-1], flush=True)
     _write(rows)
 

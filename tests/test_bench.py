@@ -112,3 +112,22 @@ def test_the_default_job_table_reads_the_suites_phases_and_its_final_line() -> N
     assert summary["suite_range_s"] == "20.0-24.0" and summary["suite_steps"] == "60,000"
     assert "| cartpole | 3 | 22.0 (20.0-24.0) | 42.0 (40.0-44.0) | 0.52 | 60,000 | 1.0, 1.0, 1.0, 2.0, 1.0, 0.5 |" \
         in default_job.markdown([summary], "this machine")
+
+
+def test_the_default_job_can_give_both_systems_one_shorter_budget() -> None:
+    from benchmarks import default_job
+
+    suite = default_job.command("suite", "half-cheetah", 1, Path("/tmp/x"), steps=100_000)
+    rlzoo = default_job.command("rlzoo", "half-cheetah", 1, Path("/tmp/x"), steps=100_000)
+    assert suite[-2:] == ["--steps", "100000"] and rlzoo[-2:] == ["-n", "100000"]
+    assert "--steps" not in default_job.command("suite", "cartpole", 0, Path("/tmp/x"))
+    assert "-n" not in default_job.command("rlzoo", "cartpole", 0, Path("/tmp/x"))
+    phases = {p: 1.0 for p in default_job.PHASES}
+    rows = [{"task": "half-cheetah", "budget": 100_000, "system": "suite", "seed": 0, "seconds": 600.0,
+             "steps": 100_000, **phases, "exit": 0.5},
+            {"task": "half-cheetah", "budget": 100_000, "system": "rlzoo", "seed": 0, "seconds": 1000.0},
+            {"task": "cartpole", "system": "suite", "seed": 0, "seconds": 20.0, "steps": 60_000, **phases, "exit": 0.5}]
+    short, whole = default_job.summarise(rows)
+    assert (short["budget"], short["ratio"], whole["budget"], whole["ratio"]) == (100_000, 0.6, "default", "")
+    table = default_job.markdown([short, whole], "this machine")
+    assert "| half-cheetah (100,000 steps each) | 1 | 600.0" in table and "| cartpole | 1 | 20.0" in table
