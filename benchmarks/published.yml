@@ -66,6 +66,10 @@ references:
     - {value: "success 0.8 at ≈ 0.75M steps with mrl's FA relabelling, ≈ 2.2M with future relabelling (DDPG + HER)", source: *mrl}
   fetch-pick-place.sac:
     - {value: "success ≈ 0.8 after ≈ 0.5M steps (DDPG + HER, the same settings)", source: *mrl}
+  # Adroit from scratch (no demonstrations) is published as NPG/DAPG iterations of many trajectories
+  # each, or as sparse-reward curves at 1M+ steps; none is SAC on the dense v1 rewards at 500k steps
+  adroit-door.sac: [{value: "none for SAC from scratch at 500k; the suite's target: success ≥ 0.8", source: "searched: DAPG (Rajeswaran et al. 2018), RL Zoo (no Adroit config)"}]
+  adroit-hammer.sac: [{value: "none for SAC from scratch at 500k; the suite's target: success ≥ 0.8", source: "searched: DAPG (Rajeswaran et al. 2018), RL Zoo (no Adroit config)"}]
   mine-field: [{value: "93", source: *optimum}]
   maze: [{value: "−8", source: *optimum}]
   grid-2x2: [{value: "1", source: *optimum}]

@@ -49,6 +49,23 @@ walker-walk: &dmc
 
 cheetah-run: *dmc
 
+# Adroit (dense v1 rewards, no demonstrations): RL Zoo's MuJoCo SAC settings on the JAX backend (SBX),
+# one update of 256 per env step, 500k steps (about 1 h 45 min - 2 h 25 min a seed pinned to one core
+# beside another run), success on 20 episodes every 25k steps. Validated at 500k (README, results
+# table): door reaches fresh success 0.80 on seed 0; hammer stays at 0 (it needs more than SAC from
+# scratch finds in 500k steps)
+adroit-door: &adroit
+  n_timesteps: !!float 5e5
+  policy: MlpPolicy
+  learning_starts: 10000
+  batch_size: 256
+  policy_kwargs: {net_arch: [256, 256]}
+  eval_freq: 25000
+  eval_episodes: 20
+  backend: sbx
+
+adroit-hammer: *adroit
+
 fetch-reach:
   n_timesteps: !!float 1e4
   policy: MultiInputPolicy

@@ -31,10 +31,9 @@ hand-manipulate:
   eval_episodes: 20
   backend: sbx
 
-# Adroit (dense v1 rewards, no demonstrations): RL Zoo's MuJoCo SAC settings on the JAX backend (SBX),
-# one update of 256 per env step; 500k steps (about 1 h 45 min a seed pinned to one core), success
-# rate on 20 episodes every 25k steps
-adroit-door: &adroit
+# Adroit pen and relocate: the validated door and hammer config of hyperparams/sac.yml (RL Zoo's MuJoCo
+# SAC settings on SBX, one update of 256 per env step, 500k steps, success on 20 episodes every 25k)
+adroit-pen: &adroit
   n_timesteps: !!float 5e5
   policy: MlpPolicy
   learning_starts: 10000
@@ -44,6 +43,4 @@ adroit-door: &adroit
   eval_episodes: 20
   backend: sbx
 
-adroit-hammer: *adroit
-adroit-pen: *adroit
 adroit-relocate: *adroit
