@@ -37,10 +37,12 @@ import yaml
 
 from benchmarks.common import RESULTS, write_csv
 from benchmarks.versus import CASES, ROOT, ensure_rlzoo, machine, rlzoo_command
+from zoo.cli import positive_int
 from zoo.timing import PHASES
 
 # half-cheetah's default job is 1M steps for both systems: hours each on a small CPU
 TASKS = ("cartpole", "fetch-reach", "half-cheetah")
+DEFAULT = "default"  # the budget of a row run at each system's own n_timesteps
 FINAL = re.compile(r"final: return (-?[\d.]+) ± [\d.]+ over \d+ episodes(?:, success ([\d.]+))?")
 
 
@@ -62,7 +64,7 @@ def run(system: str, task: str, seed: int, steps: int | None = None) -> dict:
         if out.returncode != 0:
             raise SystemExit(f"{system} on {task} (seed {seed}) failed: "
                              f"{(out.stderr.strip().splitlines() or ['no output'])[-1]}")
-        row = {"task": task, "budget": steps or "default", "system": system, "algo": CASES[task].algo, "seed": seed,
+        row = {"task": task, "budget": steps or DEFAULT, "system": system, "algo": CASES[task].algo, "seed": seed,
                "seconds": round(seconds, 1)}
         if system == "suite":
             status = yaml.safe_load(next(Path(tmp).glob("*/*/*/status.yml")).read_text())
@@ -79,10 +81,11 @@ def run(system: str, task: str, seed: int, steps: int | None = None) -> dict:
 
 def summarise(rows: list[dict]) -> list[dict]:
     """Per task and budget: each system's median seconds and range, and the suite's median over RL Zoo's."""
+    groups: dict[tuple, dict[str, list[dict]]] = {}
+    for r in rows:  # rows of CSVs written before --steps existed carry no budget: their own defaults
+        groups.setdefault((r["task"], r.get("budget", DEFAULT)), {"suite": [], "rlzoo": []})[r["system"]].append(r)
     out = []
-    for task, budget in dict.fromkeys((r["task"], r.get("budget", "default")) for r in rows):
-        mine = {s: [r for r in rows if (r["task"], r.get("budget", "default")) == (task, budget) and r["system"] == s]
-                for s in ("suite", "rlzoo")}
+    for (task, budget), mine in groups.items():
         medians = {s: statistics.median(r["seconds"] for r in v) for s, v in mine.items() if v}
         suite = mine["suite"]
         row = {"task": task, "budget": budget, "seeds": len(suite), **{f"{s}_median_s": m for s, m in medians.items()},
@@ -105,7 +108,7 @@ def markdown(summary: list[dict], machine: str) -> str:
     for r in summary:
         parts = ", ".join(f"{r[p]:.1f}" for p in ("start_up", "training", "evaluation"))
         parts += f", {r['model_saves'] + r['checkpoints']:.1f}, {r['tensorboard']:.1f}, {r['exit']:.1f}"
-        name = r["task"] if r.get("budget", "default") == "default" else f"{r['task']} ({int(r['budget']):,d} steps each)"
+        name = r["task"] if r["budget"] == DEFAULT else f"{r['task']} ({int(r['budget']):,d} steps each)"
         lines.append(f"| {name} | {r['seeds']} | {r.get('suite_median_s', 0):.1f} ({r.get('suite_range_s', '')}) | "
                      f"{r.get('rlzoo_median_s', 0):.1f} ({r.get('rlzoo_range_s', '')}) | {r['ratio']} | "
                      f"{r.get('suite_steps', '')} | {parts} |")
@@ -118,11 +121,9 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, default=3, help="how many seeds (default 3)")
     parser.add_argument("--systems", nargs="*", default=["suite", "rlzoo"], choices=["suite", "rlzoo"])
     parser.add_argument("--first-seed", type=int, default=0, help="seeds FIRST..FIRST+N-1 (default 0)")
-    parser.add_argument("--steps", type=int, help="the same shorter budget for both systems (default: their own)")
+    parser.add_argument("--steps", type=positive_int, help="the same shorter budget for both systems (default: their own)")
     parser.add_argument("--combine", nargs="*", metavar="CSV", help="run nothing: merge earlier default_job CSVs")
     args = parser.parse_args()
-    if args.steps is not None and args.steps < 1:
-        parser.error(f"--steps must be a positive number of env steps, not {args.steps}")
     if args.combine:
         return _write([_typed(r) for path in args.combine for r in csv.DictReader(Path(path).open())])
     if "rlzoo" in args.systems:
@@ -137,9 +138,11 @@ def main() -> None:
 
 
 def _typed(row: dict) -> dict:
-    """A row read back from CSV, numbers as numbers."""
-    return {k: (float(v) if k in ("seconds", "exit", *PHASES) else int(v) if k in ("seed", "steps") else v)
-            for k, v in row.items() if v != "" or k in ("solved", "final_success")}
+    """A row read back from CSV, numbers as numbers; a row from before ``--steps`` ran at the defaults."""
+    typed = {k: (float(v) if k in ("seconds", "exit", *PHASES) else int(v) if k in ("seed", "steps") else v)
+             for k, v in row.items() if v != "" or k in ("solved", "final_success")}
+    budget = typed.get("budget", DEFAULT)
+    return {**typed, "budget": budget if budget == DEFAULT else int(budget)}
 
 
 def _write(rows: list[dict]) -> None:

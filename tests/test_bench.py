@@ -114,8 +114,9 @@ def test_the_default_job_table_reads_the_suites_phases_and_its_final_line() -> N
         in default_job.markdown([summary], "this machine")
 
 
-def test_the_default_job_can_give_both_systems_one_shorter_budget() -> None:
+def test_the_default_job_can_give_both_systems_one_shorter_budget(tmp_path: Path) -> None:
     from benchmarks import default_job
+    from zoo import runs
 
     suite = default_job.command("suite", "half-cheetah", 1, Path("/tmp/x"), steps=100_000)
     rlzoo = default_job.command("rlzoo", "half-cheetah", 1, Path("/tmp/x"), steps=100_000)
@@ -123,11 +124,18 @@ def test_the_default_job_can_give_both_systems_one_shorter_budget() -> None:
     assert "--steps" not in default_job.command("suite", "cartpole", 0, Path("/tmp/x"))
     assert "-n" not in default_job.command("rlzoo", "cartpole", 0, Path("/tmp/x"))
     phases = {p: 1.0 for p in default_job.PHASES}
-    rows = [{"task": "half-cheetah", "budget": 100_000, "system": "suite", "seed": 0, "seconds": 600.0,
+    made = [{"task": "half-cheetah", "budget": 100_000, "system": "suite", "seed": 0, "seconds": 600.0,
              "steps": 100_000, **phases, "exit": 0.5},
             {"task": "half-cheetah", "budget": 100_000, "system": "rlzoo", "seed": 0, "seconds": 1000.0},
             {"task": "cartpole", "system": "suite", "seed": 0, "seconds": 20.0, "steps": 60_000, **phases, "exit": 0.5}]
-    short, whole = default_job.summarise(rows)
+    short, whole = default_job.summarise(made)
     assert (short["budget"], short["ratio"], whole["budget"], whole["ratio"]) == (100_000, 0.6, "default", "")
     table = default_job.markdown([short, whole], "this machine")
     assert "| half-cheetah (100,000 steps each) | 1 | 600.0" in table and "| cartpole | 1 | 20.0" in table
+    # --combine: a CSV from before --steps (no budget column) merges with one that has it
+    old = default_job._typed({"task": "cartpole", "system": "rlzoo", "seed": "0", "seconds": "30.0"})
+    new = default_job._typed({"task": "half-cheetah", "budget": "100000", "system": "rlzoo", "seed": "0",
+                              "seconds": "1000.0"})
+    assert (old["budget"], new["budget"]) == ("default", 100_000)
+    runs.write_csv(tmp_path / "merged.csv", [old, new])
+    assert [r["budget"] for r in rows(tmp_path / "merged.csv")] == ["default", "100000"]
