@@ -1,11 +1,15 @@
-"""Training callbacks: what a run writes to TensorBoard besides SB3's own scalars."""
+"""Training callbacks: what a run writes to TensorBoard besides SB3's own scalars; the stop on a signal."""
 
 from __future__ import annotations
 
+import os
+import signal
 from pathlib import Path
 
+import pytest
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
+from zoo.callbacks import StopOnSignal
 from zoo.train import train
 
 
@@ -31,3 +35,15 @@ def test_training_episodes_log_reward_terms_shaped_return_and_success(tmp_path: 
     assert all(0.0 <= s <= 1.0 for s in found["episode/success"])
     # the shaped return is the true one plus the shaping terms, here a penalty
     assert max(found["episode/shaped_return"]) <= max(found["reward/true"]) + 1e-6
+
+
+def test_stop_on_signal_asks_training_to_stop_and_a_second_signal_raises() -> None:
+    before = signal.getsignal(signal.SIGTERM)
+    stop = StopOnSignal()
+    with stop:
+        assert stop._on_step()
+        os.kill(os.getpid(), signal.SIGTERM)
+        assert stop.requested and not stop._on_step()
+        with pytest.raises(KeyboardInterrupt):
+            os.kill(os.getpid(), signal.SIGINT)
+    assert signal.getsignal(signal.SIGTERM) is before

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import math
+import signal
 import time
 from collections import defaultdict, deque
 from collections.abc import Callable
@@ -256,6 +257,37 @@ class TensorBoardClock(BaseCallback):
 
     def _on_step(self) -> bool:
         return True
+
+
+class StopOnSignal(BaseCallback):
+    """While open (a ``with`` block), Ctrl-C or SIGTERM asks training to stop at the next env step
+    instead of raising ``KeyboardInterrupt`` wherever the main thread happens to be: an exception
+    thrown into torch's, JAX's or MuJoCo's C++ (or into SB3 before it hands the callbacks the
+    model) can abort the process or leave a callback unable to save. A second signal raises
+    ``KeyboardInterrupt`` at once, for a step that never ends."""
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.requested = False
+        self.previous: dict[int, object] = {}
+
+    def __enter__(self) -> StopOnSignal:
+        self.previous = {sig: signal.signal(sig, self._ask) for sig in self.SIGNALS}
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for sig, handler in self.previous.items():
+            signal.signal(sig, handler)
+
+    def _ask(self, signum: int, frame: object) -> None:
+        if self.requested:
+            raise KeyboardInterrupt
+        self.requested = True
+
+    def _on_step(self) -> bool:
+        return not self.requested
 
 
 class DivergenceGuard(BaseCallback):

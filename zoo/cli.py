@@ -392,8 +392,11 @@ COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "record": _record, 
 def main(argv: Sequence[str] | None = None) -> int:
     # Ctrl-C must stop training (with a checkpoint) and viewers even when a parent started us with
     # SIGINT ignored, as a non-interactive shell does for background jobs: Python then installs no
-    # KeyboardInterrupt handler of its own.
+    # KeyboardInterrupt handler of its own. SIGTERM (kill, timeout, a scheduler) stops the same way,
+    # so a study or a run signalled while it is still setting up also exits 130 instead of dying.
+    # Training itself turns both into a stop at the next env step (zoo.callbacks.StopOnSignal).
     signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
     args = build_parser().parse_args(argv)
     args.argv = list(argv) if argv is not None else sys.argv[1:]  # command.txt: what reproduces the run
     from zoo.errors import KNOWN_ERRORS

@@ -5,10 +5,8 @@ from __future__ import annotations
 
 import contextlib
 import os
-import signal
 from collections.abc import Iterator
 from pathlib import Path
-from types import FrameType
 
 import torch
 from stable_baselines3.common.base_class import BaseAlgorithm
@@ -19,8 +17,8 @@ from tasks import Task
 from zoo import checkpoint, runs
 from zoo.alarm import HackingAlarm
 from zoo.algos import Algo, get_algo
-from zoo.callbacks import (Checkpoint, DivergenceGuard, Evaluation, Progress, ShapedReturns, TensorBoardClock,
-                           TrainingEpisodes)
+from zoo.callbacks import (Checkpoint, DivergenceGuard, Evaluation, Progress, ShapedReturns, StopOnSignal,
+                           TensorBoardClock, TrainingEpisodes)
 from zoo.envs import make_vec_env
 from zoo.errors import Diverged, ZooError
 from zoo.evaluate import evaluate as evaluate_model
@@ -60,10 +58,6 @@ def resolve_device(requested: str) -> str:
     return requested
 
 
-def _raise_interrupt(signum: int, frame: FrameType | None) -> None:
-    raise KeyboardInterrupt
-
-
 class Job:
     """An SB3 model with its evaluation env, built and checked; ``learn`` trains it."""
 
@@ -78,7 +72,7 @@ class Job:
 
     def learn(self, spec: runs.RunSpec, quiet: bool, on_eval: OnEval | None, phases: Phases) -> TrainResult:
         """Train into the run folder ``spec.path``, from ``state`` when resuming. Ctrl-C (or
-        SIGTERM) stops training cleanly with a checkpoint to resume from."""
+        SIGTERM) stops training at the next env step with a checkpoint to resume from."""
         run, hp, algo, model = spec.path, self.hp, self.algo, self.model
         start = model.num_timesteps
         model.tensorboard_log = str(run / "tb")
@@ -90,7 +84,8 @@ class Job:
                                 shaped=shaped, alarm=alarm, stop_when=hp.stop_when, phases=phases)
         evaluation.restore(self.state, start)
         saver = Checkpoint(run, hp.checkpoint_freq, hp.checkpoint_minutes, evaluation, start)
-        callbacks = [progress, DivergenceGuard(), TrainingEpisodes(), *([shaped] if shaped else []),
+        stop = StopOnSignal()
+        callbacks = [stop, progress, DivergenceGuard(), TrainingEpisodes(), *([shaped] if shaped else []),
                      evaluation, saver, TensorBoardClock(phases)]
         recorder = None
         if hp.record_every:
@@ -100,11 +95,13 @@ class Job:
             recorder.last = start
             callbacks.append(recorder)
         status = "finished"
-        previous = signal.signal(signal.SIGTERM, _raise_interrupt)
         phases.loop_started()
         try:
-            model.learn(total_timesteps=hp.n_timesteps - start, callback=callbacks, tb_log_name=algo.cls,
-                        reset_num_timesteps=start == 0)
+            with stop:
+                model.learn(total_timesteps=hp.n_timesteps - start, callback=callbacks, tb_log_name=algo.cls,
+                            reset_num_timesteps=start == 0)
+            if stop.requested:
+                status = "interrupted"
         except KeyboardInterrupt:
             status = "interrupted"
         except (Diverged, ValueError, RuntimeError) as exc:
@@ -114,7 +111,6 @@ class Job:
             reason = str(exc).splitlines()[0]
         finally:
             phases.loop_ended()
-            signal.signal(signal.SIGTERM, previous)
             progress._on_training_end()
             if recorder is not None:
                 recorder.wait()
@@ -125,6 +121,8 @@ class Job:
                            f"{good or 'none (diverged before the first)'}: lower the learning rate, "
                            f"or resume from it with zoo train --resume {run}")
         if status == "interrupted":
+            if not hasattr(saver, "model"):  # a second signal before SB3 handed the callbacks the model
+                saver.init_callback(model)
             saver.save()
             runs.write_status(run, status, model.num_timesteps, phases=phases)
         else:
