@@ -98,13 +98,13 @@ def test_sigterm_saves_a_checkpoint_and_names_the_resume_command(tmp_path: Path)
     assert checkpoint.latest(run).name == f"step-{step}"
 
 
-@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
-def test_a_signal_while_the_run_sets_up_stops_it_cleanly(tmp_path: Path, sig: int) -> None:
+def test_a_signal_while_the_run_sets_up_stops_it_cleanly(tmp_path: Path) -> None:
     # evaluations.csv is written before SB3 starts learn(): the signal lands in its set-up, before the
-    # callbacks have the model (where a KeyboardInterrupt once left the checkpoint unable to save)
+    # callbacks have the model (where a KeyboardInterrupt once left the checkpoint unable to save);
+    # Ctrl-C takes the same path (StopOnSignal's own test; the tune tests send both)
     proc = _start(tmp_path, "cartpole", "--steps", "1000000", "--set", "stop_when=null")
     _wait_for(lambda: _run_folder(tmp_path) and (_run_folder(tmp_path) / "evaluations.csv").is_file(), every=0.002)
-    proc.send_signal(sig)
+    proc.send_signal(signal.SIGTERM)
     out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130 and "Traceback" not in err, err
     run = _run_folder(tmp_path)
