@@ -31,9 +31,9 @@ hand-manipulate:
   eval_episodes: 20
   backend: sbx
 
-# Adroit pen and relocate: the validated door and hammer config of hyperparams/sac.yml (RL Zoo's MuJoCo
+# Adroit relocate: the validated door, hammer and pen config of hyperparams/sac.yml (RL Zoo's MuJoCo
 # SAC settings on SBX, one update of 256 per env step, 500k steps, success on 20 episodes every 25k)
-adroit-pen: &adroit
+adroit-relocate:
   n_timesteps: !!float 5e5
   policy: MlpPolicy
   learning_starts: 10000
@@ -42,5 +42,3 @@ adroit-pen: &adroit
   eval_freq: 25000
   eval_episodes: 20
   backend: sbx
-
-adroit-relocate: *adroit
