@@ -2,15 +2,20 @@
 # Goal-conditioned tasks (Fetch, Shadow hand) learn from sparse rewards with HER, on observations
 # normalised by running statistics (as in Plappert et al. 2018).
 
-# The JAX backend: 1.65x SB3's updates/s at this 256x256 network on this CPU (benchmarks/update_rate.py)
+# The JAX backend, its updates chunked: 64 env steps, then 64 updates in one compiled loop (the same
+# one update per env step as RL Zoo's settings; 1.25x SBX's updates/s and 1.6x SB3's at this 256x256
+# network on this CPU, benchmarks/update_rate.py); 1M is a whole number of chunks
 half-cheetah:
   n_timesteps: !!float 1e6
   policy: MlpPolicy
   learning_starts: 10000
+  train_freq: 64
+  gradient_steps: 64
   eval_freq: 25000
   backend: sbx
 
-# RL Zoo's settings, as half-cheetah: validated at 300k steps of the 1M (README, results table)
+# RL Zoo's settings on the JAX backend, one update per env step: validated at 300k steps of the 1M
+# (README, results table)
 hopper: &mujoco
   n_timesteps: !!float 1e6
   policy: MlpPolicy
