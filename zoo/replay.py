@@ -101,7 +101,8 @@ def replay(files: list[Path], web: bool | None = None, host: str = "127.0.0.1", 
     # its own session, so that stop() can end the viewer's whole process group
     proc = subprocess.Popen(viewer_command(files, web, host, port, grpc_port), start_new_session=True,
                             preexec_fn=lambda: _die_with(parent))
-    previous = {sig: signal.signal(sig, _interrupt) for sig in (signal.SIGTERM, signal.SIGHUP)}
+    # SIGTERM (timeout, a service manager) and SIGHUP (a closed ssh session) stop like Ctrl-C
+    previous = {sig: signal.signal(sig, signal.default_int_handler) for sig in (signal.SIGTERM, signal.SIGHUP)}
     try:
         return proc.wait()
     except KeyboardInterrupt:
@@ -110,11 +111,6 @@ def replay(files: list[Path], web: bool | None = None, host: str = "127.0.0.1", 
         for sig, handler in previous.items():
             signal.signal(sig, handler)
         stop(proc)
-
-
-def _interrupt(signum: int, frame: object) -> None:
-    """SIGTERM (``timeout``, a service manager) and SIGHUP (a closed ssh session) stop like Ctrl-C."""
-    raise KeyboardInterrupt
 
 
 _PR_SET_PDEATHSIG = 1
