@@ -18,6 +18,7 @@ from tasks import Task
 from zoo.algos import Algo, activation, replay_buffer
 from zoo.schema import Hyperparams, algo_kwargs, cadence
 from zoo.errors import ZooError
+from zoo.optim import eager, without_compiler_hooks
 
 SCHEDULES = ("learning_rate", "clip_range", "clip_range_vf")
 
@@ -76,9 +77,14 @@ def build_model(algo: Algo, hp: Hyperparams, env: VecEnv, seed: int | None, devi
                 tensorboard_log: str | None = None) -> BaseAlgorithm:
     """Construct the algorithm; SB3's own argument checks become one-line errors."""
     cls = algo.load_class(hp.backend)
+    if hp.backend == "sb3":
+        without_compiler_hooks()  # about a second less start-up: no torch._dynamo import (zoo.optim)
     try:
-        return cls(hp.policy, env, seed=seed, device=device, verbose=0,
-                   tensorboard_log=tensorboard_log, **resolve_kwargs(hp, env))
+        model = cls(hp.policy, env, seed=seed, device=device, verbose=0,
+                    tensorboard_log=tensorboard_log, **resolve_kwargs(hp, env))
     except (AssertionError, ValueError, TypeError) as exc:
         raise ZooError(f"{algo.cls} rejected the config: {str(exc).splitlines()[0] or type(exc).__name__}") \
             from None
+    if hp.backend == "sb3":
+        eager(model)
+    return model
