@@ -113,6 +113,11 @@ def test_a_run_reads_its_core_speed_at_checkpoints_and_leaves_torch_s_threads_al
         assert probe(0.02) > 1.0 and torch.get_num_threads() == 2  # one thread to read, the run's back after
     finally:
         torch.set_num_threads(threads)
+    torch.manual_seed(0)
+    expected = torch.rand(4)
+    torch.manual_seed(0)
+    probe(0.02)
+    assert torch.equal(torch.rand(4), expected)  # a reading leaves the run's own random draws as they were
 
 
 def test_a_run_tells_another_process_s_load_from_its_own() -> None:

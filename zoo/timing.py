@@ -95,7 +95,10 @@ def core_gflops(seconds: float = 0.2) -> float:
     import torch  # already imported by every learner that trains long enough to be probed
 
     threads, n = torch.get_num_threads(), PROBE_SIZE
-    a, b = torch.randn(n, n), torch.randn(n, n)
+    # its own generator: drawing from torch's global one would change the run's next actions, and
+    # so its learning, depending on when the clock called for a probe
+    rng = torch.Generator().manual_seed(0)
+    a, b = torch.randn(n, n, generator=rng), torch.randn(n, n, generator=rng)
     torch.set_num_threads(1)
     try:
         return 2 * n**3 / fastest_call_s(lambda: torch.mm(a, b), seconds) / 1e9
