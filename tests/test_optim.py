@@ -53,3 +53,28 @@ def test_an_sb3_run_trains_and_saves_without_importing_torch_dynamo(tmp_path):
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-2000:]
     assert "dynamo imported: False" in out.stdout
+
+
+@pytest.mark.parametrize("name", ["ppo", "a2c", "trpo", "dqn", "qrdqn", "sac", "td3", "ddpg", "tqc", "crossq"])
+def test_every_sb3_algorithm_gets_eager_optimisers_and_still_learns_a_step(name):
+    """Each algorithm keeps its optimisers under other attribute names: all that SB3 saves are swapped."""
+    import gymnasium as gym
+
+    from zoo.algos import get_algo
+    from zoo.optim import eager, without_compiler_hooks
+
+    algo = get_algo(name)
+    env = gym.make("CartPole-v1" if name in ("ppo", "a2c", "trpo", "dqn", "qrdqn") else "Pendulum-v1")
+    without_compiler_hooks()
+    kwargs = {"n_steps": 64} if not algo.off_policy else {"learning_starts": 32, "buffer_size": 1_000}
+    model = algo.load_class("sb3")("MlpPolicy", env, seed=0, device="cpu", policy_kwargs={"net_arch": [32, 32]},
+                                   **kwargs)
+    eager(model)
+    optimisers = [n for n in model._get_torch_save_params()[0] if n.endswith("optimizer")]
+    assert optimisers
+    for attr in optimisers:
+        holder = model
+        for part in attr.split("."):
+            holder = getattr(holder, part)
+        assert type(holder).__name__.startswith("Eager"), attr
+    model.learn(64)  # steps, zero_grad and updates through the swapped methods
