@@ -59,6 +59,7 @@ def test_an_sb3_run_trains_and_saves_without_importing_torch_dynamo(tmp_path):
 def test_every_sb3_algorithm_gets_eager_optimisers_and_still_learns_a_step(name):
     """Each algorithm keeps its optimisers under other attribute names: all that SB3 saves are swapped."""
     import gymnasium as gym
+    from stable_baselines3.common.save_util import recursive_getattr
 
     from zoo.algos import get_algo
     from zoo.optim import eager, without_compiler_hooks
@@ -73,8 +74,5 @@ def test_every_sb3_algorithm_gets_eager_optimisers_and_still_learns_a_step(name)
     optimisers = [n for n in model._get_torch_save_params()[0] if n.endswith("optimizer")]
     assert optimisers
     for attr in optimisers:
-        holder = model
-        for part in attr.split("."):
-            holder = getattr(holder, part)
-        assert type(holder).__name__.startswith("Eager"), attr
+        assert type(recursive_getattr(model, attr)).__name__.startswith("Eager"), attr
     model.learn(64)  # steps, zero_grad and updates through the swapped methods

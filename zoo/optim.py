@@ -25,6 +25,7 @@ import inspect
 from typing import Any
 
 import torch
+from stable_baselines3.common.save_util import recursive_getattr
 
 DISABLED = ("add_param_group", "zero_grad", "state_dict", "load_state_dict")
 
@@ -61,9 +62,7 @@ def eager(model: Any) -> None:
     for name in model._get_torch_save_params()[0]:
         if not name.endswith("optimizer"):
             continue
-        owner, _, attr = name.rpartition(".")
-        holder = functools.reduce(getattr, owner.split("."), model) if owner else model
-        opt = getattr(holder, attr)
+        opt = recursive_getattr(model, name)  # the dotted names SB3's own save resolves the same way
         cls = None if opt.defaults.get("differentiable") else eager_class(type(opt))
         if cls is not None:  # a differentiable optimiser's wrapper keeps grads on: left as torch made it
             opt.__class__ = cls
