@@ -100,6 +100,7 @@ def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
         (["tune", "fetch-push", "--enqueue", "net_arch=medium,updates_per_step=3"],
          "--enqueue updates_per_step=3: outside what the search"),
         (["tune", "fetch-push", "--enqueue", "net_arch"], "--enqueue 'net_arch': expected NAME=VALUE"),
+        (["tune", "fetch-push", "--fix", "net_arch=[64"], "--fix 'net_arch=[64': the value is not valid YAML"),
         (["tune", "fetch-push", "--fix", "net_arch=small", "--enqueue", "net_arch=medium"],
          "--enqueue net_arch='medium': --fix holds that at another value"),
         (["tune", "mine-field", "--algo", "q-learning"], "zoo tune has no search space for q-learning (tabular)"),

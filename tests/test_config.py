@@ -103,6 +103,25 @@ def test_overrides_apply_and_nest() -> None:
     assert config.load("cartpole", "ppo", ["learning_rate=lin_0.01"]).learning_rate == "lin_0.01"
 
 
+@pytest.mark.parametrize(("raw", "value"), [("1e-8", 1e-8), ("-3E5", -3e5), ("2.5e-4", 2.5e-4), ("0.25", 0.25),
+                                          ("medium", "medium"), ("[64, 64]", [64, 64]), ("true", True), ("7", 7)])
+def test_command_line_values_read_as_users_mean_them(raw: str, value: object) -> None:
+    """PyYAML reads ``1e-8`` (no dot) as a string; ``zoo tune --fix ent_coef=1e-8`` was refused as
+    outside the search space because of it."""
+    assert config.cli_value(raw, "--fix") == value
+    assert type(config.cli_value(raw, "--fix")) is type(value)
+
+
+
+def test_tune_fix_takes_an_exponent_as_the_number() -> None:
+    from zoo import spaces
+    from zoo.cli import _fixed
+
+    fixed = dict(_fixed(["ent_coef=1e-8", "net_arch=small"]))
+    assert fixed == {"ent_coef": 1e-8, "net_arch": "small"}
+    spaces.check_fixed(fixed, spaces.ppo, False, "ppo")  # inside the space: no error
+
+
 def test_unknown_override_key_suggests_nearest() -> None:
     with pytest.raises(ZooError, match=r"--set 'n_step=64': unknown key 'n_step' \(did you mean: n_steps"):
         config.load("cartpole", "ppo", ["n_step=64"])

@@ -322,9 +322,8 @@ def _convert(args: argparse.Namespace) -> int:
 
 
 def _fixed(pairs: list[str], flag: str = "--fix") -> tuple[tuple[str, object], ...]:
-    """``--fix NAME=VALUE`` pairs, each value read as YAML (``0.25``, ``medium``, ``true``)."""
-    import yaml
-
+    """``--fix NAME=VALUE`` pairs, each value read as YAML (``0.25``, ``medium``, ``true``, ``1e-8``)."""
+    from zoo.config import cli_value
     from zoo.errors import ZooError
 
     out = []
@@ -332,7 +331,7 @@ def _fixed(pairs: list[str], flag: str = "--fix") -> tuple[tuple[str, object], .
         name, sep, text = pair.partition("=")
         if not sep or not name or not text:
             raise ZooError(f"{flag} {pair!r}: expected NAME=VALUE, e.g. {flag} net_arch=medium")
-        out.append((name, yaml.safe_load(text)))
+        out.append((name, cli_value(text, f"{flag} {pair!r}")))
     return tuple(out)
 
 

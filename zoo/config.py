@@ -7,6 +7,7 @@ algorithm's schema (``zoo.schema``) into a ``Config``: hyperparameters, source f
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -73,16 +74,28 @@ def tasks_with_config(directory: Path = HYPERPARAMS_DIR, unvalidated: bool = Tru
     return found
 
 
+# a number in exponent form without a dot (``1e-8``, ``3E5``): YAML 1.1, which PyYAML reads, calls it a
+# string; YAML 1.2 and every user mean the number
+_EXPONENT = re.compile(r"[-+]?[0-9]+[eE][-+]?[0-9]+")
+
+
+def cli_value(raw: str, what: str) -> Any:
+    """A value typed on the command line (``--set``, ``zoo tune --fix``), read as YAML (``[64, 64]``,
+    ``true``, ``0.25``, ``1e-8``); ``what`` is the argument to name when it is not valid YAML."""
+    if _EXPONENT.fullmatch(raw.strip()):
+        return float(raw)
+    try:
+        return yaml.safe_load(raw) if raw else ""
+    except yaml.YAMLError:
+        raise ZooError(f"{what}: the value is not valid YAML (quote or bracket it as YAML does)") from None
+
+
 def parse_override(item: str) -> tuple[list[str], Any]:
-    """``key=value`` or ``outer.inner=value``; the value is read as YAML (``[64, 64]``, ``true``)."""
+    """``key=value`` or ``outer.inner=value``; the value is read by ``cli_value``."""
     key, sep, raw = item.partition("=")
     if not sep or not key:
         raise ZooError(f"--set {item!r}: expected key=value, e.g. --set learning_rate=0.001")
-    try:
-        value = yaml.safe_load(raw) if raw else ""
-    except yaml.YAMLError:
-        raise ZooError(f"--set {item!r}: the value is not valid YAML") from None
-    return key.split("."), value
+    return key.split("."), cli_value(raw, f"--set {item!r}")
 
 
 def merge(block: dict[str, Any], updates: dict[str, Any], source: str = "update",
