@@ -1,8 +1,9 @@
 task: adroit-door
 algo: sac
-command: make bench-learn TASK=adroit-door ALGO=sac SEEDS=1
+command: make bench-learn TASK=adroit-door ALGO=sac SEEDS=2
 seeds:
 - 0
+- 1
 budget_steps: 500000
 full_budget: true
 steps_trained:
@@ -12,41 +13,51 @@ steps_trained:
   max: 500000
   per_seed:
   - 500000
+  - 500000
 wall_s:
-  mean: 8714.3
-  std: 0.0
+  mean: 10306.7
+  std: 1592.4
   min: 8714.3
-  max: 8714.3
+  max: 11899.1
   per_seed:
   - 8714.3
+  - 11899.1
 machine_share:
   others_busy_cpus:
   - 1.01
-  seeds: seed 0 sharing it with other jobs
+  - 1.42
+  seeds: seeds 0, 1 sharing it with other jobs
   core_gflops:
   - 84.3
+  - 40.5
   cpu:
   - AMD EPYC (family 25, model 1; avx2)
+  - AMD EPYC (family 25, model 1; avx2)
 trained: 'from finished runs (20261218-080705-s0); wall-clock from each run''s start
-  to its end; 20261218-080705-s0 resumed: its training clock, carried by its checkpoints'
+  to its end; 20261218-080705-s0 resumed: its training clock, carried by its checkpoints;
+  then seed 1 from finished runs (20261218-145638-s1); wall-clock from each run''s
+  start to its end; 20261218-145638-s1 resumed: its training clock, carried by its
+  checkpoints'
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: 2429.0083
-    std: 0.0
+    mean: 2690.131
+    std: 261.1227
     min: 2429.0083
-    max: 2429.0083
+    max: 2951.2536
     per_seed:
     - 2429.0083
+    - 2951.2536
   success_rate:
-    mean: 0.8
-    std: 0.0
+    mean: 0.875
+    std: 0.075
     min: 0.8
-    max: 0.8
+    max: 0.95
     per_seed:
     - 0.8
+    - 0.95
 machine:
   cpus: 2
   platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36

@@ -1,8 +1,9 @@
 task: adroit-hammer
 algo: sac
-command: make bench-learn TASK=adroit-hammer ALGO=sac SEEDS=1
+command: make bench-learn TASK=adroit-hammer ALGO=sac SEEDS=2
 seeds:
 - 0
+- 1
 budget_steps: 500000
 full_budget: true
 steps_trained:
@@ -12,40 +13,50 @@ steps_trained:
   max: 500000
   per_seed:
   - 500000
+  - 500000
 wall_s:
-  mean: 8645.1
-  std: 0.0
+  mean: 10274.3
+  std: 1629.2
   min: 8645.1
-  max: 8645.1
+  max: 11903.5
   per_seed:
   - 8645.1
+  - 11903.5
 machine_share:
   others_busy_cpus:
   - 1.0
-  seeds: seed 0 sharing it with other jobs
+  - 1.41
+  seeds: seeds 0, 1 sharing it with other jobs
   core_gflops:
   - 83.3
+  - 47.6
   cpu:
   - AMD EPYC (family 25, model 1; avx2)
+  - AMD EPYC (family 25, model 1; avx2)
 trained: 'from finished runs (20261218-081253-s0); wall-clock from each run''s start
-  to its end; 20261218-081253-s0 resumed: its training clock, carried by its checkpoints'
+  to its end; 20261218-081253-s0 resumed: its training clock, carried by its checkpoints;
+  then seed 1 from finished runs (20261218-145638-s1); wall-clock from each run''s
+  start to its end; 20261218-145638-s1 resumed: its training clock, carried by its
+  checkpoints'
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -444.4671
-    std: 0.0
+    mean: -352.0264
+    std: 92.4407
     min: -444.4671
-    max: -444.4671
+    max: -259.5857
     per_seed:
     - -444.4671
+    - -259.5857
   success_rate:
     mean: 0.0
     std: 0.0
     min: 0.0
     max: 0.0
     per_seed:
+    - 0.0
     - 0.0
 machine:
   cpus: 2
