@@ -1,20 +1,24 @@
 # PPO (stable-baselines3). One block per task, RL Zoo layout; `lin_X` decays linearly from X to 0.
-# Sources: RL Zoo hyperparams/ppo.yml (CartPole-v1, MuJoCo v4, Atari), CleanRL ppo_continuous_action.
+# Sources: RL Zoo hyperparams/ppo.yml (CartPole-v1, where the cartpole search started; MuJoCo v4, Atari),
+# CleanRL ppo_continuous_action.
 
 cartpole:
   n_timesteps: !!float 1e5
   policy: MlpPolicy
   n_envs: 8
-  n_steps: 32
-  batch_size: 256
-  gae_lambda: 0.8
-  gamma: 0.98
-  # RL Zoo's 20 epochs halved: as many steps to 500 and half the gradient work, so about half the
-  # wall time (median 5.6 s against 10.7 s over seeds 0-2, benchmarks/versus.py cadence)
+  # searched by time to solve (zoo tune --multi-objective, 45 trials of 5 seeds, stop_when below;
+  # README "Time to solve"): RL Zoo's block had n_steps 32, batch 256, gamma 0.98, gae_lambda 0.8,
+  # 20 epochs, lin_0.001 and lin_0.2; a constant rate 2.5x higher over rollouts twice as long, in
+  # four minibatches, first reaches 500 at a median 10k steps of held-out seeds 5-14 (RL Zoo's
+  # settings with 10 epochs: 40k)
+  n_steps: 64
+  batch_size: 128
+  gae_lambda: 0.965
+  gamma: 0.983
   n_epochs: 10
   ent_coef: 0.0
-  learning_rate: lin_0.001
-  clip_range: lin_0.2
+  learning_rate: !!float 2.6e-3
+  clip_range: 0.2
   eval_freq: 10000
   # 500 is the most CartPole-v1 gives: stop once two evaluations in a row (10 fresh episodes each)
   # reach it (a single 500 was followed by 490 on seed 0 of the record before this setting)

@@ -89,12 +89,13 @@ def test_a_time_limit_ends_a_run_with_an_evaluation_at_the_limit(tmp_path: Path)
 
 
 def test_a_step_limit_ends_a_run_early_with_its_schedules_over_the_whole_budget(tmp_path: Path) -> None:
-    """``stop_when.steps``: PPO's linear learning rate and clip range (cartpole's ``lin_`` settings)
-    still run over the config's 100k steps, so a run stopped at 16k is the first 16k of the config's
+    """``stop_when.steps``: PPO's linear learning rate (``lin_0.001`` here) still runs over the
+    config's 100k steps, so a run stopped at 16k is the first 16k of the config's
     run (as a published curve read there is), not a 16k run annealed to zero; it evaluates at the
     limit, says why it stopped, and is finished."""
     result = train("cartpole", runs_dir=tmp_path, quiet=True,
-                   overrides=["stop_when.steps=16000", "stop_when.mean_return=null", "eval_freq=50000"])
+                   overrides=["stop_when.steps=16000", "stop_when.mean_return=null", "eval_freq=50000",
+                              "learning_rate=lin_0.001"])
     assert result.timed_out == "step limit: 16,000 env steps (stop_when.steps)" and result.steps == 16000
     rows = list(csv.DictReader((result.run / runs.EVALUATIONS).open()))
     assert [int(r["timesteps"]) for r in rows] == [16000]  # the evaluation at the limit

@@ -8,24 +8,38 @@ seeds:
 budget_steps: 100000
 full_budget: true
 steps_trained:
-  mean: 60000.0
-  std: 8164.9658
-  min: 50000
-  max: 70000
+  mean: 20000.0
+  std: 0.0
+  min: 20000
+  max: 20000
   per_seed:
-  - 70000
-  - 60000
-  - 50000
+  - 20000
+  - 20000
+  - 20000
 stopped_when: mean_return >= 500 in 2 evaluations in a row
 wall_s:
-  mean: 32.6333
-  std: 8.6581
-  min: 24.8
-  max: 44.7
+  mean: 17.5
+  std: 0.6683
+  min: 16.8
+  max: 18.4
   per_seed:
-  - 44.7
-  - 28.4
-  - 24.8
+  - 17.3
+  - 16.8
+  - 18.4
+machine_share:
+  others_busy_cpus:
+  - 1.57
+  - 1.57
+  - 1.58
+  seeds: seeds 0, 1, 2 sharing it with other jobs
+  core_gflops:
+  - null
+  - null
+  - null
+  cpu:
+  - AMD EPYC (family 25, model 1; avx2)
+  - AMD EPYC (family 25, model 1; avx2)
+  - AMD EPYC (family 25, model 1; avx2)
 trained: by this command, one seed after another
 fresh_evaluation:
   episodes: 20
@@ -42,7 +56,7 @@ fresh_evaluation:
     - 500.0
 machine:
   cpus: 2
-  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36
   python: 3.11.7
   gpu: none used
   packages:
@@ -54,13 +68,13 @@ machine:
     gymnasium-robotics: 1.4.2
     mujoco: 3.11.0
     dm-control: 1.0.44
-    shimmy: 2.0.1
+    shimmy: 2.1.0
     ale-py: 0.12.1
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-14'
-config_sha: 1dbb6687c79170d5
+date: '2026-12-18'
+config_sha: ebe9fd4c0e353ede
 config:
   n_timesteps: 100000
   policy: MlpPolicy
@@ -80,11 +94,11 @@ config:
   stop_when:
     mean_return: 500.0
     evaluations: 2
-  learning_rate: lin_0.001
-  n_steps: 32
-  batch_size: 256
+  learning_rate: 0.0026
+  n_steps: 64
+  batch_size: 128
   n_epochs: 10
-  gamma: 0.98
-  gae_lambda: 0.8
-  clip_range: lin_0.2
+  gamma: 0.983
+  gae_lambda: 0.965
+  clip_range: 0.2
   ent_coef: 0.0
