@@ -59,7 +59,9 @@ def test_a_searchs_trials_sit_beside_a_record() -> None:
         assert (RECORDS / trials.name.replace(".trials.csv", ".yml")).is_file(), trials.name
         with trials.open() as fh:
             rows = list(csv.DictReader(fh))
-        assert rows and {"number", "state", "value"} <= set(rows[0]), trials.name
+        columns = set(rows[0]) if rows else set()
+        # one objective (value) or the two of a --multi-objective study (score, wall seconds)
+        assert {"number", "state"} <= columns and ("value" in columns or {"value_0", "value_1"} <= columns), trials.name
 
 
 def _bench_learn(tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
@@ -100,22 +102,22 @@ def test_bench_learn_writes_a_complete_record(tmp_path: Path) -> None:
 
 
 def test_a_short_record_of_a_scheduled_config_is_the_start_of_its_run(tmp_path: Path) -> None:
-    """A run trained with fewer n_timesteps anneals cartpole's lin_ learning rate and clip range to
-    zero within them: another training than the config's first steps, so it makes no record; the
-    same budget as a step limit (schedules over the config's 100k) does."""
+    """A run trained with fewer n_timesteps anneals inverted-pendulum's lin_ learning rate to zero
+    within them: another training than the config's first steps, so it makes no record; the same
+    budget as a step limit (the schedule over the config's 200k) does."""
     made = {}
     for name, args in [("short", ("--steps", "2048")), ("cut", ("--set", "stop_when.steps=2048"))]:
-        out = run_zoo("train", "cartpole", *args, "--runs-dir", str(tmp_path / name))
+        out = run_zoo("train", "inverted-pendulum", *args, "--runs-dir", str(tmp_path / name))
         assert out.returncode == 0, out.stderr[-2000:]
         made[name] = out.stdout.strip().splitlines()[-1].split()[-1]
-    refused = _bench_learn(tmp_path, "cartpole", "ppo", "--steps", "2048", "--from-runs", made["short"])
+    refused = _bench_learn(tmp_path, "inverted-pendulum", "ppo", "--steps", "2048", "--from-runs", made["short"])
     assert refused.returncode != 0 and len(refused.stderr.strip().splitlines()) == 1, refused.stderr[-500:]
-    assert ("its learning_rate, clip_range ran over 2,048 steps, not the config's 100,000; for the config's "
+    assert ("its learning_rate ran over 2,048 steps, not the config's 200,000; for the config's "
             "first 2,048 steps train it with --set stop_when.steps=2048") in refused.stderr
-    made_record = _bench_learn(tmp_path, "cartpole", "ppo", "--steps", "2048", "--from-runs", made["cut"],
+    made_record = _bench_learn(tmp_path, "inverted-pendulum", "ppo", "--steps", "2048", "--from-runs", made["cut"],
                                "--episodes", "2")
     assert made_record.returncode == 0, made_record.stderr[-2000:]
-    record = yaml.safe_load((tmp_path / "records" / "cartpole.ppo.yml").read_text())
+    record = yaml.safe_load((tmp_path / "records" / "inverted-pendulum.ppo.yml").read_text())
     assert record["budget_steps"] == 2048 and record["full_budget"] is False and "time_limit" not in record
 
 
@@ -217,7 +219,7 @@ def test_a_time_limit_is_a_budget_not_another_config(tmp_path: Path) -> None:
     assert record["time_limit"].startswith("time limit: 0.05 min") and 0 < reached < record["budget_steps"]
     assert "time-limited: " in rows(tmp_path / "records")[0]
     line = expectation(record, record["config"])
-    assert line and f"stopped by a time limit at {reached:,d}-{reached:,d} of 100,000 steps" in line, line
+    assert line and f"stopped by a time limit at {reached:,d} of 100,000 steps" in line, line
     mixed = {**record, "seeds": [0, 1], "steps_trained": {"per_seed": [reached, 100_000], "min": reached,
                                                           "max": 100_000}}  # one seed ran its whole budget
     assert f"at {reached:,d}-100,000 of 100,000 steps (1 of the 2 seeds stopped by a time limit)" in expectation(
@@ -230,7 +232,7 @@ def test_zoo_train_says_what_the_record_reached() -> None:
     record = records.read("cartpole", "ppo")
     line = records.expectation(record, runs.resolved(config.load("cartpole", "ppo")))
     assert line is not None and line.startswith(
-        "validated: return 500 on fresh episodes, 3 seeds, solved and stopped at 50,000-70,000 of 100,000 steps")
+        "validated: return 500 on fresh episodes, 3 seeds, solved and stopped at 20,000 of 100,000 steps")
     assert records.expectation(record, runs.resolved(config.load("cartpole", "ppo", ["n_epochs=3"]))) is None
     budgeted = records.expectation(record, runs.resolved(config.load("cartpole", "ppo", ["n_timesteps=512"])))
     assert budgeted is not None and budgeted.endswith("this run is 512 steps")

@@ -19,7 +19,9 @@ from zoo import checkpoint
 from zoo.errors import ZooError
 from zoo.train import evaluate_run
 
-CARTPOLE = ["cartpole", "--steps", "16384", "--set", "checkpoint_freq=4096", "--set", "eval_freq=2048"]
+# no stop when solved: the shipped config can reach two 500s in a row before the planned 16k steps
+CARTPOLE = ["cartpole", "--steps", "16384", "--set", "checkpoint_freq=4096", "--set", "eval_freq=2048",
+            "--set", "stop_when=null"]
 
 
 def _start(runs: Path, *args: str) -> subprocess.Popen:

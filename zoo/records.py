@@ -85,7 +85,9 @@ def expectation(record: dict[str, Any], config: dict[str, Any]) -> str | None:
                else f"return {_spread(fresh['return'], '.0f')}")
     seeds = len(record["seeds"])
     trained = record.get("steps_trained")
-    span = f"{trained['min']:,d}-{trained['max']:,d} of {budget:,d} steps" if trained else ""
+    reached = (f"{trained['min']:,d}" if trained and trained["min"] == trained["max"] else
+               f"{trained['min']:,d}-{trained['max']:,d}" if trained else "")
+    span = f"{reached} of {budget:,d} steps" if trained else ""
     limited = sum(steps < budget for steps in trained["per_seed"]) if record.get("time_limit") else 0
     at = (f"solved and stopped at {span}" if record.get("stopped_when") else
           f"stopped by a time limit at {span}" if limited == seeds else

@@ -207,8 +207,11 @@ def baseline(study: optuna.Study, spec: TuneSpec, block: config.Block, runs_dir:
 
 
 def _check_same_spec(study: optuna.Study, spec: TuneSpec) -> None:
-    made_for = study.user_attrs.get("task"), study.user_attrs.get("algo")
-    if made_for != (None, None) and made_for != (spec.task, spec.algo):
+    """Each attribute is compared only once it is there: a worker that starts while another is
+    creating the study can see its task before its algorithm (each is its own storage write)."""
+    attrs = study.user_attrs
+    made_for = attrs.get("task", spec.task), attrs.get("algo", spec.algo)
+    if made_for != (spec.task, spec.algo):
         raise ZooError(f"study {study.study_name!r} tunes {made_for[1]} on {made_for[0]}, not "
                        f"{spec.algo} on {spec.task}; pick another --study name")
 
