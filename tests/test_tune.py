@@ -258,3 +258,17 @@ def test_a_search_by_time_to_success_scores_each_trial_within_its_time_limit(tmp
         exported = trial.user_attrs["config"]
         assert "minutes" not in (exported.get("stop_when") or {})
         assert exported["n_timesteps"] == config.load("cartpole", "ppo").n_timesteps
+
+
+def test_a_study_half_created_by_another_worker_is_the_same_study() -> None:
+    """A second worker can open the study between the first one's writes of its task and its
+    algorithm: what is written so far agrees, so it joins; a study of another algorithm is refused."""
+    from zoo.errors import ZooError
+    from zoo.tune import _check_same_spec
+
+    study = optuna.create_study()
+    study.set_user_attr("task", "cartpole")  # the first worker has not written "algo" yet
+    _check_same_spec(study, TuneSpec("cartpole", "ppo", trials=1))
+    study.set_user_attr("algo", "a2c")
+    with pytest.raises(ZooError, match="tunes a2c on cartpole, not ppo on cartpole"):
+        _check_same_spec(study, TuneSpec("cartpole", "ppo", trials=1))
