@@ -112,7 +112,6 @@ def test_command_line_values_read_as_users_mean_them(raw: str, value: object) ->
     assert type(config.cli_value(raw, "--fix")) is type(value)
 
 
-
 def test_tune_fix_takes_an_exponent_as_the_number() -> None:
     from zoo import spaces
     from zoo.cli import _fixed

@@ -85,9 +85,10 @@ def expectation(record: dict[str, Any], config: dict[str, Any]) -> str | None:
                else f"return {_spread(fresh['return'], '.0f')}")
     seeds = len(record["seeds"])
     trained = record.get("steps_trained")
-    reached = (f"{trained['min']:,d}" if trained and trained["min"] == trained["max"] else
-               f"{trained['min']:,d}-{trained['max']:,d}" if trained else "")
-    span = f"{reached} of {budget:,d} steps" if trained else ""
+    span = ""
+    if trained:  # one step count where every seed stopped at the same one
+        low, high = trained["min"], trained["max"]
+        span = f"{low:,d} of {budget:,d} steps" if low == high else f"{low:,d}-{high:,d} of {budget:,d} steps"
     limited = sum(steps < budget for steps in trained["per_seed"]) if record.get("time_limit") else 0
     at = (f"solved and stopped at {span}" if record.get("stopped_when") else
           f"stopped by a time limit at {span}" if limited == seeds else
