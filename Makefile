@@ -83,6 +83,7 @@ bench: install
 	$(BIN)/python -m benchmarks.randomize_overhead
 	$(BIN)/python -m benchmarks.joint_reads
 	$(BIN)/python -m benchmarks.update_rate
+	$(BIN)/python -m benchmarks.conv_layout
 	$(BIN)/python -m benchmarks.versus
 	$(BIN)/python -m benchmarks.default_job
 

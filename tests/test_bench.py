@@ -79,6 +79,14 @@ def test_joint_reads(tmp_path: Path) -> None:
     assert float(row["speedup"]) == pytest.approx(float(row["indexed_steps_per_s"]) / float(row["by_name_steps_per_s"]), rel=0.01)
 
 
+def test_conv_layout(tmp_path: Path) -> None:
+    bench("conv_layout", "--steps", "1024", "--rounds", "1", "--threads", "1", results=tmp_path)
+    contiguous, channels_last = rows(tmp_path / "conv_layout.csv")
+    assert (contiguous["layout"], channels_last["layout"]) == ("contiguous", "channels-last")
+    assert float(contiguous["update_speedup"]) == 1.0
+    assert float(channels_last["train_steps_per_s"]) > 0 and float(channels_last["update_ms"]) > 0
+
+
 def test_a_system_that_never_solves_gives_a_bound_not_a_ratio() -> None:
     from benchmarks import versus
 

@@ -18,6 +18,7 @@ from tasks import Task
 from zoo.algos import Algo, activation, replay_buffer
 from zoo.schema import Hyperparams, algo_kwargs, cadence
 from zoo.errors import ZooError
+from zoo.layout import channels_last
 from zoo.optim import eager, without_compiler_hooks
 
 SCHEDULES = ("learning_rate", "clip_range", "clip_range_vf")
@@ -87,4 +88,5 @@ def build_model(algo: Algo, hp: Hyperparams, env: VecEnv, seed: int | None, devi
             from None
     if hp.backend == "sb3":
         eager(model)
+        channels_last(model)  # CNN policies: oneDNN's faster conv layout (zoo.layout)
     return model

@@ -1,0 +1,107 @@
+"""What the channels-last layout (``zoo.layout``) buys Atari's PPO on this CPU.
+
+Two measurements, each in alternating rounds (a busy machine slows both layouts alike), median of
+``--rounds``:
+
+- ``update``: one Adam step of the shipped Pong config's policy (NatureCNN, actor and critic) on a
+  minibatch of 256 stacked 84x84 frames, at ``--threads`` torch threads;
+- ``train``: ``--steps`` env steps of the shipped Pong PPO config (8 envs, rollouts of 128, 4 epochs
+  of minibatches of 256, ``NoFrameskip-v4``), rollouts and updates together, no evaluations.
+
+Both layouts train the same network from the same seed; only ``zoo.layout.channels_last`` differs.
+Writes ``benchmarks/results/conv_layout.csv``. ``python -m benchmarks.conv_layout [--steps 8192]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+from benchmarks.common import write_csv
+
+LAYOUTS = ("contiguous", "channels-last")
+
+
+def pong_model(layout: str, n_steps: int | None = None):
+    """The shipped Pong PPO model as ``zoo train`` builds it, in ``layout``."""
+    import tasks
+    from zoo import config
+    from zoo.algos import get_algo
+    from zoo.envs import make_vec_env
+    from zoo.layout import channels_last
+    from zoo.model import resolve_kwargs
+    from zoo.optim import eager
+
+    task, algo = tasks.get("pong"), get_algo("ppo")
+    hp = config.load(task.name, "ppo", [] if n_steps is None else [f"n_timesteps={n_steps}"])
+    env = make_vec_env(task, hp, seed=0, training=True)
+    model = algo.load_class(hp.backend)(hp.policy, env, seed=0, device="cpu", verbose=0, **resolve_kwargs(hp, env))
+    eager(model)
+    if layout == "channels-last":
+        channels_last(model)
+    return model, env
+
+
+def update_seconds(layout: str, repeats: int = 10) -> float:
+    """Seconds per PPO minibatch update (forward, backward, Adam step) on 256 random frames."""
+    import torch
+
+    model, env = pong_model(layout)
+    policy = model.policy
+    frames = torch.randint(0, 256, (256, *model.observation_space.shape), dtype=torch.uint8).float()
+    actions = torch.randint(0, int(model.action_space.n), (256,))
+    times = []
+    for i in range(repeats + 2):
+        start = time.perf_counter()
+        values, log_prob, entropy = policy.evaluate_actions(frames, actions)
+        loss = values.mean() - log_prob.mean() - 0.01 * entropy.mean()
+        policy.optimizer.zero_grad()
+        loss.backward()
+        policy.optimizer.step()
+        times.append(time.perf_counter() - start)
+    env.close()
+    return statistics.median(times[2:])  # the first two warm oneDNN's kernels up
+
+
+def train_steps_per_s(layout: str, steps: int) -> float:
+    model, env = pong_model(layout, n_steps=steps)
+    start = time.perf_counter()
+    model.learn(steps)
+    rate = model.num_timesteps / (time.perf_counter() - start)
+    env.close()
+    return rate
+
+
+def main() -> None:
+    import torch
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=8192, help="env steps per training round (default 8192)")
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--threads", type=int, default=2, help="torch threads (zoo train's for CNNs: 2)")
+    args = parser.parse_args()
+    torch.set_num_threads(args.threads)
+    torch.distributions.Distribution.set_default_validate_args(False)  # as zoo train runs
+    update = {layout: [] for layout in LAYOUTS}
+    train = {layout: [] for layout in LAYOUTS}
+    for _ in range(args.rounds):
+        for layout in LAYOUTS:
+            update[layout].append(update_seconds(layout))
+            train[layout].append(train_steps_per_s(layout, args.steps))
+            print(layout, f"update {1000 * update[layout][-1]:.0f} ms, train {train[layout][-1]:.0f} steps/s",
+                  flush=True)
+    rows = []
+    for layout in LAYOUTS:
+        ms, rate = 1000 * statistics.median(update[layout]), statistics.median(train[layout])
+        rows.append({"layout": layout, "update_ms": round(ms, 1), "train_steps_per_s": round(rate, 1),
+                     "threads": args.threads, "steps": args.steps, "rounds": args.rounds})
+    for row in rows[1:]:
+        row["update_speedup"] = round(rows[0]["update_ms"] / row["update_ms"], 2)
+        row["train_speedup"] = round(row["train_steps_per_s"] / rows[0]["train_steps_per_s"], 2)
+    rows[0].update(update_speedup=1.0, train_speedup=1.0)
+    write_csv("conv_layout.csv", rows)
+
+
+if __name__ == "__main__":
+    main()
