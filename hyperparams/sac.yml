@@ -58,7 +58,7 @@ cheetah-run: *dmc
 # one update of 256 per env step, 500k steps (about 1 h 45 min - 2 h 25 min a seed pinned to one core
 # beside another run), success on 20 episodes every 25k steps. Validated at 500k (README, results
 # table): door reaches fresh success 0.80 on seed 0; hammer stays at 0 (it needs more than SAC from
-# scratch finds in 500k steps); pen starts to learn at 325k and reaches 0.10
+# scratch finds in 500k steps); pen reaches 0.10 and 0.15 on two seeds
 adroit-door: &adroit
   n_timesteps: !!float 5e5
   policy: MlpPolicy

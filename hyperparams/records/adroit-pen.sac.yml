@@ -1,8 +1,9 @@
 task: adroit-pen
 algo: sac
-command: make bench-learn TASK=adroit-pen ALGO=sac SEEDS=1
+command: make bench-learn TASK=adroit-pen ALGO=sac SEEDS=2
 seeds:
 - 0
+- 1
 budget_steps: 500000
 full_budget: true
 steps_trained:
@@ -12,44 +13,53 @@ steps_trained:
   max: 500000
   per_seed:
   - 500000
+  - 500000
 wall_s:
-  mean: 7137.8
-  std: 0.0
-  min: 7137.8
+  mean: 5972.65
+  std: 1165.15
+  min: 4807.5
   max: 7137.8
   per_seed:
   - 7137.8
+  - 4807.5
 machine_share:
   others_busy_cpus:
   - 1.01
-  seeds: seed 0 sharing it with other jobs
+  - 1.02
+  seeds: seeds 0, 1 sharing it with other jobs
   core_gflops:
   - 90.6
+  - 86.3
   cpu:
   - AMD EPYC (family 25, model 1; avx2)
+  - AMD EPYC (family 26, model 2; avx512f)
 trained: 'from finished runs (20261218-114621-s0); wall-clock from each run''s start
-  to its end; 20261218-114621-s0 resumed: its training clock, carried by its checkpoints'
+  to its end; 20261218-114621-s0 resumed: its training clock, carried by its checkpoints;
+  then seed 1 from finished runs (20261220-113519-s1); wall-clock from each run''s
+  start to its end'
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: 1118.1938
-    std: 0.0
+    mean: 1384.7435
+    std: 266.5497
     min: 1118.1938
-    max: 1118.1938
+    max: 1651.2932
     per_seed:
     - 1118.1938
+    - 1651.2932
   success_rate:
-    mean: 0.1
-    std: 0.0
+    mean: 0.125
+    std: 0.025
     min: 0.1
-    max: 0.1
+    max: 0.15
     per_seed:
     - 0.1
+    - 0.15
 machine:
   cpus: 2
-  platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v3296-x86_64-with-glibc2.36
   python: 3.11.7
   gpu: none used
   packages:
@@ -66,7 +76,7 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-18'
+date: '2026-12-20'
 config_sha: 6496ca48161b114c
 config:
   n_timesteps: 500000
