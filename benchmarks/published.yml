@@ -71,6 +71,7 @@ references:
   adroit-door.sac: [{value: "none for SAC from scratch at 500k; the suite's target: success ≥ 0.8", source: "searched: DAPG (Rajeswaran et al. 2018), RL Zoo (no Adroit config)"}]
   adroit-hammer.sac: [{value: "none for SAC from scratch at 500k; the suite's target: success ≥ 0.8", source: "searched: DAPG (Rajeswaran et al. 2018), RL Zoo (no Adroit config)"}]
   adroit-pen.sac: [{value: "none for SAC from scratch at 500k; the suite's target: success ≥ 0.8", source: "searched: DAPG (Rajeswaran et al. 2018), RL Zoo (no Adroit config)"}]
+  adroit-relocate.sac: [{value: "none for SAC from scratch at 500k; the suite's target: success ≥ 0.8", source: "searched: DAPG (Rajeswaran et al. 2018), RL Zoo (no Adroit config)"}]
   mine-field: [{value: "93", source: *optimum}]
   maze: [{value: "−8", source: *optimum}]
   grid-2x2: [{value: "1", source: *optimum}]

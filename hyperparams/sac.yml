@@ -55,10 +55,10 @@ walker-walk: &dmc
 cheetah-run: *dmc
 
 # Adroit (dense v1 rewards, no demonstrations): RL Zoo's MuJoCo SAC settings on the JAX backend (SBX),
-# one update of 256 per env step, 500k steps (about 1 h 45 min - 2 h 25 min a seed pinned to one core
-# beside another run), success on 20 episodes every 25k steps. Validated at 500k (README, results
-# table): door reaches fresh success 0.80 on seed 0; hammer stays at 0 (it needs more than SAC from
-# scratch finds in 500k steps); pen reaches 0.10 and 0.15 on two seeds
+# one update of 256 per env step, 500k steps (80 min - 2 h 25 min a seed pinned to one core beside
+# another run), success on 20 episodes every 25k steps. Validated at 500k (README, results table):
+# door reaches fresh success 0.80 and 0.95 (two seeds); hammer stays at 0 and relocate at 0 (they
+# need more than SAC from scratch finds in 500k steps); pen reaches 0.10 and 0.15
 adroit-door: &adroit
   n_timesteps: !!float 5e5
   policy: MlpPolicy
@@ -72,6 +72,8 @@ adroit-door: &adroit
 adroit-hammer: *adroit
 
 adroit-pen: *adroit
+
+adroit-relocate: *adroit
 
 fetch-reach:
   n_timesteps: !!float 1e4

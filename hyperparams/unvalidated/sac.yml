@@ -30,15 +30,3 @@ hand-manipulate:
   eval_freq: 20000
   eval_episodes: 20
   backend: sbx
-
-# Adroit relocate: the validated door, hammer and pen config of hyperparams/sac.yml (RL Zoo's MuJoCo
-# SAC settings on SBX, one update of 256 per env step, 500k steps, success on 20 episodes every 25k)
-adroit-relocate:
-  n_timesteps: !!float 5e5
-  policy: MlpPolicy
-  learning_starts: 10000
-  batch_size: 256
-  policy_kwargs: {net_arch: [256, 256]}
-  eval_freq: 25000
-  eval_episodes: 20
-  backend: sbx
