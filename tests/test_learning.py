@@ -88,15 +88,17 @@ def test_a_time_limit_ends_a_run_with_an_evaluation_at_the_limit(tmp_path: Path)
     assert_one_line_error(resumed, f"already finished (stopped by its {result.timed_out} at {result.steps} steps)")
 
 
-def test_a_step_limit_ends_a_run_early_with_its_schedules_over_the_whole_budget(tmp_path: Path) -> None:
+def test_a_step_limit_ends_a_run_early_with_its_schedules_over_the_whole_budget(tmp_path: Path, capsys) -> None:
     """``stop_when.steps``: PPO's linear learning rate (``lin_0.001`` here) still runs over the
     config's 100k steps, so a run stopped at 16k is the first 16k of the config's
     run (as a published curve read there is), not a 16k run annealed to zero; it evaluates at the
-    limit, says why it stopped, and is finished."""
-    result = train("cartpole", runs_dir=tmp_path, quiet=True,
+    limit, says why it stopped, and is finished. Its progress bar counts to the limit, where it ends."""
+    result = train("cartpole", runs_dir=tmp_path, quiet=False,
                    overrides=["stop_when.steps=16000", "stop_when.mean_return=null", "eval_freq=50000",
                               "learning_rate=lin_0.001"])
     assert result.timed_out == "step limit: 16,000 env steps (stop_when.steps)" and result.steps == 16000
+    bar = capsys.readouterr().err
+    assert "16.0k/16.0k" in bar and "/100k" not in bar, bar[-300:]
     rows = list(csv.DictReader((result.run / runs.EVALUATIONS).open()))
     assert [int(r["timesteps"]) for r in rows] == [16000]  # the evaluation at the limit
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator

@@ -76,7 +76,8 @@ class Job:
         run, hp, algo, model = spec.path, self.hp, self.algo, self.model
         start = model.num_timesteps
         model.tensorboard_log = str(run / "tb")
-        progress = Progress(hp.n_timesteps, disable=quiet)
+        limit = hp.stop_when.steps if hp.stop_when is not None else None
+        progress = Progress(limit or hp.n_timesteps, disable=quiet)  # a step limit is where this run ends
         shaped = ShapedReturns() if hp.shaping else None
         alarm = HackingAlarm(run, hp.shaping.alarm_window) if hp.shaping else None
         evaluation = Evaluation(self.eval_env, run, every=min(hp.eval_freq, hp.n_timesteps),
