@@ -15,6 +15,7 @@ Writes ``benchmarks/results/conv_layout.csv``. ``python -m benchmarks.conv_layou
 from __future__ import annotations
 
 import argparse
+import contextlib
 import statistics
 import time
 
@@ -24,22 +25,21 @@ LAYOUTS = ("contiguous", "channels-last")
 
 
 def pong_model(layout: str, n_steps: int | None = None):
-    """The shipped Pong PPO model as ``zoo train`` builds it, in ``layout``."""
+    """The shipped Pong PPO model as ``zoo train`` builds it (``zoo.model.build_model``), in
+    ``layout``: the contiguous baseline is the same build with ``channels_last`` switched off."""
+    from unittest import mock
+
     import tasks
-    from zoo import config
+    from zoo import config, model as zoo_model
     from zoo.algos import get_algo
     from zoo.envs import make_vec_env
-    from zoo.layout import channels_last
-    from zoo.model import resolve_kwargs
-    from zoo.optim import eager
 
-    task, algo = tasks.get("pong"), get_algo("ppo")
+    task = tasks.get("pong")
     hp = config.load(task.name, "ppo", [] if n_steps is None else [f"n_timesteps={n_steps}"])
     env = make_vec_env(task, hp, seed=0, training=True)
-    model = algo.load_class(hp.backend)(hp.policy, env, seed=0, device="cpu", verbose=0, **resolve_kwargs(hp, env))
-    eager(model)
-    if layout == "channels-last":
-        channels_last(model)
+    off = mock.patch.object(zoo_model, "channels_last", lambda model: 0)
+    with off if layout == "contiguous" else contextlib.nullcontext():
+        model = zoo_model.build_model(get_algo("ppo"), hp, env, seed=0, device="cpu")
     return model, env
 
 
@@ -52,7 +52,7 @@ def update_seconds(layout: str, repeats: int = 10) -> float:
     frames = torch.randint(0, 256, (256, *model.observation_space.shape), dtype=torch.uint8).float()
     actions = torch.randint(0, int(model.action_space.n), (256,))
     times = []
-    for i in range(repeats + 2):
+    for _ in range(repeats + 2):
         start = time.perf_counter()
         values, log_prob, entropy = policy.evaluate_actions(frames, actions)
         loss = values.mean() - log_prob.mean() - 0.01 * entropy.mean()
