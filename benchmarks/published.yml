@@ -77,6 +77,11 @@ references:
   grid-2x2: [{value: "1", source: *optimum}]
   chain: [{value: "7", source: *optimum}]
   coin-loop: [{value: "1 (true return; the coin is worth nothing)", source: *optimum}]
+  # RL Zoo's PPO (its Atari config: 8 envs, n_steps 128, lin 2.5e-4, clip lin 0.1) on
+  # *NoFrameskip-v4 with SB3's AtariWrapper (max-pooled skip 4, no sticky actions); its own
+  # EvalCallback every 10k steps, 10 episodes each, stochastic policy (RL Zoo's deterministic_eval is
+  # off for Atari): the mean of the nine evaluations 1.96M-2.04M
+  pong.ppo: [{value: "stochastic policy: 17.9 (16.6 – 19.6) at 2M (PongNoFrameskip-v4, one run; 21.0 at 10M)", source: *rlzooagents}]
 
 # References read for configs that have no record yet (issue: locomotion, dm_control, Adroit and
 # Atari at budgets this machine can run). Each moves up to `references` with its record; the
@@ -86,5 +91,4 @@ pending:
   # *NoFrameskip-v4 with SB3's AtariWrapper (max-pooled skip 4, no sticky actions); its own
   # EvalCallback every 10k steps, 10 episodes each, stochastic policy (RL Zoo's deterministic_eval is
   # off for Atari): the mean of the nine evaluations 1.96M-2.04M
-  pong.ppo: [{value: "17.9 (16.6 – 19.6) at 2M (PongNoFrameskip-v4, one run; 21.0 at 10M)", source: *rlzooagents}]
   breakout.ppo: [{value: "62 (43 – 80) at 2M (BreakoutNoFrameskip-v4, one run; 386 at 10M)", source: *rlzooagents}]

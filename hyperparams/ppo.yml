@@ -58,3 +58,24 @@ mine-field:
   torch_threads: 1
   eval_freq: 10000
   eval_episodes: 1
+
+# RL Zoo's Atari PPO on the protocol of its published curves (NoFrameskip-v4: single emulator
+# frames, SB3's max-pooled skip of 4, no sticky actions); `--set env_kwargs.protocol=v5` trains on
+# ALE v5's own 4-frame repeat with sticky actions (0.25) instead. Its schedules run over the 10M
+# steps; its records are read at 2M with `--set stop_when.steps=2000000` (the first 2M of this run,
+# as RL Zoo's curve at 2M is) and evaluated both ways, deterministic and, as RL Zoo evaluates Atari,
+# with sampled actions (`benchmarks.learn --stochastic`)
+pong: &atari
+  n_timesteps: !!float 1e7
+  env_kwargs: {protocol: noframeskip-v4}
+  policy: CnnPolicy
+  n_envs: 8
+  n_steps: 128
+  n_epochs: 4
+  batch_size: 256
+  learning_rate: lin_2.5e-4
+  clip_range: lin_0.1
+  vf_coef: 0.5
+  ent_coef: 0.01
+  eval_freq: 100000
+  eval_episodes: 5

@@ -62,13 +62,9 @@ cheetah-run:
   <<: *dmc
   n_timesteps: !!float 1e6
 
-# RL Zoo's Atari PPO on the protocol of its published curves (NoFrameskip-v4: single emulator
-# frames, SB3's max-pooled skip of 4, no sticky actions); `--set env_kwargs.protocol=v5` trains on
-# ALE v5's own 4-frame repeat with sticky actions (0.25) instead. Its schedules run over the 10M
-# steps; its records are read at 2M with `--set stop_when.steps=2000000` (the first 2M of this run,
-# as RL Zoo's curve at 2M is) and evaluated both ways, deterministic and, as RL Zoo evaluates Atari,
-# with sampled actions (`benchmarks.learn --stochastic`)
-pong: &atari
+# Breakout: the settings of pong's block in hyperparams/ppo.yml (RL Zoo's one Atari config); it
+# moves there as `breakout: *atari` with its record (2M steps, evaluated both ways as pong's is)
+breakout:
   n_timesteps: !!float 1e7
   env_kwargs: {protocol: noframeskip-v4}
   policy: CnnPolicy
@@ -82,5 +78,3 @@ pong: &atari
   ent_coef: 0.01
   eval_freq: 100000
   eval_episodes: 5
-
-breakout: *atari
