@@ -131,7 +131,8 @@ def test_a_diverging_trial_is_recorded_and_the_study_goes_on(tmp_path: Path) -> 
 
 def _worker(url: str, seed: int, tmp_path: Path) -> subprocess.Popen:
     cmd = [sys.executable, "-m", "zoo.cli", "tune", "cartpole", "--algo", "ppo", "--trials", "4",
-           "--steps", "4096", "--evaluations", "2", "--storage", url, "--study", "shared",
+           # long enough (seconds, not the 0.3 s of 4,096 steps on a fast core) that the kill lands mid-trial
+           "--steps", "12288", "--evaluations", "2", "--storage", url, "--study", "shared",
            "--heartbeat", "1", "--sampler-seed", str(seed), "--pruner", "none",
            "--runs-dir", str(tmp_path / f"w{seed}")]
     return subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
@@ -156,7 +157,7 @@ def test_two_postgres_workers_share_a_study_and_a_killed_trial_is_retried(tmp_pa
                 continue
             for t in study.get_trials(states=(TrialState.RUNNING,)):
                 if t.user_attrs.get("worker", "").endswith(f":{victim.pid}"):
-                    time.sleep(1.0)  # mid-trial, heartbeats flowing
+                    time.sleep(0.3)  # mid-trial, its first heartbeat recorded at its start
                     victim.send_signal(signal.SIGKILL)
                     killed = t.number
                     break
@@ -243,7 +244,11 @@ def test_a_search_by_time_to_success_scores_each_trial_within_its_time_limit(tmp
     rows = list(csv.DictReader((folder / "trials.csv").open()))
     assert [r["number"] for r in rows] == ["shipped", "0", "1"] and rows[0]["state"] == "BASELINE"
     statuses = [runs.read_status(p.parent) for p in (folder / "trials").rglob("status.yml")]
-    assert len(statuses) == 3 and all(s["timed_out"].startswith("time limit: 0.05 min") for s in statuses)
+    # each stops at the limit, or sooner where it solves the task first (the shipped stop_when stays):
+    # a fast core solves cartpole inside 3 s
+    assert len(statuses) == 3, statuses
+    assert all(s.get("solved") or s.get("timed_out", "").startswith("time limit: 0.05 min") for s in statuses), statuses
+    assert any("timed_out" in s for s in statuses), statuses
     assert all(s["steps"] < 1_000_000 for s in statuses)
     assert yaml.safe_load((folder / "study.yml").read_text())["minutes_per_trial"] == 0.05
     study = optuna.load_study(study_name="cartpole-ppo", storage=optuna.storages.JournalStorage(
