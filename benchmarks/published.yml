@@ -87,8 +87,5 @@ references:
 # Atari at budgets this machine can run). Each moves up to `references` with its record; the
 # tests check that every entry there names a recorded config.
 pending:
-  # RL Zoo's PPO (its Atari config: 8 envs, n_steps 128, lin 2.5e-4, clip lin 0.1) on
-  # *NoFrameskip-v4 with SB3's AtariWrapper (max-pooled skip 4, no sticky actions); its own
-  # EvalCallback every 10k steps, 10 episodes each, stochastic policy (RL Zoo's deterministic_eval is
-  # off for Atari): the mean of the nine evaluations 1.96M-2.04M
-  breakout.ppo: [{value: "62 (43 – 80) at 2M (BreakoutNoFrameskip-v4, one run; 386 at 10M)", source: *rlzooagents}]
+  # read as pong.ppo's above (the same RL Zoo config, protocol and evaluations)
+  breakout.ppo: [{value: "stochastic policy: 62 (43 – 80) at 2M (BreakoutNoFrameskip-v4, one run; 386 at 10M)", source: *rlzooagents}]
