@@ -82,10 +82,9 @@ references:
   # EvalCallback every 10k steps, 10 episodes each, stochastic policy (RL Zoo's deterministic_eval is
   # off for Atari): the mean of the nine evaluations 1.96M-2.04M
   pong.ppo: [{value: "stochastic policy: 17.9 (16.6 – 19.6) at 2M (PongNoFrameskip-v4, one run; 21.0 at 10M)", source: *rlzooagents}]
-
-# References read for configs that have no record yet (issue: locomotion, dm_control, Adroit and
-# Atari at budgets this machine can run). Each moves up to `references` with its record; the
-# tests check that every entry there names a recorded config.
-pending:
-  # read as pong.ppo's above (the same RL Zoo config, protocol and evaluations)
   breakout.ppo: [{value: "stochastic policy: 62 (43 – 80) at 2M (BreakoutNoFrameskip-v4, one run; 386 at 10M)", source: *rlzooagents}]
+
+# References read for configs that have no record yet: each moves up to `references` with its
+# record (the tests check that every entry there names a recorded config, and every entry here an
+# unvalidated one). None is pending now.
+pending: {}

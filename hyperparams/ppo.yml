@@ -79,3 +79,5 @@ pong: &atari
   ent_coef: 0.01
   eval_freq: 100000
   eval_episodes: 5
+
+breakout: *atari

@@ -61,20 +61,3 @@ walker-walk:
 cheetah-run:
   <<: *dmc
   n_timesteps: !!float 1e6
-
-# Breakout: the settings of pong's block in hyperparams/ppo.yml (RL Zoo's one Atari config); it
-# moves there as `breakout: *atari` with its record (2M steps, evaluated both ways as pong's is)
-breakout:
-  n_timesteps: !!float 1e7
-  env_kwargs: {protocol: noframeskip-v4}
-  policy: CnnPolicy
-  n_envs: 8
-  n_steps: 128
-  n_epochs: 4
-  batch_size: 256
-  learning_rate: lin_2.5e-4
-  clip_range: lin_0.1
-  vf_coef: 0.5
-  ent_coef: 0.01
-  eval_freq: 100000
-  eval_episodes: 5
