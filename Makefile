@@ -1,13 +1,21 @@
 # One-command entry points. `make train TASK=cartpole` and `make test` set everything up themselves.
-# torch is installed first from its CPU build (a plain requirement would pull a multi-GB CUDA build).
+# torch is installed first from PyTorch's CPU index (PyPI's plain torch is a multi-GB CUDA build): its
+# 2.13.0+cpu sorts above PyPI's 2.13.0, so pip takes it. TORCH_INDEX picks another build, e.g.
+# make install TORCH_INDEX=https://download.pytorch.org/whl/cu128 for CUDA 12.8; TORCH_INDEX= (empty)
+# takes torch from pip's own configuration alone. Only torch itself is looked up there (--no-deps): its
+# dependencies come from PyPI with the project's. EXTRAS names the extras installed with the project.
 
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 TORCH  := torch==2.13.0
+TORCH_INDEX ?= https://download.pytorch.org/whl/cpu
+EXTRAS ?= all,test,docs
 
 TASK  ?= cartpole
+# a run folder when RUN is set, else the shipped trained policy of TASK
+run_or_policy = $(if $(RUN),$(RUN),--pretrained $(TASK))
 ALGO  ?=
 STEPS ?=
 SEED  ?=
@@ -21,7 +29,8 @@ RESUME ?=
 
 export MUJOCO_GL ?= egl
 
-.PHONY: install train eval tasks show record replay tune dashboard test bench bench-versus bench-default-job bench-learn clean
+.PHONY: install train eval tasks policies show record replay video tune dashboard test docs docs-serve ship bench \
+	bench-versus bench-default-job bench-learn clean
 
 install: $(STAMP)
 
@@ -29,8 +38,8 @@ install: $(STAMP)
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
-	$(BIN)/python -m pip install -q $(TORCH)
-	$(BIN)/python -m pip install -q -e '.[test]'
+	$(BIN)/python -m pip install -q --no-deps $(TORCH) $(if $(TORCH_INDEX),--extra-index-url $(TORCH_INDEX))
+	$(BIN)/python -m pip install -q -e '.[$(EXTRAS)]'
 	@touch $(STAMP)
 
 # make train TASK=...  or  make train RESUME=<run folder> to continue an interrupted run
@@ -38,23 +47,34 @@ train: install
 	$(BIN)/zoo train $(if $(RESUME),--resume $(RESUME),$(TASK) $(if $(ALGO),--algo $(ALGO)) \
 		$(if $(STEPS),--steps $(STEPS)) $(if $(SEED),--seed $(SEED))) $(ARGS)
 
+# make eval RUN=<run folder>  or  make eval TASK=<task> for its shipped trained policy
 eval: install
-	@test -n "$(RUN)" || { echo "make eval: set RUN=<run folder>, e.g. make eval RUN=runs/cartpole/ppo/<stamp>-s0"; exit 2; }
-	$(BIN)/zoo eval $(RUN) --episodes $(or $(EPISODES),10) $(ARGS)
+	$(BIN)/zoo eval $(call run_or_policy) --episodes $(or $(EPISODES),10) $(ARGS)
 
-# make record RUN=<run folder> [EPISODES=3]
+# make record RUN=<run folder> [EPISODES=3]  (or TASK=<task>: its shipped trained policy)
 record: install
-	@test -n "$(RUN)" || { echo "make record: set RUN=<run folder>"; exit 2; }
-	$(BIN)/zoo record $(RUN) --episodes $(or $(EPISODES),3) $(ARGS)
+	$(BIN)/zoo record $(call run_or_policy) --episodes $(or $(EPISODES),3) $(ARGS)
 
-# make replay RUN=<run folder>  or  make replay FILE=<file.rrd>  (web viewer on 127.0.0.1 when headless)
+# make replay TASK=hand-manipulate (a shipped trained policy), RUN=<run folder> or FILE=<file.rrd>
+# (the web viewer on 127.0.0.1 when headless)
 replay: install
-	$(BIN)/zoo replay $(RUN) $(if $(FILE),--file $(FILE)) $(ARGS)
+	$(BIN)/zoo replay $(if $(FILE),--file $(FILE),$(call run_or_policy)) $(ARGS)
+
+# make video TASK=hand-manipulate [EPISODES=3]  or  RUN=<run folder>: an MP4 of fresh episodes
+video: install
+	$(BIN)/zoo video $(call run_or_policy) --episodes $(or $(EPISODES),3) $(ARGS)
 
 # make show RUN=<run folder>: a PNG of the learning curve (and value + policy on grid worlds)
 show: install
-	@test -n "$(RUN)" || { echo "make show: set RUN=<run folder>"; exit 2; }
-	$(BIN)/zoo show $(RUN) $(ARGS)
+	$(BIN)/zoo show $(call run_or_policy) $(ARGS)
+
+policies: install
+	@$(BIN)/zoo policies
+
+# make ship RUN=<run folder>: a finished run of a validated config becomes its shipped policy (maintainers)
+ship: install
+	@test -n "$(RUN)" || { echo "make ship: set RUN=<run folder>"; exit 2; }
+	$(BIN)/python -m benchmarks.ship $(RUN) $(ARGS)
 
 tasks: install
 	@$(BIN)/zoo tasks
@@ -71,6 +91,15 @@ dashboard: install
 test: install
 	@scripts/system-deps.sh
 	$(BIN)/python -m pytest -n auto --dist worksteal --durations=25 $(ARGS)
+
+# the documentation site (MkDocs Material) into site/: the generated pages (CLI reference, policies
+# table, record figures) first, then --strict, which fails on a broken link or anchor
+docs: install
+	$(BIN)/python -m benchmarks.docs_pages --write
+	NO_MKDOCS_2_WARNING=1 $(BIN)/python -m mkdocs build --strict --quiet
+
+docs-serve: docs
+	$(BIN)/python -m mkdocs serve -a 127.0.0.1:8000
 
 bench: install
 	@scripts/system-deps.sh
@@ -104,4 +133,4 @@ bench-default-job: install
 	$(BIN)/python -m benchmarks.default_job $(ARGS)
 
 clean:
-	rm -rf runs .pytest_cache
+	rm -rf runs .pytest_cache site

@@ -12,18 +12,16 @@ import gymnasium as gym
 import numpy as np
 
 from tasks._joint_reads import index_joint_reads
+from tasks.extras import need
 
 
 def _ale():
-    import ale_py
-
-    return ale_py
+    return need("ale_py", "the Atari tasks")
 
 
 def _shimmy():
-    import shimmy
-
-    return shimmy
+    need("dm_control", "the dm_control tasks")
+    return need("shimmy", "the dm_control tasks")
 
 
 _notices: dict[str, str] = {}  # what a plug-in printed when imported, shown only where it applies

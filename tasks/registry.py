@@ -10,9 +10,9 @@ from typing import Any
 
 import gymnasium as gym
 
+from tasks.errors import TaskError
 
-class TaskError(ValueError):
-    """A task name or task option that does not exist; the message says what to use instead."""
+__all__ = ["Task", "TaskError", "all_tasks", "get", "nearest", "register", "reward_weight"]
 
 
 def nearest(word: str, choices: list[str] | tuple[str, ...] | Any, n: int = 3) -> str:

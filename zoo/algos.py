@@ -16,6 +16,7 @@ from gymnasium import spaces
 
 import tasks
 from tasks import Task
+from tasks.extras import need
 from zoo.cache import cache_dir
 from zoo.errors import ZooError, nearest
 
@@ -55,12 +56,7 @@ def _jax_cache() -> None:
 
 def _sbx() -> object:
     _jax_cache()
-    try:
-        import sbx
-    except ImportError:
-        raise ZooError("backend: sbx needs the JAX backend installed: make install SBX=1 "
-                       "(pip install -e '.[sbx]'), or set backend: sb3") from None
-    return sbx
+    return need("sbx", "configs with backend: sbx (or set --backend sb3)")
 
 
 @dataclass(frozen=True)

@@ -7,8 +7,10 @@ algorithm's schema (``zoo.schema``) into a ``Config``: hyperparameters, source f
 
 from __future__ import annotations
 
+import os
 import re
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -20,7 +22,12 @@ from zoo.algos import Algo, get_algo
 from zoo.errors import ZooError, nearest
 from zoo.schema import Hyperparams, TabularHyperparams
 
-HYPERPARAMS_DIR = Path(__file__).resolve().parent.parent / "hyperparams"
+# The source tree's top-level hyperparams/, installed as the package data ``zoo.hyperparams`` (pyproject.toml
+# maps it), so a wheel carries the configs and records: found through importlib.resources either way.
+HYPERPARAMS_DIR = Path(str(resources.files("zoo.hyperparams")))
+# A folder of the user's own ``<algo>.yml`` files, laid out as hyperparams/: a block there for a task adds
+# a config the suite lacks or replaces the shipped one, without editing the install (zoo train --config-dir).
+CONFIG_DIR_ENV = "ZOO_CONFIG_DIR"
 # Configs not yet run on this suite (RL Zoo's or CleanRL's settings, adapted): they train, with a note
 # saying so; a config moves up to hyperparams/ with its validation record (hyperparams/records/).
 UNVALIDATED = "unvalidated"
@@ -30,10 +37,27 @@ def config_path(algo: str, directory: Path = HYPERPARAMS_DIR) -> Path:
     return directory / f"{algo}.yml"
 
 
+def user_dir() -> Path | None:
+    """The user's config folder named by ``$ZOO_CONFIG_DIR`` (``zoo train --config-dir`` sets it), or None."""
+    named = os.environ.get(CONFIG_DIR_ENV)
+    if not named:
+        return None
+    folder = Path(named).expanduser()
+    if not folder.is_dir():
+        raise ZooError(f"{CONFIG_DIR_ENV}={named}: no such folder; create it with <algo>.yml files, or unset it")
+    return folder
+
+
 def find_blocks(task: str, algo: str, directory: Path = HYPERPARAMS_DIR) -> tuple[Path, Any]:
-    """The file that holds ``task``'s block for ``algo`` and its blocks, each file read once:
-    ``<algo>.yml`` (validated), else ``unvalidated/<algo>.yml`` if that has it, else ``<algo>.yml``
-    (for the error message) with its blocks, ``{}`` when it does not exist."""
+    """The file that holds ``task``'s block for ``algo`` and its blocks, each file read once: the
+    user's ``$ZOO_CONFIG_DIR/<algo>.yml`` if it has one (shipped configs only), else ``<algo>.yml``
+    (validated), else ``unvalidated/<algo>.yml`` if that has it, else ``<algo>.yml`` (for the error
+    message) with its blocks, ``{}`` when it does not exist."""
+    own = user_dir() if directory == HYPERPARAMS_DIR else None
+    if own is not None and (mine := config_path(algo, own)).is_file():
+        blocks = read_yaml(mine)
+        if isinstance(blocks, dict) and task in blocks:
+            return mine, blocks
     path = config_path(algo, directory)
     blocks = read_yaml(path) if path.is_file() else {}
     if isinstance(blocks, dict) and task in blocks:
@@ -71,6 +95,11 @@ def tasks_with_config(directory: Path = HYPERPARAMS_DIR, unvalidated: bool = Tru
     for path in [p for folder in folders for p in sorted(folder.glob("*.yml"))]:
         for task in read_yaml(path) or {}:
             found.setdefault(task, []).append(path.stem)
+    own = user_dir() if unvalidated and directory == HYPERPARAMS_DIR else None
+    for path in sorted(own.glob("*.yml")) if own is not None else ():
+        for task in read_yaml(path) or {}:
+            if path.stem not in found.setdefault(task, []):  # the user's block for a shipped config replaces it
+                found[task].append(path.stem)
     return found
 
 

@@ -55,8 +55,9 @@ PACKAGES = ("robot-zoo", "stable-baselines3", "sb3-contrib", "torch", "gymnasium
 
 @contextlib.contextmanager
 def atomic_path(path: Path) -> Iterator[Path]:
-    """Yield a temporary sibling of ``path``; on success rename it over ``path``, else remove it."""
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    """Yield a temporary sibling of ``path``; on success rename it over ``path``, else remove it. The
+    temporary keeps ``path``'s suffix last, for writers that pick their format by it (imageio)."""
+    tmp = path.with_name(f".{path.stem}.tmp{os.getpid()}{path.suffix}")
     try:
         yield tmp
         os.replace(tmp, path)

@@ -17,6 +17,7 @@ from optuna.storages import (
 )
 from optuna.storages.journal import JournalFileBackend
 
+from tasks.extras import need
 from zoo.errors import ZooError
 
 DB_SCHEMES = ("sqlite", "postgresql", "mysql")
@@ -55,6 +56,8 @@ def open_storage(url: str | None, study_dir: Path, heartbeat: int = 60) -> BaseS
                        f"postgresql+psycopg://user:pw@host/db, sqlite:///study.db or runs/tune/x.log")
     import sqlalchemy.exc
 
+    if url.startswith("postgresql+psycopg"):
+        need("psycopg", "PostgreSQL studies")
     try:
         return RDBStorage(url, heartbeat_interval=heartbeat, grace_period=2 * heartbeat,
                           heartbeat_stale_trial_callback=RetryHeartbeatStaleTrialCallback(max_retry=3),
