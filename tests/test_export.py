@@ -92,6 +92,12 @@ def test_parity_check_refuses_a_policy_that_acts_otherwise() -> None:
         _check_parity(expected + 1e-3, expected, box, Path("p.onnx"))
     with pytest.raises(ZooError, match="another action than the run's on 1 of 4 observations"):
         _check_parity(np.array([0, 1, 1, 0]), np.array([0, 1, 1, 1]), spaces.Discrete(2), Path("p.onnx"))
+    # a disagreement where the run's two best actions tie to float precision is no disagreement ...
+    tie = np.array([0.5, 0.5, 0.5, 1e-6])
+    assert _check_parity(np.array([0, 1, 1, 0]), np.array([0, 1, 1, 1]), spaces.Discrete(2), Path("p.onnx"), tie) == 0
+    # ... and one where they do not tie still is
+    with pytest.raises(ZooError, match="on 1 of 4 observations"):
+        _check_parity(np.array([1, 1, 1, 1]), np.array([0, 1, 1, 1]), spaces.Discrete(2), Path("p.onnx"), tie)
 
 
 def test_export_bad_input_is_one_line(trained: dict[str, Path], tmp_path: Path) -> None:

@@ -19,6 +19,13 @@ if TYPE_CHECKING:  # the CLI imports what a command needs only when it runs
 EXIT_USAGE = 2
 
 
+def need(module: str, what: str) -> None:
+    """An optional package a command needs, or one line naming its extra (``tasks.extras``)."""
+    from tasks.extras import need as import_or_explain
+
+    import_or_explain(module, what)
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse with one-line errors: `zoo train: error: ... (see zoo train --help)`."""
 
@@ -64,8 +71,29 @@ def non_negative_int(text: str) -> int:
     return value
 
 
+def _config_dir(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--config-dir", type=Path, metavar="DIR",
+                        help="a folder of your own <algo>.yml files, laid out as hyperparams/: a task's block there "
+                             "adds a config or replaces the shipped one (default: $ZOO_CONFIG_DIR, if set)")
+
+
+def _pretrained(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--pretrained", metavar="TASK[/ALGO]",
+                        help="use a trained policy shipped with the suite instead of a run folder (see zoo policies)")
+
+
+def _run(args: argparse.Namespace) -> Path:
+    """The run folder a command works on: the one given, or a shipped policy's working copy."""
+    from zoo.pretrained import resolve_run
+
+    return resolve_run(args.run, args.pretrained)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="zoo", description="Train, evaluate and list robot-control tasks with SB3.")
+    from zoo import __version__
+
+    parser = _Parser(prog="zoo", description="Train, evaluate, tune, see and deploy robot-control policies with SB3.")
+    parser.add_argument("--version", action="version", version=f"robot-zoo {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     p = sub.add_parser("train", help="train a task with its tuned config; prints the run folder last")
@@ -82,6 +110,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--config", type=Path, metavar="FILE",
                    help="read the task's block from this YAML file (e.g. one written by zoo tune --export) "
                         "instead of hyperparams/<algo>.yml")
+    _config_dir(p)
     p.add_argument("--record-every", type=non_negative_int, metavar="N",
                    help="record one evaluation episode to <run>/rollouts/ every N steps (0: never; "
                         "default: the config's record_every, 0)")
@@ -89,10 +118,17 @@ def build_parser() -> argparse.ArgumentParser:
                    help="where the networks train (default: the config's device, auto: CUDA when present)")
     p.add_argument("--backend", choices=("sb3", "sbx"),
                    help="sb3 (torch) or sbx (JAX) (default: the config's backend)")
+    start = p.add_mutually_exclusive_group()
+    start.add_argument("--init-from", type=Path, metavar="RUN",
+                       help="start from this run's weights and normalisation (same task, algorithm and "
+                            "networks): fine-tuning, with fresh step counters and an empty replay buffer")
+    start.add_argument("--init-from-pretrained", action="store_true",
+                       help="start from the shipped trained policy of TASK and --algo (zoo policies)")
     p.add_argument("--quiet", action="store_true", help="no progress bar and no evaluation lines")
 
-    p = sub.add_parser("eval", help="evaluate a run's saved model on fresh episodes")
-    p.add_argument("run", type=Path, help="run folder printed by `zoo train`")
+    p = sub.add_parser("eval", help="evaluate a run's (or a shipped policy's) saved model on fresh episodes")
+    p.add_argument("run", type=Path, nargs="?", help="run folder printed by `zoo train`")
+    _pretrained(p)
     p.add_argument("--episodes", type=positive_int, default=10, help="episodes (default 10)")
     p.add_argument("--best", action="store_true", help="evaluate best_model.zip instead of model.zip")
     p.add_argument("--seed", type=non_negative_int, help="evaluation seed (default: run seed + 20000)")
@@ -105,7 +141,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--refresh", action="store_true", help="rebuild every env for its spaces, not the cache")
 
     p = sub.add_parser("record", help="roll a run's policy out into a Rerun .rrd file (no display needed)")
-    p.add_argument("run", type=Path, help="run folder printed by `zoo train`")
+    p.add_argument("run", type=Path, nargs="?", help="run folder printed by `zoo train`")
+    _pretrained(p)
     p.add_argument("--episodes", type=positive_int, default=3, help="episodes (default 3)")
     p.add_argument("--out", type=Path, help="the .rrd file (default: <run>/rollouts/<stamp>-<N>ep.rrd)")
     p.add_argument("--size", type=_size, default=(160, 120), metavar="WxH",
@@ -114,6 +151,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("replay", help="open recordings in the Rerun viewer (web on 127.0.0.1 when headless)")
     p.add_argument("run", type=Path, nargs="?", help="run folder: opens every recording in rollouts/")
     p.add_argument("--file", type=Path, help="one .rrd file instead of a run folder")
+    p.add_argument("--pretrained", metavar="TASK[/ALGO]",
+                   help="a shipped trained policy (see zoo policies): records 3 episodes first if it has none")
     view = p.add_mutually_exclusive_group()
     view.add_argument("--web", action="store_true", default=None,
                       help="serve the web viewer (the default when there is no display)")
@@ -123,12 +162,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--grpc-port", type=positive_int, default=9876, help="data port (default 9876)")
 
     p = sub.add_parser("show", help="save a PNG of a run: learning curve, and value + policy on grid worlds")
-    p.add_argument("run", type=Path, help="run folder printed by `zoo train`")
+    p.add_argument("run", type=Path, nargs="?", help="run folder printed by `zoo train`")
+    _pretrained(p)
     p.add_argument("--out", type=Path, help="the .png (default <run>/show.png)")
 
     p = sub.add_parser("export", help="the deterministic policy as ONNX (normalisation folded in), checked "
                                       "against the run's own on real rollouts")
-    p.add_argument("run", type=Path, help="run folder")
+    p.add_argument("run", type=Path, nargs="?", help="run folder")
+    _pretrained(p)
     p.add_argument("--out", type=Path, help="the .onnx file (default <run>/policy.onnx); a .json goes beside it")
     p.add_argument("--best", action="store_true", help="export best_model.zip instead of model.zip")
     p.add_argument("--steps", type=positive_int, default=2000,
@@ -136,8 +177,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("robustness", help="evaluate a run's policy over a sweep of physics values "
                                           "(robustness.csv and .png)")
-    p.add_argument("run", type=Path, nargs="+", help="run folder; several (of one task) are swept on the same "
+    p.add_argument("run", type=Path, nargs="*", help="run folder; several (of one task) are swept on the same "
                                                      "grid and drawn together, e.g. with and without randomize")
+    _pretrained(p)
     p.add_argument("--vary", action="append", required=True, metavar="PARAM[@NAMES]=LOW:HIGH",
                    help="a factor range of mass, friction, damping, actuator_gain or gravity, optionally only "
                         "for elements named like NAMES (fnmatch), e.g. mass@object0=0.5:2; repeat for more")
@@ -147,6 +189,18 @@ def build_parser() -> argparse.ArgumentParser:
                                              "(one run only)")
     p.add_argument("--out", type=Path, help="with several runs, where their comparison goes "
                                             "(default ./robustness-compare.png)")
+
+    p = sub.add_parser("video", help="film a run's (or a shipped policy's) fresh episodes to an MP4 (or a GIF)")
+    p.add_argument("run", type=Path, nargs="?", help="run folder printed by `zoo train`")
+    _pretrained(p)
+    p.add_argument("--out", type=Path, help="the .mp4 file (default <run>/video.mp4), or a .gif for a short "
+                                              "looping clip")
+    p.add_argument("--episodes", type=positive_int, default=3, help="episodes (default 3)")
+    p.add_argument("--size", type=_size, default=(480, 360), metavar="WxH",
+                   help="frame size of MuJoCo tasks (default 480x360; Atari films its 160x210 screen)")
+    p.add_argument("--seed", type=non_negative_int, help="first episode's seed (default: zoo eval's, run seed + 20000)")
+
+    p = sub.add_parser("policies", help="list the trained policies shipped with the suite, with their numbers")
 
     p = sub.add_parser("convert", help="make a run folder from before safe loading load as data (unpickles: "
                                        "only on files you trust)")
@@ -183,6 +237,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--heartbeat", type=positive_int, default=60,
                    help="database heartbeat seconds; a silent worker's trial is retried after 2x this")
     p.add_argument("--sampler-seed", type=non_negative_int, help="seed of the TPE sampler")
+    _config_dir(p)
     p.add_argument("--runs-dir", type=Path, default=Path("runs"), help="root of runs/tune/<study>/")
     p.add_argument("--export", metavar="RUN_OR_STUDY",
                    help="write the best trial (or a run's) config as a hyperparams block, then exit")
@@ -202,8 +257,8 @@ def _train(args: argparse.Namespace) -> int:
     from zoo.train import resume, train
 
     if args.resume is not None:
-        extra = [f for f in ("task", "algo", "steps", "config", "record_every", "device", "backend")
-                 if getattr(args, f)]
+        extra = [f for f in ("task", "algo", "steps", "config", "record_every", "device", "backend", "init_from",
+                             "init_from_pretrained") if getattr(args, f)]
         if extra or args.overrides:
             raise ZooError(f"--resume continues a run as it was configured; drop {', '.join(extra) or '--set'}")
         return _report(resume(args.resume, quiet=args.quiet, command=["zoo", *args.argv]))
@@ -211,8 +266,13 @@ def _train(args: argparse.Namespace) -> int:
         raise ZooError("give a TASK to train (see zoo tasks), or --resume RUN")
     overrides = args.overrides + ([f"record_every={args.record_every}"] if args.record_every is not None else [])
     overrides += [f"{key}={getattr(args, key)}" for key in ("device", "backend") if getattr(args, key)]
+    init = args.init_from
+    if args.init_from_pretrained:
+        from zoo.pretrained import find, working_copy
+
+        init = working_copy(find(f"{args.task}/{args.algo}" if args.algo else args.task))
     return _report(train(args.task, args.algo, args.steps, args.seed, args.runs_dir, overrides,
-                         quiet=args.quiet, command=["zoo", *args.argv], config_file=args.config))
+                         quiet=args.quiet, command=["zoo", *args.argv], config_file=args.config, init_from=init))
 
 
 def _report(result: TrainResult) -> int:
@@ -236,11 +296,12 @@ def _eval(args: argparse.Namespace) -> int:
     if args.onnx is not None:
         if args.stochastic:
             raise ZooError("--onnx holds the deterministic policy, with no actions to sample; leave out --stochastic")
+        need("onnxruntime", "zoo eval --onnx")
         from zoo.export import evaluate_onnx
 
-        result = evaluate_onnx(args.run, args.onnx, args.episodes, args.seed)
+        result = evaluate_onnx(_run(args), args.onnx, args.episodes, args.seed)
     else:
-        result = evaluate_run(args.run, args.episodes, runs.BEST_MODEL if args.best else runs.MODEL, args.seed,
+        result = evaluate_run(_run(args), args.episodes, runs.BEST_MODEL if args.best else runs.MODEL, args.seed,
                               deterministic=not args.stochastic)
     print(result.line() + (" (actions sampled from the policy)" if args.stochastic else ""))
     if kinds := result.goal_line():
@@ -256,9 +317,10 @@ def _tasks(args: argparse.Namespace) -> int:
 
 
 def _record(args: argparse.Namespace) -> int:
+    need("rerun", "zoo record")
     from zoo.record import record_run
 
-    rollout = record_run(args.run, args.episodes, args.out, args.size)
+    rollout = record_run(_run(args), args.episodes, args.out, args.size)
     line = ", ".join(f"{r:.2f}" for r in rollout.returns)
     print(f"recorded {len(rollout.returns)} episode(s), {rollout.steps} steps, true returns {line}")
     print(rollout.path)
@@ -267,10 +329,21 @@ def _record(args: argparse.Namespace) -> int:
 
 def _replay(args: argparse.Namespace) -> int:
     from zoo.errors import ZooError
+
+    need("rerun", "zoo replay")
+    need("rerun_cli", "zoo replay")
     from zoo.replay import recordings_of, replay
 
-    if (args.run is None) == (args.file is None):
-        raise ZooError("give a run folder or --file FILE.rrd, not both")
+    if sum(x is not None for x in (args.run, args.file, args.pretrained)) != 1:
+        raise ZooError("give one of a run folder, --file FILE.rrd or --pretrained TASK[/ALGO]")
+    if args.pretrained is not None:
+        run = _run(args)
+        if not list((run / "rollouts").glob("*.rrd")):
+            from zoo.record import record_run
+
+            print(f"recording 3 episodes of {args.pretrained} into {run / 'rollouts'}", file=sys.stderr, flush=True)
+            record_run(run, 3)
+        args.run = run
     files = [args.file] if args.file else recordings_of(args.run)
     return replay(files, args.web, args.host, args.port, args.grpc_port)
 
@@ -278,14 +351,16 @@ def _replay(args: argparse.Namespace) -> int:
 def _show(args: argparse.Namespace) -> int:
     from zoo.show import show
 
-    print(show(args.run, args.out))
+    print(show(_run(args), args.out))
     return 0
 
 
 def _export(args: argparse.Namespace) -> int:
+    need("onnx", "zoo export")
+    need("onnxruntime", "zoo export")
     from zoo.export import export
 
-    done = export(args.run, args.out, args.best, args.steps)
+    done = export(_run(args), args.out, args.best, args.steps)
     print(f"parity: {done.observations} observations from rollouts, largest action difference "
           f"{done.max_diff:.1e} of the action range")
     print(done.meta)
@@ -294,9 +369,21 @@ def _export(args: argparse.Namespace) -> int:
 
 
 def _robustness(args: argparse.Namespace) -> int:
+    if args.onnx is not None:
+        need("onnxruntime", "zoo robustness --onnx")
     from zoo.robustness import COMPARE_PNG, check_comparable, compare, parse_vary, robustness
 
     varies = [parse_vary(v) for v in args.vary]
+    if args.pretrained is not None:
+        if args.run:
+            from zoo.errors import ZooError
+
+            raise ZooError("give run folders or --pretrained TASK[/ALGO], not both")
+        args.run = [_run(args)]
+    elif not args.run:
+        from zoo.errors import ZooError
+
+        raise ZooError("give at least one run folder, or --pretrained TASK[/ALGO] (see zoo policies)")
     out = args.out or Path(COMPARE_PNG)
     sweeps = []
     for spec in check_comparable(args.run, args.onnx, out):
@@ -307,6 +394,36 @@ def _robustness(args: argparse.Namespace) -> int:
         print(compare(sweeps, varies, out))
     for sweep in sweeps:
         print("\n".join(sweep.summary(varies)))
+    return 0
+
+
+def _video(args: argparse.Namespace) -> int:
+    from zoo.video import video
+
+    film = video(_run(args), args.out, args.episodes, args.size, args.seed)
+    returns = ", ".join(f"{r:.1f}" for r in film.returns)
+    success = f", success {sum(film.successes) / len(film.successes):.2f}" if film.successes else ""
+    print(f"filmed {len(film.returns)} episode(s), {film.frames} frames at {film.fps} fps, true returns {returns}{success}")
+    print(film.path)
+    return 0
+
+
+def _policies(args: argparse.Namespace) -> int:
+    from zoo.pretrained import available, describe_record, missing
+
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table("policy", "seed", "steps", "fresh result (held-out episodes)", "its record", "size",
+                  box=None, pad_edge=False)
+    for policy in available():
+        m = policy.manifest
+        table.add_row(policy.name, str(m["seed"]), f"{m['steps']:,d}", policy.result(),
+                      describe_record(m["task"], m["algo"]), f"{policy.size() / 1e6:.1f} MB")
+    Console(width=200, no_color=True).print(table)
+    if todo := missing():
+        print(f"not shipped yet ({len(todo)}; train one with zoo train TASK): {', '.join(todo)}")
+    print("use one with: zoo eval --pretrained TASK[/ALGO] (also record, replay, video, export, show, robustness)")
     return 0
 
 
@@ -379,13 +496,15 @@ def _tune(args: argparse.Namespace) -> int:
 
 
 def _dashboard(args: argparse.Namespace) -> int:
+    need("optuna_dashboard", "zoo dashboard")
     from zoo.dashboard import serve
 
     return serve(args.study, args.storage, args.host, args.port)
 
 
 COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "record": _record, "replay": _replay, "show": _show,
-            "export": _export, "robustness": _robustness, "convert": _convert, "tune": _tune, "dashboard": _dashboard}
+            "export": _export, "robustness": _robustness, "video": _video, "policies": _policies, "convert": _convert,
+            "tune": _tune, "dashboard": _dashboard}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -398,6 +517,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     signal.signal(signal.SIGTERM, signal.default_int_handler)
     args = build_parser().parse_args(argv)
     args.argv = list(argv) if argv is not None else sys.argv[1:]  # command.txt: what reproduces the run
+    if getattr(args, "config_dir", None) is not None:  # read by zoo.config, here and in any worker it starts
+        import os
+
+        os.environ["ZOO_CONFIG_DIR"] = str(args.config_dir.resolve())
     from zoo.errors import KNOWN_ERRORS
 
     try:

@@ -11,8 +11,10 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.vec_env import VecEnv
 
+import tasks
 from zoo import runs, weights
 from zoo.algos import get_algo
+from zoo.envs import make_vec_env
 from zoo.errors import ZooError
 from zoo.model import build_model
 from zoo.results import EvalResult
@@ -50,6 +52,13 @@ def load_model(spec: runs.RunSpec, env: VecEnv, which: str = runs.MODEL, device:
         warnings.simplefilter("ignore", UserWarning)
         # no seed: SB3 would reseed ``env`` with it, replacing the fresh episodes the caller chose
         model = build_model(algo, spec.hyperparams, env, None, device)
+    put_weights(model, spec, which, run)
+    return model
+
+
+def put_weights(model: BaseAlgorithm, spec: runs.RunSpec, which: str = runs.MODEL, run: Path | None = None) -> None:
+    """Load the run's saved ``which`` into ``model``, built from a config of the same networks."""
+    path = spec.path / which
     try:
         weights.load_weights(model, path, run or spec.path)
     except weights.Unsafe:
@@ -58,4 +67,14 @@ def load_model(spec: runs.RunSpec, env: VecEnv, which: str = runs.MODEL, device:
         raise ZooError(f"{path} could not be loaded ({type(exc).__name__}: {str(exc).splitlines()[0][:120]}); "
                        f"the file is corrupt or not the {spec.algo} model its config.yml describes: "
                        f"retrain or pick another run") from None
-    return model
+
+
+def load_for_rollout(spec: runs.RunSpec, which: Path, stats: Path | None) -> BaseAlgorithm:
+    """The model file ``which`` of the run (its ``model.zip`` or a snapshot), built against a throw-away
+    evaluation env of the task with the statistics ``stats``, for code that steps envs of its own."""
+    probe = make_vec_env(tasks.get(spec.task), spec.hyperparams, spec.seed, n_envs=1, training=False,
+                         stats=stats)
+    try:
+        return load_model(spec, env=probe, which=str(which.relative_to(spec.path)))
+    finally:
+        probe.close()

@@ -33,6 +33,7 @@ from zoo.evaluate import load_model
 
 OPSET = 17
 TOLERANCE = 1e-4  # of the action range; float32 reductions differ between torch and onnxruntime by ~1e-6
+TIE = 1e-4  # discrete actions whose scores are closer than this may come out either way (float32 sums)
 PARITY_STEPS = 2000
 ACTIVATIONS = {"relu": nn.ReLU, "tanh": nn.Tanh, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU, "gelu": nn.GELU,
                "silu": nn.SiLU}
@@ -133,15 +134,37 @@ class Deployed(nn.Module):
 def _observations(model: BaseAlgorithm, env: VecEnv, steps: int) -> tuple[list[Any], np.ndarray]:
     """Raw observations of real rollouts (the policy acting, with its own exploration noise so the
     states are varied) and the deterministic actions SB3's ``predict`` gives for each."""
-    raw, actions = [], []
+    raw, actions, margins = [], [], []
+    discrete = isinstance(model.action_space, spaces.Discrete)
     obs = env.reset()
     for _ in range(steps):
         original = env.get_original_obs() if isinstance(env, VecNormalize) else obs
         raw.append(original)
         actions.append(model.predict(obs, deterministic=True)[0])
+        if discrete:
+            margins.append(_margin(model, obs))
         step_action = model.predict(obs, deterministic=False)[0]
         obs, *_ = env.step(step_action)
-    return raw, np.concatenate(actions)
+    return raw, np.concatenate(actions), np.concatenate(margins) if margins else None
+
+
+def _margin(model: BaseAlgorithm, obs: Any) -> np.ndarray:
+    """How far a discrete policy's best action scores above its runner-up (Q-values, quantile means
+    or logits), per observation: where the two tie to float precision, the ONNX runtime's arithmetic
+    may pick the other one, and that is no disagreement. Unknown policies: infinite (exact match)."""
+    try:
+        with torch.no_grad():
+            tensor, _ = model.policy.obs_to_tensor(obs)
+            if hasattr(model.policy, "q_net"):
+                scores = model.policy.q_net(tensor)
+            elif hasattr(model.policy, "quantile_net"):
+                scores = model.policy.quantile_net(tensor).mean(dim=1)
+            else:
+                scores = model.policy.get_distribution(tensor).distribution.logits
+            top = torch.topk(scores, 2, dim=-1).values
+            return (top[..., 0] - top[..., 1]).cpu().numpy().reshape(-1)
+    except Exception:  # SBX (JAX) or a policy without these heads
+        return np.full(np.asarray(model.predict(obs, deterministic=True)[0]).size, np.inf)
 
 
 def _feeds(raw: list[Any], keys: list[str] | None) -> dict[str, np.ndarray]:
@@ -170,7 +193,7 @@ def export(run: Path, out: Path | None = None, best: bool = False, steps: int = 
         activation = spec.hyperparams.policy_kwargs.activation_fn or ("relu" if weights.is_jax(model) else "")
         venv = env if isinstance(env, VecNormalize) else None
         module = Deployed(model, venv, env.observation_space, activation).train(False)  # inference mode
-        raw, expected = _observations(model, env, steps)
+        raw, expected, margins = _observations(model, env, steps)
     finally:
         env.close()
     keys = module.keys
@@ -183,7 +206,7 @@ def export(run: Path, out: Path | None = None, best: bool = False, steps: int = 
                           dynamic_axes={n: {0: "batch"} for n in [*names, "action"]}, opset_version=OPSET,
                           dynamo=False)  # the TorchScript tracer: torch.export needs dynamic_shapes per input
         got = run_onnx(tmp, feeds)
-        max_diff = _check_parity(got, expected, model.action_space, out)
+        max_diff = _check_parity(got, expected, model.action_space, out, margins)
     meta = out.with_suffix(".json")
     with runs.atomic_path(meta) as tmp:
         tmp.write_text(json.dumps(_meta(spec, which, model, feeds, names, max_diff, len(expected)), indent=2) + "\n")
@@ -194,9 +217,13 @@ def run_onnx(path: Path, feeds: dict[str, np.ndarray]) -> np.ndarray:
     return OnnxPolicy(path).session.run(["action"], feeds)[0]
 
 
-def _check_parity(got: np.ndarray, expected: np.ndarray, space: spaces.Space, out: Path) -> float:
+def _check_parity(got: np.ndarray, expected: np.ndarray, space: spaces.Space, out: Path,
+                  margins: np.ndarray | None = None) -> float:
     if isinstance(space, spaces.Discrete):
-        wrong = int(np.sum(got.reshape(-1) != expected.reshape(-1)))
+        differ = got.reshape(-1) != expected.reshape(-1)
+        if margins is not None and margins.size == differ.size:
+            differ &= margins.reshape(-1) > TIE
+        wrong = int(np.sum(differ))
         if wrong:
             raise ZooError(f"{out}: the ONNX policy chose another action than the run's on {wrong} of "
                            f"{len(expected)} observations; not written")

@@ -29,7 +29,7 @@ from tasks._gym import fast_offscreen
 from zoo import runs, weights
 from zoo.envs import make_vec_env
 from zoo.errors import ZooError
-from zoo.evaluate import load_model
+from zoo.evaluate import load_for_rollout
 from zoo.scene import log_poses, log_static, mujoco_handles
 
 APP_ID = "robot-zoo"
@@ -148,21 +148,12 @@ def record_episodes(model, task_name: str, hp, path: Path, episodes: int, seed: 
     return Rollout(path=path, returns=returns, successes=successes, steps=steps, log_seconds=log_seconds)
 
 
-def _load(spec: runs.RunSpec, which: Path, stats: Path | None):
-    probe = make_vec_env(tasks.get(spec.task), spec.hyperparams, spec.seed, n_envs=1, training=False,
-                         stats=stats)
-    try:
-        return load_model(spec, env=probe, which=str(which.relative_to(spec.path)))
-    finally:
-        probe.close()
-
-
 def record_run(run: Path, episodes: int, out: Path | None = None,
                size: tuple[int, int] = DEFAULT_SIZE) -> Rollout:
     """``zoo record``: roll a saved run's policy out into ``<run>/rollouts/<name>.rrd``."""
     spec = runs.load_run(run)
     stats = runs.stats_for(spec)
-    model = _load(spec, run / runs.MODEL, stats)
+    model = load_for_rollout(spec, run / runs.MODEL, stats)
     if out is None:
         (run / "rollouts").mkdir(exist_ok=True)
         out = run / "rollouts" / f"{time.strftime('%Y%m%d-%H%M%S')}-{episodes}ep.rrd"
@@ -244,7 +235,7 @@ def _record_snapshot(argv: list[str]) -> None:
     stats = Path(argv[5]) if len(argv) > 5 else None
     try:
         spec = runs.load_run(run)
-        model = _load(spec, snapshot, stats)
+        model = load_for_rollout(spec, snapshot, stats)
         record_episodes(model, spec.task, spec.hyperparams, out, 1, seed, stats, train_step=train_step)
     finally:
         snapshot.unlink(missing_ok=True)

@@ -57,6 +57,9 @@ def _say_what_to_expect(task: str, algo: str, cfg: config.Config, quiet: bool) -
             print(f"note: the {algo} config for {task} is not validated yet (hyperparams/"
                   f"{config.UNVALIDATED}/{algo}.yml): it has no record of a run on this suite",
                   file=sys.stderr)
+        else:
+            print(f"note: the {algo} config for {task} comes from your {cfg.source} "
+                  f"(${config.CONFIG_DIR_ENV}): no validation record applies to it", file=sys.stderr)
         return
     record = records.read(task, algo)
     line = records.expectation(record, runs.resolved(cfg.hyperparams)) if record else None
@@ -67,7 +70,8 @@ def _say_what_to_expect(task: str, algo: str, cfg: config.Config, quiet: bool) -
 def train(task_name: str, algo_name: str | None = None, steps: int | None = None, seed: int = 0,
           runs_dir: Path = Path("runs"), overrides: Sequence[str] = (), quiet: bool = False,
           command: Sequence[str] | None = None, config_file: Path | None = None,
-          resolved: config.Config | None = None, on_eval: OnEval | None = None) -> TrainResult:
+          resolved: config.Config | None = None, on_eval: OnEval | None = None,
+          init_from: Path | None = None) -> TrainResult:
     """Train ``task_name`` with its tuned config and write a complete run folder.
 
     Everything that can be wrong with the request is checked before the run folder is created.
@@ -78,6 +82,8 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     :param resolved: the config, already read and resolved (a tuning trial's): nothing is read.
     :param on_eval: called after every periodic evaluation with the result and the step; an
         exception it raises (``optuna.TrialPruned``) stops training and propagates.
+    :param init_from: a run folder (of the same task and algorithm, with networks of the same shapes)
+        whose weights and normalisation statistics the new run starts from.
     """
     started = timing.run_started()
     task = tasks.get(task_name)
@@ -94,14 +100,30 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     if stop is not None and stop.steps is not None and stop.steps >= hp.n_timesteps:
         raise ZooError(f"stop_when.steps ({stop.steps:,d}) must be below n_timesteps ({hp.n_timesteps:,d}), "
                        f"whose schedules it cuts short; to train {stop.steps:,d} steps, set --steps instead")
+    init = _init_spec(init_from, task.name, algo.name, hp) if init_from is not None else None
     _say_what_to_expect(task.name, algo.name, cfg, quiet or resolved is not None or config_file is not None)
-    with learner(algo).prepare(task, algo, hp, seed) as job:
+    with learner(algo).prepare(task, algo, hp, seed, init) as job:
         spec = runs.RunSpec(runs.new_run_dir(runs_dir, task.name, algo.name, seed), task.name, algo.name,
                             seed, hp)
         if command is None:
             command = train_command(task.name, algo.name, seed, runs_dir, steps, overrides, config_file)
         runs.write_run(spec, command, job.device, job.backend)
         return _said_if_solved(job.learn(spec, quiet, on_eval, timing.Phases(started)), hp.n_timesteps, quiet)
+
+
+def _init_spec(run: Path, task: str, algo: str, hp: object) -> runs.RunSpec:
+    """The run a fine-tuning run starts from, checked against the new run's task, algorithm and
+    normalisation before anything is built."""
+    spec = runs.load_run(run)
+    if (spec.task, spec.algo) != (task, algo):
+        raise ZooError(f"--init-from {run}: a {spec.task} {spec.algo} run; the new run trains {task} {algo}")
+    if not (run / runs.MODEL).is_file():
+        raise ZooError(f"--init-from {run}: no {runs.MODEL} to start from")
+    normalized = getattr(spec.hyperparams, "normalize", None)
+    if bool(normalized) != bool(getattr(hp, "normalize", None)):
+        raise ZooError(f"--init-from {run}: its policy was trained {'with' if normalized else 'without'}"
+                       f" observation normalisation and the new config differs; set normalize as it had")
+    return spec
 
 
 def _said_if_solved(result: TrainResult, budget: int, quiet: bool) -> TrainResult:

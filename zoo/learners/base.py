@@ -31,8 +31,10 @@ class Job(Protocol):
 class Learner(Protocol):
     """What ``zoo.learners.sb3`` and ``zoo.learners.tabular`` provide, as module functions."""
 
-    def prepare(self, task: Task, algo: Algo, hp: Any, seed: int) -> AbstractContextManager[Job]:
-        """Build everything a new run needs, checking it all, and release it afterwards."""
+    def prepare(self, task: Task, algo: Algo, hp: Any, seed: int,
+                init: RunSpec | None = None) -> AbstractContextManager[Job]:
+        """Build everything a new run needs, checking it all, and release it afterwards; from the
+        weights of the run ``init`` when given (fine-tuning)."""
 
     def resume(self, spec: RunSpec) -> AbstractContextManager[Job]:
         """Rebuild an interrupted run from its folder, at its latest checkpoint."""

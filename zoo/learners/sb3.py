@@ -22,7 +22,7 @@ from zoo.callbacks import (Checkpoint, DivergenceGuard, Evaluation, Progress, Sh
 from zoo.envs import make_vec_env
 from zoo.errors import Diverged, ZooError
 from zoo.evaluate import evaluate as evaluate_model
-from zoo.evaluate import load_model
+from zoo.evaluate import load_model, put_weights
 from zoo.learners.base import OnEval
 from zoo.model import build_model, check_compatible
 from zoo.results import EvalResult, TrainResult
@@ -165,10 +165,17 @@ def _envs(task: Task, algo: Algo, hp: Hyperparams, seed: int, step: int = 0,
 
 
 @contextlib.contextmanager
-def prepare(task: Task, algo: Algo, hp: Hyperparams, seed: int) -> Iterator[Job]:
-    with _envs(task, algo, hp, seed) as (env, eval_env, device):
+def prepare(task: Task, algo: Algo, hp: Hyperparams, seed: int, init: runs.RunSpec | None = None) -> Iterator[Job]:
+    """A new run; from ``init``'s weights and normalisation statistics (which go on updating) when
+    given: a fine-tuning start, with step counters at zero and, off-policy, an empty replay buffer."""
+    stats = runs.stats_for(init) if init is not None else None
+    with _envs(task, algo, hp, seed, stats=stats) as (env, eval_env, device):
         check_compatible(task, hp, env)
-        yield Job(algo, hp, build_model(algo, hp, env, seed, device), eval_env, device)
+        model = build_model(algo, hp, env, seed, device)
+        if init is not None:
+            put_weights(model, init)
+            model.num_timesteps, model._n_updates = 0, 0
+        yield Job(algo, hp, model, eval_env, device)
 
 
 @contextlib.contextmanager

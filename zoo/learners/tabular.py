@@ -162,7 +162,9 @@ class _EpisodeReturns:
 
 
 @contextlib.contextmanager
-def prepare(task: Task, algo: Algo, hp: TabularHyperparams, seed: int) -> Iterator[Job]:
+def prepare(task: Task, algo: Algo, hp: TabularHyperparams, seed: int, init: runs.RunSpec | None = None) -> Iterator[Job]:
+    if init is not None:
+        raise ZooError(f"{algo.name} is tabular: it learns its table from scratch in seconds; train without --init-from")
     yield Job(task, algo, hp)
 
 

@@ -1,0 +1,102 @@
+"""Ship a finished run as the trained policy of its validated config: ``make ship RUN=<run folder>``.
+
+Copies the run's data-only files into ``policies/<task>.<algo>/``, exports the deterministic policy as
+ONNX (``zoo export``'s parity check included), evaluates it on fresh held-out episodes (seeds
+``zoo.pretrained.MANIFEST_SEED`` + the run's seed, which no record or ``zoo eval`` uses) and writes
+``manifest.yml`` with every file's SHA-256 and size. The run must train the record's config (the
+step count and time limits aside, as records compare configs); the folder is replaced whole.
+
+    python -m benchmarks.ship RUN [--episodes 50]
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+from zoo import pretrained, records, runs
+from zoo.errors import KNOWN_ERRORS, ZooError
+from zoo.export import export
+from zoo.train import evaluate_run
+
+ROOT = Path(__file__).resolve().parent.parent
+POLICIES = ROOT / "policies"
+
+
+def ship(run: Path, episodes: int) -> Path:
+    spec = runs.load_run(run)
+    status = runs.read_status(run)
+    if status.get("status") not in ("finished", "interrupted") or not (run / runs.MODEL).is_file():
+        raise ZooError(f"{run}: no finished model.zip to ship (status {status.get('status')!r})")
+    record = records.read(spec.task, spec.algo)
+    if record is None:
+        raise ZooError(f"{spec.task}/{spec.algo} has no validation record; ship policies of validated configs only")
+    data = runs.resolved(spec.hyperparams)
+    if records.comparable(record["config"]) != records.comparable({**data, "n_timesteps": record["config"]["n_timesteps"]}):
+        raise ZooError(f"{run} trained other settings than its record ({record['config_sha']}); retrain with the "
+                       f"shipped config")
+    target = POLICIES / f"{spec.task}.{spec.algo}"
+    # built beside the repository's folders, not inside policies/ (whose every file the wheel takes),
+    # then renamed into place: a failed ship leaves the shipped policy as it was
+    build = Path(tempfile.mkdtemp(prefix=f".ship-{target.name}-", dir=ROOT))
+    try:
+        _build(run, spec, status, record, build, episodes)
+    except BaseException:
+        shutil.rmtree(build, ignore_errors=True)
+        raise
+    build.chmod(0o755)  # mkdtemp's 0700 would travel into the wheel and checkouts
+    shutil.rmtree(target, ignore_errors=True)
+    build.rename(target)
+    return target
+
+
+def _build(run: Path, spec: runs.RunSpec, status: dict[str, Any], record: dict[str, Any], build: Path,
+           episodes: int) -> None:
+    for name in pretrained.FILES:
+        if (run / name).is_file() and name not in ("policy.onnx", "policy.json"):
+            shutil.copyfile(run / name, build / name)
+    done = export(build, build / "policy.onnx")
+    print(f"exported: parity over {done.observations} observations, largest difference {done.max_diff:.1e}")
+    started = time.monotonic()
+    result = evaluate_run(build, episodes, seed=spec.seed + pretrained.MANIFEST_SEED)
+    print(f"fresh: {result.line()} ({time.monotonic() - started:.0f} s)")
+    files = {name: {"bytes": (build / name).stat().st_size, "sha256": pretrained.sha256(build / name)}
+             for name in pretrained.FILES if (build / name).is_file()}
+    runs.write_yaml(build / pretrained.MANIFEST, {
+        "task": spec.task, "algo": spec.algo, "seed": spec.seed, "steps": int(status["steps"]),
+        "status": status.get("status"), **({"timed_out": status["timed_out"]} if status.get("timed_out") else {}),
+        "record": f"hyperparams/records/{spec.task}.{spec.algo}.yml", "config_sha": record["config_sha"],
+        "record_median_seed": pretrained.median_seed(record),
+        "fresh_evaluation": {
+            "episodes": episodes, "seeds": f"{pretrained.MANIFEST_SEED} + seed, one env, episodes in turn",
+            "deterministic": True, "mean_return": round(result.mean, 4), "std_return": round(result.std, 4),
+            "success_rate": round(result.success_rate, 4) if result.successes else None},
+        "trained_on": {**{k: (status.get("machine") or {}).get(k) for k in ("cpu", "cpus", "others_busy_cpus")},
+                       "seconds": (status.get("seconds") or {}).get("total")},
+        "shipped": time.strftime("%Y-%m-%d"),
+        "files": files,
+    })
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m benchmarks.ship", description=__doc__.splitlines()[0])
+    parser.add_argument("run", type=Path)
+    parser.add_argument("--episodes", type=int, default=50, help="fresh episodes for the manifest (default 50)")
+    args = parser.parse_args(argv)
+    try:
+        path = ship(args.run, args.episodes)
+    except KNOWN_ERRORS as exc:
+        print(f"ship: error: {exc}", file=sys.stderr)
+        return 1
+    size = sum(f.stat().st_size for f in path.iterdir())
+    print(f"{path} ({size / 1e6:.1f} MB)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

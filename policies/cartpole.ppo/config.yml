@@ -1,0 +1,30 @@
+task: cartpole
+algo: ppo
+seed: 1
+hyperparams:
+  n_timesteps: 100000
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: false
+  policy_kwargs: {}
+  env_kwargs: {}
+  noise_std: 0.1
+  vec_env: dummy
+  eval_freq: 10000
+  eval_episodes: 10
+  checkpoint_freq: 100000
+  checkpoint_minutes: 10.0
+  record_every: 0
+  device: auto
+  backend: sb3
+  stop_when:
+    mean_return: 500.0
+    evaluations: 2
+  learning_rate: 0.0026
+  n_steps: 64
+  batch_size: 128
+  n_epochs: 10
+  gamma: 0.983
+  gae_lambda: 0.965
+  clip_range: 0.2
+  ent_coef: 0.0

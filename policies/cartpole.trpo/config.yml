@@ -1,0 +1,26 @@
+task: cartpole
+algo: trpo
+seed: 1
+hyperparams:
+  n_timesteps: 100000
+  policy: MlpPolicy
+  n_envs: 2
+  normalize: false
+  policy_kwargs: {}
+  env_kwargs: {}
+  noise_std: 0.1
+  vec_env: dummy
+  eval_freq: 10000
+  eval_episodes: 10
+  checkpoint_freq: 100000
+  checkpoint_minutes: 10.0
+  record_every: 0
+  device: auto
+  backend: sb3
+  learning_rate: 0.001
+  n_steps: 512
+  batch_size: 512
+  gamma: 0.99
+  gae_lambda: 0.95
+  cg_max_steps: 15
+  n_critic_updates: 20

@@ -1,0 +1,29 @@
+task: inverted-pendulum
+algo: ppo
+seed: 1
+hyperparams:
+  n_timesteps: 200000
+  policy: MlpPolicy
+  n_envs: 4
+  normalize: true
+  policy_kwargs: {}
+  env_kwargs: {}
+  noise_std: 0.1
+  vec_env: dummy
+  eval_freq: 20000
+  eval_episodes: 10
+  checkpoint_freq: 100000
+  checkpoint_minutes: 10.0
+  record_every: 0
+  device: auto
+  backend: sb3
+  stop_when:
+    mean_return: 1000.0
+    evaluations: 3
+  learning_rate: lin_0.0003
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2

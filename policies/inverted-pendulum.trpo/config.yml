@@ -1,0 +1,21 @@
+task: inverted-pendulum
+algo: trpo
+seed: 1
+hyperparams:
+  n_timesteps: 100000
+  policy: MlpPolicy
+  n_envs: 2
+  normalize: true
+  policy_kwargs: {}
+  env_kwargs: {}
+  noise_std: 0.1
+  vec_env: dummy
+  eval_freq: 10000
+  eval_episodes: 10
+  checkpoint_freq: 100000
+  checkpoint_minutes: 10.0
+  record_every: 0
+  device: auto
+  backend: sb3
+  n_steps: 1024
+  batch_size: 128

@@ -1,0 +1,138 @@
+"""The shipped trained policies (policies/, zoo.pretrained): each reaches its manifest's number on
+fresh episodes no record, manifest or zoo eval used; files match their hashes; a changed or hostile
+file is refused in one line and runs no code; zoo video films what it says; fine-tuning starts from
+the shipped weights."""
+
+from __future__ import annotations
+
+import pickle
+import re
+import shutil
+import zipfile
+from pathlib import Path
+
+import pytest
+
+import tasks
+from tests.conftest import assert_one_line_error, run_zoo
+from tests.test_safe_loading import Payload
+from zoo import pretrained, records, runs
+from zoo.train import evaluate_run
+
+SHIPPED = pretrained.available()
+EPISODES = 20  # per re-evaluation; pixel tasks' episodes are thousands of steps, so fewer
+PIXEL_EPISODES = 5
+BUDGET_BYTES = 40_000_000
+
+
+def test_policies_ship_within_the_size_budget_with_records_of_their_configs() -> None:
+    assert SHIPPED, "no trained policy ships"
+    assert sum(p.size() for p in SHIPPED) <= BUDGET_BYTES
+    wanted = set(pretrained.wanted())
+    for policy in SHIPPED:
+        m = policy.manifest
+        assert (m["task"], m["algo"]) in wanted, f"{policy.name} ships without a record that shows learning"
+        record = records.read(m["task"], m["algo"])
+        assert m["config_sha"] == record["config_sha"], f"{policy.name}: its record's config changed since"
+        trained = runs.resolved(runs.load_run(policy.folder).hyperparams)
+        assert records.comparable({**trained, "n_timesteps": record["config"]["n_timesteps"]}) == \
+            records.comparable(record["config"]), f"{policy.name} trained other settings than its record"
+        assert m["seed"] == pretrained.median_seed(record) == m["record_median_seed"], policy.name
+        assert set(m["files"]) <= set(pretrained.FILES) and {"policy.onnx", runs.MODEL} <= set(m["files"])
+
+
+@pytest.mark.parametrize("policy", SHIPPED, ids=lambda p: p.name)
+def test_shipped_policy_reaches_its_manifest_on_other_fresh_episodes(policy: pretrained.Policy) -> None:
+    pretrained.verify(policy.folder, policy.manifest)
+    episodes = PIXEL_EPISODES if tasks.get(policy.manifest["task"]).frame_stack else EPISODES
+    result = evaluate_run(policy.folder, episodes, seed=policy.manifest["seed"] + pretrained.CHECK_SEED)
+    fresh, noise = policy.fresh, pretrained.noise(policy.manifest, episodes)
+    assert result.mean >= fresh["mean_return"] - noise["mean_return"], (result.line(), fresh, noise)
+    if fresh.get("success_rate") is not None:
+        assert result.success_rate >= fresh["success_rate"] - noise["success_rate"], (result.line(), fresh, noise)
+
+
+def _copy(tmp_path: Path, name: str = "cartpole.ppo") -> tuple[Path, Path]:
+    folder = tmp_path / "policies"
+    shutil.copytree(pretrained.POLICIES_DIR / name, folder / name)
+    return folder, folder / name
+
+
+def test_changed_policy_file_is_refused_in_one_line(tmp_path: Path) -> None:
+    folder, policy = _copy(tmp_path)
+    blob = bytearray((policy / runs.MODEL).read_bytes())
+    blob[len(blob) // 2] ^= 0xFF
+    (policy / runs.MODEL).write_bytes(bytes(blob))
+    env = {pretrained.POLICIES_DIR_ENV: str(folder)}
+    assert_one_line_error(run_zoo("eval", "--pretrained", "cartpole", cwd=tmp_path, env=env),
+                          "does not match its manifest's SHA-256")
+    (policy / runs.MODEL).unlink()
+    assert_one_line_error(run_zoo("eval", "--pretrained", "cartpole", cwd=tmp_path, env=env), "missing")
+
+
+def test_hostile_policy_with_matching_hashes_runs_no_code(tmp_path: Path) -> None:
+    """A policy folder whose manifest was rewritten to match a pickle payload: hashes pass, the
+    loader still reads weights as data only and refuses."""
+    folder, policy = _copy(tmp_path)
+    marker = tmp_path / "owned"
+    model = policy / runs.MODEL
+    with zipfile.ZipFile(model) as old:
+        entries = {n: old.read(n) for n in old.namelist()}
+    entries["policy.pth"] = pickle.dumps(Payload(marker))
+    with zipfile.ZipFile(model, "w") as new:
+        for n, blob in entries.items():
+            new.writestr(n, blob)
+    manifest = (policy / pretrained.MANIFEST).read_text()
+    old_entry = re.search(r"model\.zip:\n    bytes: \d+\n    sha256: \w+", manifest).group(0)
+    manifest = manifest.replace(old_entry, f"model.zip:\n    bytes: {model.stat().st_size}\n"
+                                           f"    sha256: {pretrained.sha256(model)}")
+    (policy / pretrained.MANIFEST).write_text(manifest)
+    result = run_zoo("eval", "--pretrained", "cartpole", cwd=tmp_path, env={pretrained.POLICIES_DIR_ENV: str(folder)})
+    assert_one_line_error(result, "model.zip")
+    assert not marker.exists(), "loading a shipped policy ran code from its file"
+
+
+def test_manifest_naming_other_files_and_wrong_names_are_one_line(tmp_path: Path) -> None:
+    folder, policy = _copy(tmp_path)
+    text = (policy / pretrained.MANIFEST).read_text()
+    (policy / pretrained.MANIFEST).write_text(text.replace("files:\n", "files:\n  evil.pkl:\n    bytes: 1\n    sha256: x\n"))
+    env = {pretrained.POLICIES_DIR_ENV: str(folder)}
+    assert_one_line_error(run_zoo("eval", "--pretrained", "cartpole", cwd=tmp_path, env=env), "not a policy file")
+    assert_one_line_error(run_zoo("eval", "--pretrained", "cartpol", cwd=tmp_path), "did you mean")
+    assert_one_line_error(run_zoo("eval", "--pretrained", "cartpole/sac", cwd=tmp_path), "no trained sac policy")
+    assert_one_line_error(run_zoo("policies", env={pretrained.POLICIES_DIR_ENV: str(tmp_path / "none")}),
+                          "no such folder")
+
+
+def test_zoo_policies_lists_every_shipped_policy_and_what_is_missing() -> None:
+    result = run_zoo("policies")
+    assert result.returncode == 0, result.stderr
+    for policy in SHIPPED:
+        assert policy.name in result.stdout
+    for name in pretrained.missing():
+        assert name in result.stdout.split("not shipped yet")[1]
+
+
+def test_video_of_a_shipped_policy_decodes_to_its_frames(tmp_path: Path) -> None:
+    imageio = pytest.importorskip("imageio.v3", reason="the video extra is part of make install")
+    out = tmp_path / "reach.mp4"
+    result = run_zoo("video", "--pretrained", "fetch-reach", "--episodes", "2", "--size", "160x120",
+                     "--out", str(out), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    frames = int(re.search(r"(\d+) frames", result.stdout).group(1))
+    assert frames == 2 * 50  # two whole fetch-reach episodes, one frame per step
+    decoded = list(imageio.imiter(out))
+    assert len(decoded) == frames and decoded[0].shape == (120, 160, 3)
+
+
+def test_fine_tuning_starts_from_the_shipped_weights(tmp_path: Path) -> None:
+    """2,048 steps from scratch are far from solving cartpole; from the shipped weights the run is
+    solved at its first evaluation."""
+    result = run_zoo("train", "cartpole", "--init-from-pretrained", "--steps", "2048", "--set", "eval_freq=2048",
+                     "--runs-dir", str(tmp_path), "--quiet", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    final = float(re.search(r"final: return ([\d.]+)", result.stdout).group(1))
+    assert final >= 475
+    run = Path(result.stdout.strip().splitlines()[-1])
+    assert_one_line_error(run_zoo("train", "inverted-pendulum", "--init-from", str(run), "--steps", "2048",
+                                  "--runs-dir", str(tmp_path), cwd=tmp_path), "a cartpole ppo run")
