@@ -1,7 +1,8 @@
-"""README.md's results table, generated from the validation records and ``published.yml``.
+"""The results tables, generated from the validation records and ``published.yml``: the full one in
+the docs' results page, and README.md's excerpt of a few flagship rows.
 
-``python -m benchmarks.records_table`` prints it; ``--write`` replaces the table between the
-``<!-- records-table -->`` markers in README.md (the tests fail when README's copy is stale).
+``python -m benchmarks.records_table`` prints the full table; ``--write`` replaces both between their
+``<!-- records-table -->`` markers (the tests fail when either copy is stale).
 """
 
 from __future__ import annotations
@@ -18,6 +19,8 @@ from zoo.records import alone_walls
 
 PUBLISHED = Path(__file__).resolve().parent / "published.yml"
 README = ROOT / "README.md"
+RESULTS_PAGE = ROOT / "docs" / "results.md"
+EXCERPT = ("hand-manipulate.tqc", "fetch-pick-place.sac", "humanoid.sac", "adroit-door.sac", "pong.ppo")
 START, END = "<!-- records-table -->", "<!-- /records-table -->"
 
 
@@ -46,10 +49,13 @@ def _wall(record: dict) -> str:
             else f"{statistics.median(record['wall_s']['per_seed']):,.0f} s")
 
 
-def rows(records: Path = RECORDS) -> list[str]:
+def rows(records: Path = RECORDS, only: tuple[str, ...] | None = None, short: bool = False) -> list[str]:
     refs = yaml.safe_load(PUBLISHED.read_text())["references"]
     out = []
-    for path in sorted(records.glob("*.yml"), key=lambda p: p.stem):
+    paths = sorted(records.glob("*.yml"), key=lambda p: p.stem)
+    if only is not None:
+        paths = [records / f"{stem}.yml" for stem in only]
+    for path in paths:
         r = yaml.safe_load(path.read_text())
         budget = _steps(r["budget_steps"])
         if not r["full_budget"]:
@@ -64,6 +70,10 @@ def rows(records: Path = RECORDS) -> list[str]:
         published = "; ".join(f"{x['value']} ({x['source']})" for x in ref) or "—"
         returns = _spread(fresh["return"]) + (f"; actions sampled: {_spread(fresh['stochastic_return'])}"
                                               if "stochastic_return" in fresh else "")
+        if short:
+            out.append(f"| {r['task']} | {r['algo']} | {_steps(r['budget_steps'])} | {len(r['seeds'])} | "
+                       f"{_spread(fresh['return'])} | {success} |")
+            continue
         out.append(f"| {r['task']} | {r['algo']} | {budget} | {len(r['seeds'])} | {_wall(r)} | "
                    f"{returns} | {success} | {published} |")
     return out
@@ -73,6 +83,11 @@ def table(records: Path = RECORDS) -> str:
     head = ("| task | algorithm | steps | seeds | wall per seed (median; of the seeds timed alone where any were) | fresh return, mean (min – max) "
             "| success | published / reference |\n|---|---|---|---:|---:|---|---|---|")
     return "\n".join([head, *rows(records)])
+
+
+def excerpt(records: Path = RECORDS) -> str:
+    head = "| task | algorithm | steps | seeds | fresh return, mean (min – max) | success |\n|---|---|---|---:|---|---|"
+    return "\n".join([head, *rows(records, EXCERPT, short=True)])
 
 
 BLOCK = re.compile(re.escape(START) + r"\n(.*?)" + re.escape(END), re.DOTALL)
@@ -85,16 +100,16 @@ def readme_table(text: str) -> str | None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--write", action="store_true", help="replace the table in README.md")
+    parser.add_argument("--write", action="store_true", help="replace the tables in docs/results.md and README.md")
     args = parser.parse_args()
-    new = table()
     if not args.write:
-        print(new)
+        print(table())
         return
-    text = README.read_text()
-    if readme_table(text) is None:
-        raise SystemExit(f"records_table: error: README.md has no {START} … {END} block to replace")
-    README.write_text(BLOCK.sub(lambda _: f"{START}\n{new}\n{END}", text, count=1))
+    for path, new in ((RESULTS_PAGE, table()), (README, excerpt())):
+        text = path.read_text()
+        if readme_table(text) is None:
+            raise SystemExit(f"records_table: error: {path} has no {START} … {END} block to replace")
+        path.write_text(BLOCK.sub(lambda _, new=new: f"{START}\n{new}\n{END}", text, count=1))
 
 
 if __name__ == "__main__":

@@ -275,8 +275,10 @@ def test_training_an_unvalidated_config_says_so(tmp_path: Path) -> None:
 def test_readme_results_table_is_the_records() -> None:
     from benchmarks import records_table
 
-    assert records_table.readme_table((ROOT / "README.md").read_text()) == records_table.table(), (
-        "README.md's results table is stale: run python -m benchmarks.records_table --write")
+    assert records_table.readme_table(records_table.RESULTS_PAGE.read_text()) == records_table.table(), (
+        "docs/results.md's table is stale: run python -m benchmarks.records_table --write")
+    assert records_table.readme_table((ROOT / "README.md").read_text()) == records_table.excerpt(), (
+        "README.md's results excerpt is stale: run python -m benchmarks.records_table --write")
     published = yaml.safe_load(records_table.PUBLISHED.read_text())["references"]
     for key in published:  # every reference names a recorded config, or a grid world's optimum
         assert key in {f"{t}.{a}" for t, a in RECORDED} or key in {t for t, _ in RECORDED}, key

@@ -1,0 +1,152 @@
+"""The documentation's generated parts, so they cannot drift from the code: ``make docs`` runs this,
+then ``mkdocs build --strict``.
+
+- ``docs/reference/cli.md``: every ``zoo`` subcommand's usage and flags, from ``zoo.cli.build_parser``;
+- the policies table of ``docs/policies.md`` (between its ``<!-- policies-table -->`` markers): each
+  shipped policy's fresh result and its files with their sizes, from the manifests;
+- the gallery of ``docs/policies.md``: the GIFs in ``docs/gallery/`` (``--film`` makes them anew);
+- ``docs/records/``: the record figures the pages show, copied from ``hyperparams/records/`` (not
+  committed: MkDocs reads only ``docs/``).
+
+    python -m benchmarks.docs_pages            # print what would change, exit 1 if anything would
+    python -m benchmarks.docs_pages --write
+    python -m benchmarks.docs_pages --film --write
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import shutil
+import sys
+from pathlib import Path
+
+from zoo import pretrained
+from zoo.cli import build_parser
+from zoo.config import HYPERPARAMS_DIR
+
+ROOT = Path(__file__).resolve().parent.parent
+DOCS = ROOT / "docs"
+CLI_PAGE = DOCS / "reference" / "cli.md"
+POLICIES_PAGE = DOCS / "policies.md"
+FIGURES = DOCS / "records"
+MARK = ("<!-- policies-table -->", "<!-- /policies-table -->")
+
+
+def _subparsers(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:
+    for action in parser._actions:  # argparse keeps its subcommands only here
+        if isinstance(action, argparse._SubParsersAction):
+            return dict(action.choices)
+    return {}
+
+
+def cli_page() -> str:
+    parser = build_parser()
+    helps = {}
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            helps = {a.dest: a.help for a in action._choices_actions}
+    lines = ["# CLI reference", "",
+             "Generated from `zoo`'s argument parser (`python -m benchmarks.docs_pages --write`); "
+             "`zoo COMMAND --help` prints the same.", ""]
+    for name, sub in _subparsers(parser).items():
+        sub.prog = f"zoo {name}"
+        lines += [f"## zoo {name}", "", helps.get(name) or "", "", "```text", sub.format_help().rstrip(), "```", ""]
+    return "\n".join(lines).rstrip() + "\n"
+
+
+def policies_table() -> str:
+    rows = ["| policy | seed | steps | fresh result (held-out episodes) | files | total |",
+            "|---|---:|---:|---|---|---:|"]
+    for policy in pretrained.available(pretrained.POLICIES_DIR):
+        m = policy.manifest
+        files = ", ".join(f"`{name}` {_size(entry['bytes'])}" for name, entry in m["files"].items())
+        rows.append(f"| `{policy.name}` | {m['seed']} | {m['steps']:,d} | {policy.result()} | {files} | "
+                    f"{policy.size() / 1e6:.2f} MB |")
+    total = sum(p.size() for p in pretrained.available(pretrained.POLICIES_DIR))
+    todo = pretrained.missing(pretrained.POLICIES_DIR)
+    rows += ["", f"All together {total / 1e6:.1f} MB (the budget is 40 MB)."]
+    if todo:
+        rows += ["", f"Not shipped yet: {', '.join(f'`{n}`' for n in todo)}."]
+    return "\n".join(rows)
+
+
+def _size(n: int) -> str:
+    return f"{n / 1e6:.2f} MB" if n >= 1e6 else f"{n / 1e3:.1f} kB"
+
+
+GALLERY = ("hand-manipulate", "fetch-pick-place", "humanoid", "pong", "hand-reach", "fetch-push", "walker",
+           "fetch-reach", "cartpole")  # filmed in this order, where a policy ships
+GALLERY_DIR = DOCS / "gallery"
+GALLERY_MARK = ("<!-- gallery -->", "<!-- /gallery -->")
+
+
+def gallery() -> str:
+    clips = [GALLERY_DIR / f"{task}.gif" for task in GALLERY if (GALLERY_DIR / f"{task}.gif").is_file()]
+    if not clips:
+        return "No clips yet: `python -m benchmarks.docs_pages --film`."
+    return "\n".join(f"![{clip.stem}](gallery/{clip.name}){{ width=\"240\" }}" for clip in clips)
+
+
+def film() -> None:
+    """One fresh episode of each gallery task's shipped policy, as a small looping GIF."""
+    from zoo.video import video
+
+    GALLERY_DIR.mkdir(exist_ok=True)
+    for task in GALLERY:
+        try:
+            policy = pretrained.find(task, pretrained.POLICIES_DIR)
+        except Exception:  # not shipped yet
+            continue
+        run = pretrained.working_copy(policy)
+        done = video(run, GALLERY_DIR / f"{task}.gif", episodes=1, size=(240, 180), quiet=True)
+        print(f"{done.path.relative_to(ROOT)}: {done.frames} frames, return {done.returns[0]:.1f}")
+
+
+def with_table(text: str, table: str, mark: tuple[str, str] = MARK) -> str:
+    start, end = mark
+    pattern = re.compile(re.escape(start) + r".*?" + re.escape(end), re.S)
+    if not pattern.search(text):
+        raise SystemExit(f"{POLICIES_PAGE}: no {start} ... {end} markers")
+    return pattern.sub(lambda _: f"{start}\n{table}\n{end}", text)
+
+
+def figures() -> list[Path]:
+    """The record figures the pages link to as ``records/<name>.png``."""
+    wanted = set()
+    for page in DOCS.rglob("*.md"):
+        wanted |= set(re.findall(r"records/([\w.-]+\.png)", page.read_text()))
+    return [HYPERPARAMS_DIR / "records" / name for name in sorted(wanted)]
+
+
+def pages() -> dict[Path, str]:
+    policies = with_table(POLICIES_PAGE.read_text(), policies_table())
+    return {CLI_PAGE: cli_page(), POLICIES_PAGE: with_table(policies, gallery(), GALLERY_MARK)}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m benchmarks.docs_pages", description=__doc__.splitlines()[0])
+    parser.add_argument("--write", action="store_true", help="write the pages and copy the figures")
+    parser.add_argument("--film", action="store_true", help="first film the gallery's GIFs (docs/gallery/)")
+    args = parser.parse_args(argv)
+    if args.film:
+        film()
+    stale = [path for path, text in pages().items() if not path.is_file() or path.read_text() != text]
+    if not args.write:
+        for path in stale:
+            print(f"{path.relative_to(ROOT)} is out of date: python -m benchmarks.docs_pages --write")
+        return 1 if stale else 0
+    for path, text in pages().items():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+    FIGURES.mkdir(exist_ok=True)
+    for figure in figures():
+        if not figure.is_file():
+            print(f"docs link to {figure.name}, which hyperparams/records/ does not have", file=sys.stderr)
+            return 1
+        shutil.copyfile(figure, FIGURES / figure.name)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
