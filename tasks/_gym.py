@@ -16,12 +16,18 @@ from tasks.extras import need
 
 
 def _ale():
-    return need("ale_py", "the Atari tasks")
+    need("ale_py", "the Atari tasks")
+    import ale_py
+
+    return ale_py
 
 
 def _shimmy():
     need("dm_control", "the dm_control tasks")
-    return need("shimmy", "the dm_control tasks")
+    need("shimmy", "the dm_control tasks")
+    import shimmy
+
+    return shimmy
 
 
 _notices: dict[str, str] = {}  # what a plug-in printed when imported, shown only where it applies

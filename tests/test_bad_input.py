@@ -120,7 +120,7 @@ def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
         (["replay", str(run)], "has no recordings; make one with: zoo record"),
         (["replay", "--file", str(d / "good.rrd"), "--web", "--port", str(port)],
          f"port {port} on 127.0.0.1 is in use"),
-        (["replay"], "give a run folder or --file FILE.rrd"),
+        (["replay"], "give one of a run folder, --file FILE.rrd or --pretrained"),
     ]
 
 

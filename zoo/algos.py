@@ -56,7 +56,10 @@ def _jax_cache() -> None:
 
 def _sbx() -> object:
     _jax_cache()
-    return need("sbx", "configs with backend: sbx (or set --backend sb3)")
+    need("sbx", "configs with backend: sbx (or set --backend sb3)")
+    import sbx
+
+    return sbx
 
 
 @dataclass(frozen=True)

@@ -21,9 +21,9 @@ EXIT_USAGE = 2
 
 def need(module: str, what: str) -> None:
     """An optional package a command needs, or one line naming its extra (``tasks.extras``)."""
-    from tasks.extras import need as import_or_explain
+    from tasks.extras import need as check
 
-    import_or_explain(module, what)
+    check(module, what)
 
 
 class _Parser(argparse.ArgumentParser):
