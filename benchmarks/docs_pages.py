@@ -4,7 +4,7 @@ then ``mkdocs build --strict``.
 - ``docs/reference/cli.md``: every ``zoo`` subcommand's usage and flags, from ``zoo.cli.build_parser``;
 - the policies table of ``docs/policies.md`` (between its ``<!-- policies-table -->`` markers): each
   shipped policy's fresh result and its files with their sizes, from the manifests;
-- the gallery of ``docs/policies.md``: the GIFs in ``docs/gallery/`` (``--film`` makes them anew);
+- the gallery of ``docs/policies.md`` and README.md: the GIFs in ``docs/gallery/`` (``--film`` makes them anew);
 - ``docs/records/``: the record figures the pages show, copied from ``hyperparams/records/`` (not
   committed: MkDocs reads only ``docs/``).
 
@@ -29,6 +29,7 @@ ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"
 CLI_PAGE = DOCS / "reference" / "cli.md"
 POLICIES_PAGE = DOCS / "policies.md"
+README = ROOT / "README.md"
 FIGURES = DOCS / "records"
 MARK = ("<!-- policies-table -->", "<!-- /policies-table -->")
 
@@ -81,11 +82,12 @@ GALLERY_DIR = DOCS / "gallery"
 GALLERY_MARK = ("<!-- gallery -->", "<!-- /gallery -->")
 
 
-def gallery() -> str:
-    clips = [GALLERY_DIR / f"{task}.gif" for task in GALLERY if (GALLERY_DIR / f"{task}.gif").is_file()]
+def gallery(prefix: str = "gallery/", most: int = len(GALLERY), attrs: str = '{ width="240" }',
+            empty: str = "No clips yet: `python -m benchmarks.docs_pages --film`.") -> str:
+    clips = [GALLERY_DIR / f"{task}.gif" for task in GALLERY if (GALLERY_DIR / f"{task}.gif").is_file()][:most]
     if not clips:
-        return "No clips yet: `python -m benchmarks.docs_pages --film`."
-    return "\n".join(f"![{clip.stem}](gallery/{clip.name}){{ width=\"240\" }}" for clip in clips)
+        return empty
+    return "\n".join(f"![{clip.stem}]({prefix}{clip.name}){attrs}" for clip in clips)
 
 
 def film() -> None:
@@ -107,7 +109,7 @@ def with_table(text: str, table: str, mark: tuple[str, str] = MARK) -> str:
     start, end = mark
     pattern = re.compile(re.escape(start) + r".*?" + re.escape(end), re.S)
     if not pattern.search(text):
-        raise SystemExit(f"{POLICIES_PAGE}: no {start} ... {end} markers")
+        raise SystemExit(f"no {start} ... {end} markers where the docs generator writes")
     return pattern.sub(lambda _: f"{start}\n{table}\n{end}", text)
 
 
@@ -121,7 +123,8 @@ def figures() -> list[Path]:
 
 def pages() -> dict[Path, str]:
     policies = with_table(POLICIES_PAGE.read_text(), policies_table())
-    return {CLI_PAGE: cli_page(), POLICIES_PAGE: with_table(policies, gallery(), GALLERY_MARK)}
+    readme = with_table(README.read_text(), gallery("docs/gallery/", 4, "", empty=""), GALLERY_MARK)
+    return {CLI_PAGE: cli_page(), POLICIES_PAGE: with_table(policies, gallery(), GALLERY_MARK), README: readme}
 
 
 def main(argv: list[str] | None = None) -> int:

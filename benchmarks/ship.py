@@ -12,6 +12,7 @@ step count and time limits aside, as records compare configs); the folder is rep
 from __future__ import annotations
 
 import argparse
+import json
 import shutil
 import sys
 import tempfile
@@ -61,6 +62,9 @@ def _build(run: Path, spec: runs.RunSpec, status: dict[str, Any], record: dict[s
         if (run / name).is_file() and name not in ("policy.onnx", "policy.json"):
             shutil.copyfile(run / name, build / name)
     done = export(build, build / "policy.onnx")
+    meta = json.loads((build / "policy.json").read_text())
+    meta["run"] = f"policies/{spec.task}.{spec.algo}"  # not the temporary folder it was exported in
+    (build / "policy.json").write_text(json.dumps(meta, indent=2) + "\n")
     print(f"exported: parity over {done.observations} observations, largest difference {done.max_diff:.1e}")
     started = time.monotonic()
     result = evaluate_run(build, episodes, seed=spec.seed + pretrained.MANIFEST_SEED)

@@ -42,5 +42,5 @@ files:
     bytes: 272274
     sha256: ce901e021e2f8a6fbda5a45cbf93eb907406562bfb403db216a3f5cef5962106
   policy.json:
-    bytes: 655
-    sha256: 3eff80f4babfc7c58a9140d9e03753f488d2f7918ae40b298fde1b55b61be494
+    bytes: 634
+    sha256: 5239a21573a2c2044c8ac9f53d449b608383898db86981202faaabe1e1d59d75

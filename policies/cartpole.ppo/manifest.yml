@@ -42,5 +42,5 @@ files:
     bytes: 20544
     sha256: c24d6eb1e5783da30132d646b39561a606f17b652f8b97f3b176c04084b544e5
   policy.json:
-    bytes: 655
-    sha256: 1931c72c07c859a2b5dc9f519bdb3f31e9619dd679d8b0c5d2efadc4f1e8f368
+    bytes: 634
+    sha256: 0cefa4e9fdce2d7aff2d6ba140e810d3193a8a2cff749a89b29e4c140dd71466

@@ -42,5 +42,5 @@ files:
     bytes: 20544
     sha256: 2e28d0c6e45684fe9f68936a97c687c9bb05dc97b5d08fe541c8485fd976c037
   policy.json:
-    bytes: 658
-    sha256: 8eb2f15739881dff6528d7487c4ee10d895090b8d8722b93e2ee38abe42b1f71
+    bytes: 637
+    sha256: 56c7cd974b8bd36de23c6aceaee0696f81f2ed5ccaba4c865d68a7c59034f3a5

@@ -42,5 +42,5 @@ files:
     bytes: 21544
     sha256: 39b89c6bbd4ac989fa2d9acd3b26e81a1826bfc95a6007929b6ce4ef9e640491
   policy.json:
-    bytes: 642
-    sha256: 5a8034a24ec3b2ab98b2239f1802a60ed31c0047d067fdbf1a411d7fcc7891d0
+    bytes: 625
+    sha256: 75e538969a8dab22b9781f14cf17fb6d12b606c17fd5277c8a05c1f79ab79a23

@@ -45,5 +45,5 @@ files:
     bytes: 21070
     sha256: 93e87a1cfef10bc612deed1a524dcde278111ad400f62fa374288209fc0ec914
   policy.json:
-    bytes: 850
-    sha256: 6faffc4fd07276aeda804780e3d225b004795dd09e0a701b44c617bf4eec20ac
+    bytes: 833
+    sha256: 50ce961d2d8edc0c892085040c11e7fb708a58fc090cb5efb8cf1b510bbc3a34

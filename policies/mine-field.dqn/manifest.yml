@@ -42,5 +42,5 @@ files:
     bytes: 45866
     sha256: f9dbbde02e0b515e9a958ba01492f62dde64836ae4932ef20b92160ea694b3f4
   policy.json:
-    bytes: 644
-    sha256: 2c32f272a4c9b36fe743d9007462ae730a9bc134c44052da0a5e35a5d02bce56
+    bytes: 627
+    sha256: 9e0f2683a3df95bd00ab353f33ec000a477e4dfba58029ddb2d563b2a6398dee

@@ -42,5 +42,5 @@ files:
     bytes: 45979
     sha256: 06f64233cedc026ef3d3bac39331e9f5448558b0afee55d7f57a5a64a5bf7563
   policy.json:
-    bytes: 645
-    sha256: f4a8dea9c35b8ba5b8b066255ce54721674eae1db54eade4be5d1961a65417ea
+    bytes: 628
+    sha256: 23f7c6c6df3ecfa58ae749eacc0cf3c9335ffedb96c2fbacd4e592d75facb984
