@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import random
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -12,6 +13,7 @@ from gymnasium import spaces
 from stable_baselines3.common.buffers import DictReplayBuffer, ReplayBuffer
 
 import tasks
+from tests.conftest import assert_one_line_error, run_zoo
 from zoo import checkpoint, config, runs
 from zoo.algos import get_algo
 from zoo.envs import make_vec_env
@@ -64,3 +66,38 @@ def test_the_newest_two_are_kept_and_the_model_saved_with_its_statistics(tmp_pat
     checkpoint.save_model(model, tmp_path, runs.BEST_MODEL)
     assert (tmp_path / runs.BEST_MODEL).is_file() and runs.stats_file(tmp_path, runs.BEST_MODEL).is_file()
     env.close()
+
+
+def test_a_missing_or_foreign_latest_name_falls_back_to_the_newest_complete_checkpoint(tmp_path: Path) -> None:
+    """Issue 44's case: the newest checkpoint deleted (as a corrupt one's message advises), or
+    `latest` edited to point elsewhere, must resume from the newest complete one, never from zero;
+    and pruning after that resume keeps the new checkpoint, not older higher-step leftovers."""
+    hp = config.load("cartpole", "ppo", ["n_steps=64", "batch_size=64"])
+    env = make_vec_env(tasks.get("cartpole"), hp, seed=0)
+    model = build_model(get_algo("ppo"), hp, env, seed=0, device="cpu")
+    for step in (100, 200):
+        model.num_timesteps = step
+        checkpoint.save(tmp_path, model, {"last_eval": step})
+    folder = tmp_path / checkpoint.FOLDER
+    shutil.rmtree(folder / "step-200")
+    assert checkpoint.latest(tmp_path).name == "step-100"  # latest still names step-200
+    (folder / "latest").write_text("../../elsewhere\n")
+    assert checkpoint.latest(tmp_path).name == "step-100"
+    (folder / "step-900").mkdir()  # an unfinished folder of a later attempt: no model, no state
+    assert checkpoint.latest(tmp_path).name == "step-100"
+    model.num_timesteps = 150  # resumed from step-100, saving its next checkpoint
+    checkpoint.save(tmp_path, model, {"last_eval": 150})
+    assert sorted(p.name for p in folder.iterdir()) == ["latest", "step-100", "step-150"]
+    env.close()
+
+
+def test_resume_without_a_complete_checkpoint_refuses_to_start_over(tmp_path: Path) -> None:
+    result = run_zoo("train", "cartpole", "--steps", "2048", "--set", "eval_freq=1024", "--set", "stop_when=null",
+                     "--set", "checkpoint_freq=1024", "--runs-dir", str(tmp_path), "--quiet")
+    assert result.returncode == 0, result.stderr
+    run = Path(result.stdout.strip().splitlines()[-1])
+    before = (run / runs.EVALUATIONS).read_text()
+    (run / runs.STATUS).write_text("status: interrupted\nsteps: 2048\n")
+    shutil.rmtree(run / checkpoint.FOLDER)
+    assert_one_line_error(run_zoo("train", "--resume", str(run)), "has no complete checkpoint to resume from")
+    assert (run / runs.EVALUATIONS).read_text() == before  # nothing overwritten

@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import math
 import signal
+import sys
 import time
 from collections import defaultdict, deque
 from collections.abc import Callable
@@ -162,7 +163,11 @@ class Evaluation(BaseCallback):
         path = self.run / runs.EVALUATIONS
         if path.is_file():
             with path.open() as fh:
-                self.rows = [r for r in csv.DictReader(fh) if int(r["timesteps"]) <= step]
+                rows = list(csv.DictReader(fh))
+            self.rows = [r for r in rows if int(r["timesteps"]) <= step]
+            if dropped := len(rows) - len(self.rows):
+                print(f"resuming from the checkpoint at step {step:,d}: its {dropped} later evaluation "
+                      f"row{'s' if dropped > 1 else ''} will be measured again", file=sys.stderr, flush=True)
         self.last_eval = state.get("last_eval", 0)
         self.best = tuple(state["best"]) if state.get("best") else None
         self.start = time.monotonic() - state.get("wall_s", 0.0)

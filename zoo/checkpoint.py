@@ -10,6 +10,7 @@ import errno
 import json
 import os
 import random
+import re
 import shutil
 from pathlib import Path
 from typing import Any
@@ -78,18 +79,50 @@ def set_rng_state(state: dict[str, Any]) -> None:
     torch.set_rng_state(torch.tensor(state["torch"], dtype=torch.uint8))
 
 
+STEP = re.compile(r"step-(\d+)")  # the only folder names a checkpoint has
+
+
+def _complete(path: Path) -> bool:
+    return path.is_dir() and (path / "model.zip").is_file() and (path / "state.json").is_file()
+
+
+def complete(run: Path) -> list[Path]:
+    """The run's complete checkpoints (renamed into place whole), newest step first. A folder only
+    becomes ``step-<N>`` by that rename, so the newest complete one is the newest a run can resume
+    from, whatever ``checkpoints/latest`` says: a missing, deleted, foreign or hand-edited name in it
+    changes nothing."""
+    folder = run / FOLDER
+    if not folder.is_dir():
+        return []
+    found = [p for p in folder.iterdir() if STEP.fullmatch(p.name) and _complete(p)]
+    return sorted(found, key=step_of, reverse=True)
+
+
 def latest(run: Path) -> Path | None:
     """The newest complete checkpoint of a run, or None."""
-    pointer = run / FOLDER / LATEST
-    if not pointer.is_file():
-        return None
-    path = run / FOLDER / pointer.read_text().strip()
-    return path if (path / "model.zip").is_file() and (path / "state.json").is_file() else None
+    found = complete(run)
+    return found[0] if found else None
+
+
+def progress(run: Path) -> str:
+    """What a run would lose if it started over ('' for nothing): evaluation rows, a saved model."""
+    lost = []
+    evaluations = run / runs.EVALUATIONS
+    if evaluations.is_file() and (rows := len(evaluations.read_text().strip().splitlines()) - 1) > 0:
+        lost.append(f"{rows} evaluation row{'s' if rows > 1 else ''}")
+    if (run / runs.MODEL).is_file():
+        lost.append(runs.MODEL)
+    if (run / FOLDER).is_dir() and any(STEP.fullmatch(p.name) for p in (run / FOLDER).iterdir()):
+        lost.append("incomplete checkpoints")
+    return " and ".join(lost)
 
 
 def step_of(path: Path) -> int:
     """The step a checkpoint folder (``step-<N>``) was written at."""
-    return int(path.name.split("-")[1])
+    match = STEP.fullmatch(path.name)
+    if match is None:
+        raise ZooError(f"{path}: not a checkpoint folder (step-<N>)")
+    return int(match.group(1))
 
 
 def save_model(model: BaseAlgorithm, run: Path, name: str = runs.MODEL) -> None:
@@ -133,9 +166,18 @@ def save(run: Path, model: BaseAlgorithm, state: dict[str, Any]) -> Path:
             raise ZooError(f"disk full while writing checkpoint {final}; {kept}: free space, then "
                            f"resume with: zoo train --resume {run}") from None
         raise
-    for old in sorted(folder.glob("step-*"), key=step_of)[:-KEEP]:
-        shutil.rmtree(old, ignore_errors=True)
+    prune(folder, final)
     return final
+
+
+def prune(folder: Path, final: Path) -> None:
+    """Keep ``final`` and the newest KEEP - 1 checkpoints before it; a higher step than ``final`` is
+    what an earlier attempt left unfinished past the point this run resumed from."""
+    others = [p for p in folder.iterdir() if STEP.fullmatch(p.name) and p != final]
+    before = sorted((p for p in others if step_of(p) < step_of(final)), key=step_of)
+    after = [p for p in others if step_of(p) > step_of(final)]
+    for old in [*before[: max(len(before) - (KEEP - 1), 0)], *after]:
+        shutil.rmtree(old, ignore_errors=True)
 
 
 def restore(path: Path, model: BaseAlgorithm) -> dict[str, Any]:

@@ -180,10 +180,15 @@ def prepare(task: Task, algo: Algo, hp: Hyperparams, seed: int, init: runs.RunSp
 
 @contextlib.contextmanager
 def resume(spec: runs.RunSpec) -> Iterator[Job]:
-    """From the run's latest checkpoint (or from the start, when it stopped before its first)."""
+    """From the run's newest complete checkpoint; from the start only when the run has nothing to lose
+    (it stopped before its first checkpoint and its first evaluation), else refused in one line."""
     task, algo, hp = tasks.get(spec.task), get_algo(spec.algo), spec.hyperparams
     runs.clean_temporaries(spec.path)
     ckpt = checkpoint.latest(spec.path)
+    if ckpt is None and (lost := checkpoint.progress(spec.path)):
+        raise ZooError(f"{spec.path} has no complete checkpoint to resume from, and starting it over would "
+                       f"overwrite its {lost}; start a new run instead: zoo train {spec.task} --algo {spec.algo} "
+                       f"--seed {spec.seed}")
     saved = runs.RunSpec(ckpt, spec.task, spec.algo, spec.seed, hp) if ckpt is not None else None
     stats = runs.stats_for(saved, run=spec.path) if saved is not None else None
     step = checkpoint.step_of(ckpt) if ckpt is not None else 0
