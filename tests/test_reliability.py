@@ -181,3 +181,21 @@ def test_no_code_is_ever_evaluated_or_imported_by_name() -> None:
                     offenders.append(f"{name}:{number}: {line.strip()}")
     assert not offenders, "\n".join(offenders)
     assert unpickling == TRUSTED
+
+
+def test_one_writer_per_run_folder_and_a_killed_writer_leaves_no_stale_lock(tmp_path: Path) -> None:
+    proc = _start(tmp_path, "cartpole", "--steps", "1000000", "--set", "checkpoint_freq=2048",
+                  "--set", "eval_freq=2048", "--set", "stop_when=null")
+    _wait_for(lambda: _run_folder(tmp_path) and checkpoint.latest(_run_folder(tmp_path)))
+    run = _run_folder(tmp_path)
+    assert_one_line_error(run_zoo("train", "--resume", str(run)), "is being written by zoo pid")
+    proc.send_signal(signal.SIGKILL)
+    proc.wait(timeout=30)
+    # the kernel let go of the dead writer's lock: a resume now gets past it (and is stopped by its own
+    # SIGTERM a moment later, as a user would stop it)
+    resume = subprocess.Popen([sys.executable, "-m", "zoo.cli", "train", "--resume", str(run), "--quiet"],
+                              cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    _wait_for(lambda: "resumed at step" in (run / "command.txt").read_text())
+    resume.send_signal(signal.SIGTERM)
+    _, err = resume.communicate(timeout=60)
+    assert resume.returncode == 130 and "being written" not in err, err

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import tasks
-from zoo import config, records, runs, timing
+from zoo import config, lock, records, runs, timing
 from zoo.algos import Algo, get_algo
 from zoo.errors import ZooError
 from zoo.learners.base import Learner, OnEval
@@ -107,8 +107,9 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
                             seed, hp)
         if command is None:
             command = train_command(task.name, algo.name, seed, runs_dir, steps, overrides, config_file)
-        runs.write_run(spec, command, job.device, job.backend)
-        return _said_if_solved(job.learn(spec, quiet, on_eval, timing.Phases(started)), hp.n_timesteps, quiet)
+        with lock.writing(spec.path):
+            runs.write_run(spec, command, job.device, job.backend)
+            return _said_if_solved(job.learn(spec, quiet, on_eval, timing.Phases(started)), hp.n_timesteps, quiet)
 
 
 def _init_spec(run: Path, task: str, algo: str, hp: object) -> runs.RunSpec:
@@ -143,18 +144,19 @@ def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None)
     the start, when it was stopped before its first one)."""
     started = timing.run_started()
     spec = runs.load_run(run)
-    status = runs.read_status(run)
-    if status.get("status") == "finished":
-        how = (f"solved ({status['solved']}) at {status.get('steps')} steps" if status.get("solved") else
-               f"stopped by its {status['timed_out']} at {status.get('steps')} steps" if status.get("timed_out")
-               else f"{status.get('steps')} steps")
-        raise ZooError(f"{run} already finished ({how}); nothing to resume. "
-                       f"Start a new run with: zoo train {spec.task} --algo {spec.algo}")
-    with learner(get_algo(spec.algo)).resume(spec) as job:
-        how = shlex.join(command if command is not None else ["zoo", "train", "--resume", str(run)])
-        runs.append_command(run, f"# resumed at step {job.start}: {how}")
-        return _said_if_solved(job.learn(spec, quiet, None, timing.Phases(started)), spec.hyperparams.n_timesteps,
-                               quiet)
+    with lock.writing(run):  # before anything is read or cleaned: a writer may still be at work
+        status = runs.read_status(run)
+        if status.get("status") == "finished":
+            how = (f"solved ({status['solved']}) at {status.get('steps')} steps" if status.get("solved") else
+                   f"stopped by its {status['timed_out']} at {status.get('steps')} steps" if status.get("timed_out")
+                   else f"{status.get('steps')} steps")
+            raise ZooError(f"{run} already finished ({how}); nothing to resume. "
+                           f"Start a new run with: zoo train {spec.task} --algo {spec.algo}")
+        with learner(get_algo(spec.algo)).resume(spec) as job:
+            how = shlex.join(command if command is not None else ["zoo", "train", "--resume", str(run)])
+            runs.append_command(run, f"# resumed at step {job.start}: {how}")
+            return _said_if_solved(job.learn(spec, quiet, None, timing.Phases(started)),
+                                   spec.hyperparams.n_timesteps, quiet)
 
 
 def evaluate_run(path: Path, episodes: int, which: str = runs.MODEL, seed: int | None = None,
