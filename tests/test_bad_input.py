@@ -121,6 +121,8 @@ def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
         (["replay", "--file", str(d / "good.rrd"), "--web", "--port", str(port)],
          f"port {port} on 127.0.0.1 is in use"),
         (["replay"], "give one of a run folder, --file FILE.rrd or --pretrained"),
+        (["replay", "--file", str(d / "good.rrd"), "--port", "70000"], "70000 is not a TCP port"),
+        (["dashboard", str(d), "--port", "65536"], "65536 is not a TCP port"),
     ]
 
 

@@ -148,3 +148,15 @@ def test_atari_records_the_screen_and_the_agents_stacked_frames(tmp_path: Path) 
     assert steps > 100 and rows(found, "/camera/rgb") == steps and rows(found, "/agent/frames") == steps
     image_format = found["/agent/frames"][0][1].column("Image:format").to_pylist()[0][0]
     assert (image_format["width"], image_format["height"]) == (4 * 84, 84)  # 4 frames side by side
+
+
+def test_every_viewer_binds_the_host_asked_and_warns_beyond_loopback(capsys: pytest.CaptureFixture) -> None:
+    from zoo.replay import exposed, viewer_command
+
+    for web in (False, True):  # the native viewer's data server too, not only the web viewer's
+        cmd = viewer_command([Path("a.rrd")], web, "127.0.0.1", 9090, 9876)
+        assert cmd[cmd.index("--bind") + 1] == "127.0.0.1" and cmd[cmd.index("--port") + 1] == "9876"
+    exposed("127.0.0.1", "the Rerun viewer")
+    assert capsys.readouterr().err == ""
+    exposed("0.0.0.0", "the Rerun viewer")
+    assert "no authentication" in capsys.readouterr().err

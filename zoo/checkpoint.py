@@ -117,6 +117,12 @@ def progress(run: Path) -> str:
     return " and ".join(lost)
 
 
+def no_resume(spec: runs.RunSpec) -> str:
+    return (f"{spec.path} has no complete checkpoint to resume from, and starting it over would overwrite "
+            f"its {progress(spec.path)}; start a new run instead: zoo train {spec.task} --algo {spec.algo} "
+            f"--seed {spec.seed}")
+
+
 def step_of(path: Path) -> int:
     """The step a checkpoint folder (``step-<N>``) was written at."""
     match = STEP.fullmatch(path.name)

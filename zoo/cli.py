@@ -61,6 +61,13 @@ def _size(text: str) -> tuple[int, int]:
     return int(width), int(height)
 
 
+def port(text: str) -> int:
+    value = positive_int(text)
+    if value > 65535:
+        raise argparse.ArgumentTypeError(f"{value} is not a TCP port (1-65535)")
+    return value
+
+
 def non_negative_int(text: str) -> int:
     try:
         value = int(text)
@@ -158,8 +165,8 @@ def build_parser() -> argparse.ArgumentParser:
                       help="serve the web viewer (the default when there is no display)")
     view.add_argument("--native", dest="web", action="store_false", help="open the native viewer")
     p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
-    p.add_argument("--port", type=positive_int, default=9090, help="web viewer HTTP port (default 9090)")
-    p.add_argument("--grpc-port", type=positive_int, default=9876, help="data port (default 9876)")
+    p.add_argument("--port", type=port, default=9090, help="web viewer HTTP port (default 9090)")
+    p.add_argument("--grpc-port", type=port, default=9876, help="data port (default 9876)")
 
     p = sub.add_parser("show", help="save a PNG of a run: learning curve, and value + policy on grid worlds")
     p.add_argument("run", type=Path, nargs="?", help="run folder printed by `zoo train`")
@@ -248,7 +255,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("study", nargs="?", help="study folder (runs/tune/<study>) when no --storage")
     p.add_argument("--storage", help="database URL instead of a study folder's journal")
     p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
-    p.add_argument("--port", type=positive_int, default=8080)
+    p.add_argument("--port", type=port, default=8080, help="HTTP port (default 8080)")
     return parser
 
 

@@ -21,6 +21,9 @@ def serve(study: str | None, storage_url: str | None, host: str, port: int,
     storage = open_storage(storage_url, folder)
     from optuna_dashboard import run_server
 
+    from zoo.replay import exposed
+
+    exposed(host, "optuna-dashboard")
     print(f"optuna-dashboard on http://{host}:{port}/ (Ctrl-C stops it)", flush=True)
     try:
         run_server(storage, host=host, port=port)

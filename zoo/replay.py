@@ -74,10 +74,18 @@ def _viewer_binary() -> list[str]:
     return [str(binary)] if binary.is_file() else [sys.executable, "-m", "rerun"]
 
 
+def exposed(host: str, what: str) -> None:
+    """One warning line when a server binds beyond this machine: none of them has authentication."""
+    if host not in ("127.0.0.1", "localhost", "::1"):
+        print(f"warning: {what} listens on {host}, beyond this machine, with no authentication: anyone who "
+              f"can reach the port sees it (an ssh tunnel to 127.0.0.1 is the safe way)", file=sys.stderr, flush=True)
+
+
 def viewer_command(files: list[Path], web: bool, host: str, port: int, grpc_port: int) -> list[str]:
-    cmd = [*_viewer_binary(), *map(str, files)]
+    # --bind for the native viewer too: its data server would otherwise listen on every interface
+    cmd = [*_viewer_binary(), *map(str, files), "--bind", host, "--port", str(grpc_port)]
     if web:
-        cmd += ["--web-viewer", "--bind", host, "--web-viewer-port", str(port), "--port", str(grpc_port)]
+        cmd += ["--web-viewer", "--web-viewer-port", str(port)]
     return cmd
 
 
@@ -87,6 +95,7 @@ def replay(files: list[Path], web: bool | None = None, host: str = "127.0.0.1", 
     for path in files:
         check_rrd(path)
     web = (not has_display()) if web is None else web
+    exposed(host, "the Rerun viewer")
     if web:
         for p in (port, grpc_port):
             if not _port_free(host, p):

@@ -140,23 +140,36 @@ def _said_if_solved(result: TrainResult, budget: int, quiet: bool) -> TrainResul
 
 
 def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None) -> TrainResult:
-    """Continue an interrupted run to its planned step count from its latest checkpoint (or from
-    the start, when it was stopped before its first one)."""
+    """Continue an interrupted run to its planned step count from its newest complete checkpoint (or
+    from the start, when it stopped before it had anything to lose)."""
     started = timing.run_started()
     spec = runs.load_run(run)
-    with lock.writing(run):  # before anything is read or cleaned: a writer may still be at work
-        status = runs.read_status(run)
-        if status.get("status") == "finished":
-            how = (f"solved ({status['solved']}) at {status.get('steps')} steps" if status.get("solved") else
-                   f"stopped by its {status['timed_out']} at {status.get('steps')} steps" if status.get("timed_out")
-                   else f"{status.get('steps')} steps")
-            raise ZooError(f"{run} already finished ({how}); nothing to resume. "
-                           f"Start a new run with: zoo train {spec.task} --algo {spec.algo}")
+    _check_resumable(spec)  # read-only first: a refused resume leaves the folder untouched
+    with lock.writing(run):
+        _check_resumable(spec)  # again: another writer may have finished it in between
         with learner(get_algo(spec.algo)).resume(spec) as job:
             how = shlex.join(command if command is not None else ["zoo", "train", "--resume", str(run)])
             runs.append_command(run, f"# resumed at step {job.start}: {how}")
             return _said_if_solved(job.learn(spec, quiet, None, timing.Phases(started)),
                                    spec.hyperparams.n_timesteps, quiet)
+
+
+def _check_resumable(spec: runs.RunSpec) -> None:
+    status = runs.read_status(spec.path)
+    if status.get("status") == "finished":
+        how = (f"solved ({status['solved']}) at {status.get('steps')} steps" if status.get("solved") else
+               f"stopped by its {status['timed_out']} at {status.get('steps')} steps" if status.get("timed_out")
+               else f"{status.get('steps')} steps")
+        raise ZooError(f"{spec.path} already finished ({how}); nothing to resume. "
+                       f"Start a new run with: zoo train {spec.task} --algo {spec.algo}")
+    if get_algo(spec.algo).tabular:
+        from zoo.learners.tabular import not_resumable
+
+        raise ZooError(not_resumable(spec))
+    from zoo import checkpoint
+
+    if checkpoint.latest(spec.path) is None and checkpoint.progress(spec.path):
+        raise ZooError(checkpoint.no_resume(spec))
 
 
 def evaluate_run(path: Path, episodes: int, which: str = runs.MODEL, seed: int | None = None,

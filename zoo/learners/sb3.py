@@ -185,10 +185,8 @@ def resume(spec: runs.RunSpec) -> Iterator[Job]:
     task, algo, hp = tasks.get(spec.task), get_algo(spec.algo), spec.hyperparams
     runs.clean_temporaries(spec.path)
     ckpt = checkpoint.latest(spec.path)
-    if ckpt is None and (lost := checkpoint.progress(spec.path)):
-        raise ZooError(f"{spec.path} has no complete checkpoint to resume from, and starting it over would "
-                       f"overwrite its {lost}; start a new run instead: zoo train {spec.task} --algo {spec.algo} "
-                       f"--seed {spec.seed}")
+    if ckpt is None and checkpoint.progress(spec.path):
+        raise ZooError(checkpoint.no_resume(spec))
     saved = runs.RunSpec(ckpt, spec.task, spec.algo, spec.seed, hp) if ckpt is not None else None
     stats = runs.stats_for(saved, run=spec.path) if saved is not None else None
     step = checkpoint.step_of(ckpt) if ckpt is not None else 0

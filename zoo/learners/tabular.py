@@ -168,9 +168,13 @@ def prepare(task: Task, algo: Algo, hp: TabularHyperparams, seed: int, init: run
     yield Job(task, algo, hp)
 
 
+def not_resumable(spec: runs.RunSpec) -> str:
+    return (f"{spec.path} is a tabular run, which has no checkpoints (it trains in seconds); "
+            f"start a new one with: zoo train {spec.task} --algo {spec.algo}")
+
+
 def resume(spec: runs.RunSpec) -> Iterator[Job]:
-    raise ZooError(f"{spec.path} is a tabular run, which has no checkpoints (it trains in seconds); "
-                   f"start a new one with: zoo train {spec.task} --algo {spec.algo}")
+    raise ZooError(not_resumable(spec))
 
 
 def load(spec: runs.RunSpec, which: str = runs.MODEL) -> np.ndarray:
