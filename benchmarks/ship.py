@@ -17,6 +17,7 @@ import shutil
 import sys
 import tempfile
 import time
+import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -61,6 +62,9 @@ def _build(run: Path, spec: runs.RunSpec, status: dict[str, Any], record: dict[s
     for name in pretrained.FILES:
         if (run / name).is_file() and name not in ("policy.onnx", "policy.json"):
             shutil.copyfile(run / name, build / name)
+    dropped = slim(build / runs.MODEL)
+    if dropped:
+        print(f"model.zip: dropped {', '.join(dropped)} from its data (pickles zoo never reads)")
     done = export(build, build / "policy.onnx")
     meta = json.loads((build / "policy.json").read_text())
     meta["run"] = f"policies/{spec.task}.{spec.algo}"  # not the temporary folder it was exported in
@@ -82,9 +86,33 @@ def _build(run: Path, spec: runs.RunSpec, status: dict[str, Any], record: dict[s
             "success_rate": round(result.success_rate, 4) if result.successes else None},
         "trained_on": {**{k: (status.get("machine") or {}).get(k) for k in ("cpu", "cpus", "others_busy_cpus")},
                        "seconds": (status.get("seconds") or {}).get("total")},
+        **({"model_zip": f"data without {', '.join(dropped)} (pickled copies of the msgpack weights); load it "
+                          f"with zoo (api.load), not SBX's own load"} if dropped else {}),
         "shipped": time.strftime("%Y-%m-%d"),
         "files": files,
     })
+
+
+BIG_PICKLE = 64 * 1024
+
+
+def slim(model: Path) -> list[str]:
+    """Rewrite ``model`` compressed, without the large cloudpickled entries of its ``data`` (SBX pickles
+    its whole policy object, weights and optimiser states included, a copy of the msgpack entry zoo
+    loads): a fine-tunable full model at a quarter of the size, and fewer pickles in what ships. SB3
+    (torch) models keep every entry: theirs are small, and SB3's own ``load`` still opens them."""
+    with zipfile.ZipFile(model) as archive:
+        entries = {info.filename: archive.read(info) for info in archive.infolist()}
+    data = json.loads(entries["data"])
+    dropped = [key for key, value in data.items()
+               if isinstance(value, dict) and len(value.get(":serialized:", "")) > BIG_PICKLE]
+    for key in dropped:
+        del data[key]
+    entries["data"] = json.dumps(data, indent=4).encode()
+    with runs.atomic_path(model) as tmp, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as archive:
+        for name, blob in entries.items():
+            archive.writestr(name, blob)
+    return dropped
 
 
 def main(argv: list[str] | None = None) -> int:
