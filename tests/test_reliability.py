@@ -165,7 +165,7 @@ FORBIDDEN = re.compile(r"\beval\(|\bexec\(|yaml\.load\(|yaml\.unsafe_load|Unsafe
 # without weights_only; only `zoo convert` may, on the folder a user names (README, safe loading)
 UNPICKLES = re.compile(r"pickle\.loads?\(|cloudpickle|VecNormalize\.load\(|\.load\(str\(|"
                        r"torch\.load\((?!.*weights_only=True)")
-TRUSTED = {"zoo/convert.py": 2}  # its VecNormalize pickles and old SBX model files
+TRUSTED = {"zoo/convert.py": 1}  # old SBX model files (statistics go through its allow-listed unpickler)
 
 
 def test_no_code_is_ever_evaluated_or_imported_by_name() -> None:

@@ -212,3 +212,14 @@ def test_old_folders_are_refused_then_convert_and_load_the_same(trained: dict[st
     assert after.stdout == before.stdout
     again = run_zoo("convert", str(old))
     assert "nothing to convert" in again.stdout
+
+
+def test_convert_reads_old_statistics_through_an_allow_list(trained: dict[str, Path], tmp_path: Path) -> None:
+    """The command every loader's message recommends is safe to follow on a hostile folder: an old
+    vecnormalize.pkl carrying a payload is refused in one line and nothing of it runs."""
+    markers = _hostile(trained, tmp_path)
+    run = tmp_path / "legacy-stats"
+    result = run_zoo("convert", str(run))
+    assert_one_line_error(result, "posix.system is not part of VecNormalize statistics")
+    assert not markers["legacy-stats"].exists(), "zoo convert ran a payload"
+    assert (run / "vecnormalize.pkl").is_file()  # left as it was

@@ -7,6 +7,7 @@ data (their ``.pth`` weights), so they are left as they are."""
 
 from __future__ import annotations
 
+import io
 import pickle
 import zipfile
 from pathlib import Path
@@ -17,9 +18,40 @@ from zoo import runs, weights
 from zoo.errors import ZooError
 
 
+# every class an SB3 VecNormalize pickle holds (the statistics, the spaces, NumPy's arrays); anything
+# else (os.system, builtins.eval, a class of a package of the folder's choosing) is refused unread
+STATS_CLASSES = {
+    ("stable_baselines3.common.vec_env.vec_normalize", "VecNormalize"),
+    ("stable_baselines3.common.running_mean_std", "RunningMeanStd"),
+    *(("gymnasium.spaces." + module, cls) for module, cls in (
+        ("box", "Box"), ("discrete", "Discrete"), ("dict", "Dict"), ("tuple", "Tuple"),
+        ("multi_discrete", "MultiDiscrete"), ("multi_binary", "MultiBinary"))),
+    ("collections", "OrderedDict"), ("copyreg", "_reconstructor"), ("builtins", "object"),
+    *((numpy, name) for numpy in ("numpy.core.multiarray", "numpy._core.multiarray")
+      for name in ("_reconstruct", "scalar")),
+    ("numpy", "ndarray"), ("numpy", "dtype"),
+    *(("numpy.random._pickle", name) for name in ("__generator_ctor", "__bit_generator_ctor", "__randomstate_ctor")),
+    *(("numpy.random." + module, cls) for module, cls in (("_pcg64", "PCG64"), ("_mt19937", "MT19937"),
+                                                          ("bit_generator", "SeedSequence"),
+                                                          ("bit_generator", "__pyx_unpickle_SeedSequence"))),
+}
+
+
+class _StatsUnpickler(pickle.Unpickler):
+    """Unpickles only the classes of ``STATS_CLASSES``: a payload's first foreign name stops it."""
+
+    def find_class(self, module: str, name: str):
+        if (module, name) not in STATS_CLASSES:
+            raise pickle.UnpicklingError(f"{module}.{name} is not part of VecNormalize statistics")
+        return super().find_class(module, name)
+
+
 def _unpickle_stats(blob: bytes) -> VecNormalize:
-    """An old ``vecnormalize.pkl``, unpickled: the trusted step this command exists for."""
-    venv = pickle.loads(blob)  # the one sanctioned unpickling (tests/test_reliability.py)
+    """An old ``vecnormalize.pkl``, read through the allow-list above (never a plain pickle.loads)."""
+    try:
+        venv = _StatsUnpickler(io.BytesIO(blob)).load()
+    except pickle.UnpicklingError as exc:
+        raise ZooError(f"refused: {exc}; the file is not statistics zoo wrote, and nothing of it ran") from None
     if not isinstance(venv, VecNormalize):
         raise ZooError(f"not VecNormalize statistics but a {type(venv).__name__}")
     return venv
