@@ -59,12 +59,13 @@ def cli_page() -> str:
 def policies_table() -> str:
     rows = ["| policy | seed | steps | fresh result (held-out episodes) | files | total |",
             "|---|---:|---:|---|---|---:|"]
-    for policy in pretrained.available(pretrained.POLICIES_DIR):
+    shipped = pretrained.available(pretrained.POLICIES_DIR)
+    for policy in shipped:
         m = policy.manifest
         files = ", ".join(f"`{name}` {_size(entry['bytes'])}" for name, entry in m["files"].items())
         rows.append(f"| `{policy.name}` | {m['seed']} | {m['steps']:,d} | {policy.result()} | {files} | "
                     f"{policy.size() / 1e6:.2f} MB |")
-    total = sum(p.size() for p in pretrained.available(pretrained.POLICIES_DIR))
+    total = sum(p.size() for p in shipped)
     todo = pretrained.missing(pretrained.POLICIES_DIR)
     rows += ["", f"All together {total / 1e6:.1f} MB (the budget is 40 MB)."]
     if todo:

@@ -69,7 +69,7 @@ def video(run: Path, out: Path | None, episodes: int, size: tuple[int, int] = DE
     try:
         obs = env.reset()
         with runs.atomic_path(out) as tmp:
-            writer = _writer(imageio, tmp, out.suffix.lower(), max(fps, 1))
+            writer = _writer(tmp, out.suffix.lower(), max(fps, 1))
             with writer, tqdm(total=episodes, unit="episode", disable=quiet, desc=f"{spec.task}") as bar:
                 while len(returns) < episodes:
                     frame = env.render()
@@ -112,7 +112,7 @@ class _Gif:
             iio.imwrite(self.path, np.stack(self.frames), extension=".gif", duration=round(1000 / self.fps), loop=0)
 
 
-def _writer(imageio, tmp: Path, suffix: str, fps: int):
+def _writer(tmp: Path, suffix: str, fps: int):
     if suffix == ".gif":
         return _Gif(tmp, fps)
     return imageio.get_writer(tmp, format="FFMPEG", fps=fps, codec="libx264", quality=7, pixelformat="yuv420p",
