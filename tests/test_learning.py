@@ -74,9 +74,12 @@ def test_ctrl_c_stops_hand_manipulate_cleanly_and_saves(tmp_path: Path) -> None:
 
 def test_a_time_limit_ends_a_run_with_an_evaluation_at_the_limit(tmp_path: Path) -> None:
     """``stop_when.minutes``: training ends once the run has trained that long, evaluates once
-    more there, says why it stopped, and is finished (its budget was the time)."""
+    more there, says why it stopped, and is finished (its budget was the time): a plain resume is
+    refused, naming the longer limit that continues it; under that limit it goes on from its newest
+    checkpoint until its total training time reaches the new limit, and its config says so."""
     result = train("cartpole", runs_dir=tmp_path, quiet=True,
-                   overrides=["stop_when.minutes=0.05", "stop_when.mean_return=null", "eval_freq=50000"])
+                   overrides=["stop_when.minutes=0.05", "stop_when.mean_return=null", "eval_freq=50000",
+                              "checkpoint_freq=2000"])
     assert result.timed_out == "time limit: 0.05 min of wall-clock (stop_when.minutes)" and result.solved is None
     assert 0 < result.steps < 100_000  # 3 s of PPO on cartpole here: a few thousand steps
     rows = list(csv.DictReader((result.run / runs.EVALUATIONS).open()))
@@ -85,7 +88,20 @@ def test_a_time_limit_ends_a_run_with_an_evaluation_at_the_limit(tmp_path: Path)
     status = runs.read_status(result.run)
     assert (status["status"], status["steps"], status["timed_out"]) == ("finished", result.steps, result.timed_out)
     resumed = run_zoo("train", "--resume", str(result.run))
-    assert_one_line_error(resumed, f"already finished (stopped by its {result.timed_out} at {result.steps} steps)")
+    assert_one_line_error(resumed, f"already finished (stopped by its {result.timed_out} at {result.steps} steps); "
+                                   f"to continue it, give a longer time limit: zoo train --resume {result.run} "
+                                   "--set stop_when.minutes=M (M above 0.05)")
+    assert_one_line_error(run_zoo("train", "--resume", str(result.run), "--set", "stop_when.minutes=0.05"),
+                          "already finished")
+    longer = run_zoo("train", "--resume", str(result.run), "--set", "stop_when.minutes=0.1", "--quiet")
+    assert longer.returncode == 0, longer.stderr
+    status = runs.read_status(result.run)
+    assert status["timed_out"] == "time limit: 0.1 min of wall-clock (stop_when.minutes)"
+    assert status["steps"] > result.steps, status  # it trained on, not over
+    assert runs.load_run(result.run).hyperparams.stop_when.minutes == 0.1
+    rows = list(csv.DictReader((result.run / runs.EVALUATIONS).open()))
+    assert 6.0 <= float(rows[-1]["wall_s"]) < 6.0 + 30  # the run's whole training time, not the resume's
+    assert "# resumed at step " in (result.run / runs.COMMAND).read_text()
 
 
 def test_a_step_limit_ends_a_run_early_with_its_schedules_over_the_whole_budget(tmp_path: Path, capsys) -> None:

@@ -106,7 +106,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("train", help="train a task with its tuned config; prints the run folder last")
     p.add_argument("task", nargs="?", help="task name (see `zoo tasks`)")
     p.add_argument("--resume", type=Path, metavar="RUN",
-                   help="continue an interrupted run to its planned steps from its latest checkpoint")
+                   help="continue an interrupted run to its planned steps from its latest checkpoint; a run its "
+                        "time limit ended continues with a longer one: --set stop_when.minutes=M")
     p.add_argument("--algo", help="algorithm (default: the task's default, see `zoo tasks`)")
     p.add_argument("--steps", type=positive_int, help="total environment steps (default: n_timesteps)")
     p.add_argument("--seed", type=non_negative_int, default=0, help="random seed (default 0)")
@@ -266,9 +267,12 @@ def _train(args: argparse.Namespace) -> int:
     if args.resume is not None:
         extra = [f for f in ("task", "algo", "steps", "config", "record_every", "device", "backend", "init_from",
                              "init_from_pretrained") if getattr(args, f)]
-        if extra or args.overrides:
-            raise ZooError(f"--resume continues a run as it was configured; drop {', '.join(extra) or '--set'}")
-        return _report(resume(args.resume, quiet=args.quiet, command=["zoo", *args.argv]))
+        others = [o for o in args.overrides if not o.startswith("stop_when.minutes=")]
+        if extra or others or len(args.overrides) > 1:
+            raise ZooError(f"--resume continues a run as it was configured (only --set stop_when.minutes=M, a "
+                           f"longer time limit, may change); drop {', '.join(extra) or ' '.join(others) or '--set'}")
+        minutes = _minutes(args.overrides[0].partition("=")[2]) if args.overrides else None
+        return _report(resume(args.resume, quiet=args.quiet, command=["zoo", *args.argv], minutes=minutes))
     if not args.task:
         raise ZooError("give a TASK to train (see zoo tasks), or --resume RUN")
     overrides = args.overrides + ([f"record_every={args.record_every}"] if args.record_every is not None else [])
@@ -280,6 +284,18 @@ def _train(args: argparse.Namespace) -> int:
         init = working_copy(find(f"{args.task}/{args.algo}" if args.algo else args.task))
     return _report(train(args.task, args.algo, args.steps, args.seed, args.runs_dir, overrides,
                          quiet=args.quiet, command=["zoo", *args.argv], config_file=args.config, init_from=init))
+
+
+def _minutes(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not value > 0 or value == float("inf"):
+        from zoo.errors import ZooError
+
+        raise ZooError(f"stop_when.minutes must be a positive number of minutes, got {text!r}")
+    return value
 
 
 def _report(result: TrainResult) -> int:

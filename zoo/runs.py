@@ -176,14 +176,19 @@ def write_run(spec: RunSpec, command: Sequence[str], device: str, backend: str) 
     """Write what every new run folder holds before training starts: the resolved config, the
     command that reproduces the run (given by the caller: the CLI's own, or the ``zoo train``
     command of a tuning trial) and the environment it ran in."""
-    write_yaml(spec.path / CONFIG, {"task": spec.task, "algo": spec.algo, "seed": spec.seed,
-                                    "hyperparams": resolved(spec.hyperparams)})
+    write_config(spec)
     write_text(spec.path / COMMAND, shlex.join(command) + "\n")
     write_yaml(spec.path / META, {
         "seed": spec.seed, "backend": backend, "device": device, "python": platform.python_version(),
         "platform": platform.platform(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
         "packages": package_versions(),
     })
+
+
+def write_config(spec: RunSpec) -> None:
+    """Write the run's ``config.yml`` (atomically): its task, algorithm, seed and resolved config."""
+    write_yaml(spec.path / CONFIG, {"task": spec.task, "algo": spec.algo, "seed": spec.seed,
+                                    "hyperparams": resolved(spec.hyperparams)})
 
 
 def append_command(run: Path, line: str) -> None:

@@ -7,6 +7,7 @@ algorithm's kind (``zoo.learners.sb3`` or ``zoo.learners.tabular``, chosen by ``
 
 from __future__ import annotations
 
+import dataclasses
 import shlex
 import sys
 from collections.abc import Sequence
@@ -19,6 +20,7 @@ from zoo.errors import ZooError
 from zoo.learners.base import Learner, OnEval
 from zoo.results import EvalResult, TrainResult
 from zoo.runs import STATUS
+from zoo.schema import StopWhen
 
 __all__ = ["STATUS", "TrainResult", "evaluate_run", "learner", "resume", "train", "train_command"]
 
@@ -139,14 +141,22 @@ def _said_if_solved(result: TrainResult, budget: int, quiet: bool) -> TrainResul
     return result
 
 
-def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None) -> TrainResult:
+def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None,
+           minutes: float | None = None) -> TrainResult:
     """Continue an interrupted run to its planned step count from its newest complete checkpoint (or
-    from the start, when it stopped before it had anything to lose)."""
+    from the start, when it stopped before it had anything to lose). ``minutes`` sets a new time limit
+    (``stop_when.minutes``, the run's total training wall-clock), written to its ``config.yml``: the
+    one way to continue a run that its time limit finished."""
     started = timing.run_started()
     spec = runs.load_run(run)
-    _check_resumable(spec)  # read-only first: a refused resume leaves the folder untouched
+    was = spec.hyperparams.stop_when.minutes if spec.hyperparams.stop_when is not None else None
+    if minutes is not None:
+        spec = _with_time_limit(spec, minutes)
+    _check_resumable(spec, was)  # read-only first: a refused resume leaves the folder untouched
     with lock.writing(run):
-        _check_resumable(spec)  # again: another writer may have finished it in between
+        _check_resumable(spec, was)  # again: another writer may have finished it in between
+        if minutes is not None:
+            runs.write_config(spec)
         with learner(get_algo(spec.algo)).resume(spec) as job:
             how = shlex.join(command if command is not None else ["zoo", "train", "--resume", str(run)])
             runs.append_command(run, f"# resumed at step {job.start}: {how}")
@@ -154,14 +164,34 @@ def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None)
                                    spec.hyperparams.n_timesteps, quiet)
 
 
-def _check_resumable(spec: runs.RunSpec) -> None:
+def _with_time_limit(spec: runs.RunSpec, minutes: float) -> runs.RunSpec:
+    hp = spec.hyperparams
+    if get_algo(spec.algo).tabular:
+        from zoo.learners.tabular import not_resumable
+
+        raise ZooError(not_resumable(spec))
+    stop = hp.stop_when.model_copy(update={"minutes": minutes}) if hp.stop_when is not None else \
+        StopWhen(minutes=minutes)
+    return dataclasses.replace(spec, hyperparams=hp.model_copy(update={"stop_when": stop}))
+
+
+def _check_resumable(spec: runs.RunSpec, was_minutes: float | None = None) -> None:
+    """Refuse, in one line, a resume that would start over or continue a run that is done. A run its
+    time limit finished continues only under a longer limit than the one that stopped it."""
     status = runs.read_status(spec.path)
-    if status.get("status") == "finished":
+    now = spec.hyperparams.stop_when.minutes if getattr(spec.hyperparams, "stop_when", None) else None
+    limited = str(status.get("timed_out") or "").startswith("time limit")
+    if status.get("status") == "finished" and limited and now is not None and was_minutes is not None \
+            and now > was_minutes:
+        pass  # a longer time limit: continue toward n_timesteps
+    elif status.get("status") == "finished":
         how = (f"solved ({status['solved']}) at {status.get('steps')} steps" if status.get("solved") else
                f"stopped by its {status['timed_out']} at {status.get('steps')} steps" if status.get("timed_out")
                else f"{status.get('steps')} steps")
-        raise ZooError(f"{spec.path} already finished ({how}); nothing to resume. "
-                       f"Start a new run with: zoo train {spec.task} --algo {spec.algo}")
+        then = (f"to continue it, give a longer time limit: zoo train --resume {spec.path} "
+                f"--set stop_when.minutes=M (M above {was_minutes:g})" if limited and was_minutes else
+                f"nothing to resume. Start a new run with: zoo train {spec.task} --algo {spec.algo}")
+        raise ZooError(f"{spec.path} already finished ({how}); {then}")
     if get_algo(spec.algo).tabular:
         from zoo.learners.tabular import not_resumable
 
