@@ -47,3 +47,15 @@ def test_stop_on_signal_asks_training_to_stop_and_a_second_signal_raises() -> No
         with pytest.raises(KeyboardInterrupt):
             os.kill(os.getpid(), signal.SIGINT)
     assert signal.getsignal(signal.SIGTERM) is before
+
+
+def test_a_signal_while_the_run_saves_waits_for_the_save(capsys) -> None:
+    """After training, the saves are shielded: a signal says it waits instead of raising into a
+    half-written checkpoint, and the handlers before come back afterwards."""
+    before = signal.getsignal(signal.SIGINT)
+    with StopOnSignal().shielded():
+        os.kill(os.getpid(), signal.SIGINT)
+        os.kill(os.getpid(), signal.SIGTERM)
+        saved = True  # reached: neither signal raised
+    assert saved and "saving the run; it stops once saved" in capsys.readouterr().err
+    assert signal.getsignal(signal.SIGINT) is before

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from tests.conftest import ROOT, assert_one_line_error, run_zoo
-from zoo import checkpoint
+from zoo import checkpoint, runs
 from zoo.errors import ZooError
 from zoo.train import evaluate_run
 
@@ -24,10 +24,12 @@ CARTPOLE = ["cartpole", "--steps", "16384", "--set", "checkpoint_freq=4096", "--
             "--set", "stop_when=null"]
 
 
-def _start(runs: Path, *args: str) -> subprocess.Popen:
+def _start(runs: Path, *args: str, group: bool = False) -> subprocess.Popen:
+    """``zoo train`` in a subprocess; ``group``: in a process group of its own, as a terminal's
+    job is, so a signal can go to it and its env workers at once (``os.killpg``)."""
     return subprocess.Popen([sys.executable, "-m", "zoo.cli", "train", *args, "--runs-dir", str(runs),
                              "--quiet"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, env={**os.environ, "PYTHONUNBUFFERED": "1"})
+                            text=True, env={**os.environ, "PYTHONUNBUFFERED": "1"}, start_new_session=group)
 
 
 def _wait_for(condition, seconds: float = 180, every: float = 0.01) -> None:
@@ -98,6 +100,24 @@ def test_sigterm_saves_a_checkpoint_and_names_the_resume_command(tmp_path: Path)
     assert f"Resume with: zoo train --resume {run}" in err
     step = int(re.search(r"interrupted at ([\d,]+) steps", err).group(1).replace(",", ""))
     assert checkpoint.latest(run).name == f"step-{step}"
+
+
+def test_ctrl_c_to_the_whole_job_with_subprocess_envs_saves_a_checkpoint(tmp_path: Path) -> None:
+    """A terminal's Ctrl-C reaches every process of the job, SubprocVecEnv's workers too: they
+    leave shutdown to the training process, which stops at its next step, saves a checkpoint it
+    can resume from, and closes them (once, the workers exited and the next step raised EOFError,
+    leaving no checkpoint, model or status)."""
+    proc = _start(tmp_path, "cartpole", "--steps", "1000000", "--set", "n_envs=2", "--set", "vec_env=subproc",
+                  "--set", "stop_when=null", "--set", "eval_freq=2048", group=True)
+    _wait_for(lambda: _run_folder(tmp_path) and list(_run_folder(tmp_path).rglob("events.out.*")))
+    time.sleep(1)
+    os.killpg(proc.pid, signal.SIGINT)
+    out, err = proc.communicate(timeout=120)
+    run = _run_folder(tmp_path)
+    assert proc.returncode == 130 and "Traceback" not in err and "EOFError" not in err, err
+    step = int(re.search(r"interrupted at ([\d,]+) steps", err).group(1).replace(",", ""))
+    assert checkpoint.latest(run).name == f"step-{step}"
+    assert runs.read_status(run)["status"] == "interrupted" and (run / runs.MODEL).is_file()
 
 
 def test_a_signal_while_the_run_sets_up_stops_it_cleanly(tmp_path: Path) -> None:

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import math
 import signal
 import sys
 import time
 from collections import defaultdict, deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import numpy as np
@@ -290,6 +291,20 @@ class StopOnSignal(BaseCallback):
         if self.requested:
             raise KeyboardInterrupt
         self.requested = True
+
+    @contextlib.contextmanager
+    def shielded(self) -> Iterator[None]:
+        """While the run saves its model, checkpoint and status after training: a signal is said
+        to be waited for, not raised into the half-written save (SIGKILL still ends it)."""
+        def wait(signum: int, frame: object) -> None:
+            print("saving the run; it stops once saved", file=sys.stderr, flush=True)
+
+        previous = {sig: signal.signal(sig, wait) for sig in self.SIGNALS}
+        try:
+            yield
+        finally:
+            for sig, handler in previous.items():
+                signal.signal(sig, handler)
 
     def _on_step(self) -> bool:
         return not self.requested

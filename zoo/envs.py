@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 from pathlib import Path
 from typing import Any
 
@@ -28,6 +29,15 @@ def _monitor(env: gym.Env) -> gym.Env:
     return TrueReward(Monitor(env))
 
 
+def _leave_signals_to_parent() -> None:
+    """In a ``SubprocVecEnv`` worker: ignore Ctrl-C and SIGTERM. The terminal sends them to the
+    whole process group, and a worker that exits on its own makes the parent's next step raise
+    outside its interrupt path (no checkpoint, no model); the parent stops at its next step, saves,
+    and closes the workers. A worker still ends when its parent dies: its pipe closes."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+
+
 def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = None,
                  training: bool = True, render_mode: str | None = None,
                  stats: Path | None = None, render_size: tuple[int, int] | None = None,
@@ -50,8 +60,12 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
     if not training:  # judged on the task's own episodes (tasks.registry.Task.training_only)
         options = task.evaluation_options(options)
 
+    subproc = hp.vec_env == "subproc" and n > 1
+
     def factory(rank: int):
         def build():
+            if subproc:
+                _leave_signals_to_parent()
             env = task.make(render_mode=render_mode, monitor=_monitor, render_size=render_size,
                             **options)
             if hp.shaping is not None:  # above the true-reward monitor: evaluation stays unshaped
@@ -62,7 +76,7 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
             return env
         return build
 
-    cls = SubprocVecEnv if hp.vec_env == "subproc" and n > 1 else DummyVecEnv
+    cls = SubprocVecEnv if subproc else DummyVecEnv
     venv: VecEnv = cls([factory(i) for i in range(n)])
     venv.seed(seed)
     if task.frame_stack:

@@ -97,46 +97,48 @@ class Job:
             callbacks.append(recorder)
         status = "finished"
         phases.loop_started()
-        try:
-            with stop:
-                model.learn(total_timesteps=hp.n_timesteps - start, callback=callbacks, tb_log_name=algo.cls,
-                            reset_num_timesteps=start == 0)
-            if stop.requested:
+        with contextlib.ExitStack() as saving:  # from the end of training on, a signal waits for the saves
+            try:
+                with stop:
+                    model.learn(total_timesteps=hp.n_timesteps - start, callback=callbacks, tb_log_name=algo.cls,
+                                reset_num_timesteps=start == 0)
+                if stop.requested:
+                    status = "interrupted"
+            except KeyboardInterrupt:
                 status = "interrupted"
-        except KeyboardInterrupt:
-            status = "interrupted"
-        except (Diverged, ValueError, RuntimeError) as exc:
-            if not isinstance(exc, Diverged) and not any(sign in str(exc) for sign in NON_FINITE):
-                raise
-            status = "diverged"
-            reason = str(exc).splitlines()[0]
-        finally:
-            phases.loop_ended()
-            progress._on_training_end()
-            if recorder is not None:
-                recorder.wait()
-        if status == "diverged":
-            runs.write_status(run, status, model.num_timesteps, phases=phases)
-            good = checkpoint.latest(run)
-            raise Diverged(f"training diverged ({reason}); the last good checkpoint is "
-                           f"{good or 'none (diverged before the first)'}: lower the learning rate, "
-                           f"or resume from it with zoo train --resume {run}")
-        if status == "interrupted":
-            if not hasattr(saver, "model"):  # a second signal before SB3 handed the callbacks the model
-                saver.init_callback(model)
-            saver.save()
-            runs.write_status(run, status, model.num_timesteps, phases=phases)
-        else:
-            with phases("model_saves"):
-                checkpoint.save_model(model, run)
-            if evaluation.last_eval != model.num_timesteps:
-                evaluation.run_evaluation()
-            runs.write_status(run, status, model.num_timesteps, evaluation.solved, phases, evaluation.timed_out)
-        return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest, solved=evaluation.solved,
-                           timed_out=evaluation.timed_out,
-                           interrupted=status == "interrupted", evaluations=tuple(evaluation.history),
-                           record_seconds=recorder.seconds if recorder else 0.0,
-                           updates=int(getattr(model, "_n_updates", 0)))
+            except (Diverged, ValueError, RuntimeError) as exc:
+                if not isinstance(exc, Diverged) and not any(sign in str(exc) for sign in NON_FINITE):
+                    raise
+                status = "diverged"
+                reason = str(exc).splitlines()[0]
+            finally:
+                saving.enter_context(stop.shielded())
+                phases.loop_ended()
+                progress._on_training_end()
+                if recorder is not None:
+                    recorder.wait()
+            if status == "diverged":
+                runs.write_status(run, status, model.num_timesteps, phases=phases)
+                good = checkpoint.latest(run)
+                raise Diverged(f"training diverged ({reason}); the last good checkpoint is "
+                               f"{good or 'none (diverged before the first)'}: lower the learning rate, "
+                               f"or resume from it with zoo train --resume {run}")
+            if status == "interrupted":
+                if not hasattr(saver, "model"):  # a second signal before SB3 handed the callbacks the model
+                    saver.init_callback(model)
+                saver.save()
+                runs.write_status(run, status, model.num_timesteps, phases=phases)
+            else:
+                with phases("model_saves"):
+                    checkpoint.save_model(model, run)
+                if evaluation.last_eval != model.num_timesteps:
+                    evaluation.run_evaluation()
+                runs.write_status(run, status, model.num_timesteps, evaluation.solved, phases, evaluation.timed_out)
+            return TrainResult(run=run, steps=model.num_timesteps, final=evaluation.latest, solved=evaluation.solved,
+                               timed_out=evaluation.timed_out,
+                               interrupted=status == "interrupted", evaluations=tuple(evaluation.history),
+                               record_seconds=recorder.seconds if recorder else 0.0,
+                               updates=int(getattr(model, "_n_updates", 0)))
 
 
 @contextlib.contextmanager
