@@ -159,6 +159,57 @@ def test_a_full_disk_keeps_the_previous_checkpoint(tmp_path: Path, monkeypatch: 
     assert sorted(p.name for p in (run / "checkpoints").iterdir()) == ["latest", "step-2048"]
 
 
+def test_a_full_disk_anywhere_is_one_line_with_status_and_nothing_older_lost(tmp_path: Path,
+                                                                           monkeypatch: pytest.MonkeyPatch) -> None:
+    """ENOSPC outside a checkpoint (here the flush of evaluations.csv's third version, where a
+    delayed-allocation file system reports it): one DiskFull line naming the file kept and the resume
+    command, status.yml says so, the CSV keeps its earlier rows, and the run resumes to its end."""
+    from zoo.errors import DiskFull
+    from zoo.train import resume, train
+
+    flushes = {"n": 0}
+    real = runs.fsync
+
+    def fsync_on_a_full_disk(path: Path) -> None:
+        if path.name.startswith(".evaluations.tmp"):
+            flushes["n"] += 1
+            if flushes["n"] == 3:
+                raise OSError(errno.ENOSPC, "No space left on device")
+        real(path)
+
+    monkeypatch.setattr(runs, "fsync", fsync_on_a_full_disk)
+    with pytest.raises(DiskFull, match=r"disk full while writing .*evaluations.csv; the previous evaluations.csv "
+                                       r"is intact: free space, then resume with: zoo train --resume "):
+        train("cartpole", steps=8192, runs_dir=tmp_path, quiet=True,
+              overrides=["checkpoint_freq=1024", "eval_freq=1024", "stop_when=null"])
+    monkeypatch.setattr(runs, "fsync", real)
+    run = _run_folder(tmp_path)
+    assert runs.read_status(run)["status"] == "disk full"
+    rows = list(csv.DictReader((run / runs.EVALUATIONS).open()))
+    assert [int(r["timesteps"]) for r in rows] == [1024]  # restore's rewrite, then row 1: the third write failed
+    assert not list(run.glob(".*.tmp*"))  # no temporary left behind
+    result = resume(run, quiet=True)
+    assert result.steps == 8192
+    assert [int(r["timesteps"]) for r in csv.DictReader((run / runs.EVALUATIONS).open())] == \
+        list(range(1024, 8193, 1024))
+
+
+def test_statistics_parted_from_their_model_are_refused_in_one_line(tmp_path: Path) -> None:
+    """Model and statistics are renamed one after the other; a kill between the two leaves a model
+    with another step's statistics. Their steps are compared where they are read: one line."""
+    from zoo.train import train
+
+    result = train("inverted-pendulum", "ppo", steps=4096, runs_dir=tmp_path, quiet=True,
+                   overrides=["checkpoint_freq=2048", "eval_freq=2048", "stop_when=null", "n_steps=256"])
+    assert evaluate_run(result.run, episodes=1).returns  # paired: reads
+    older = checkpoint.latest(result.run).parent / "step-2048" / runs.VECNORMALIZE
+    assert older.is_file()
+    (result.run / runs.VECNORMALIZE).write_bytes(older.read_bytes())  # as a kill between the renames leaves it
+    proc = run_zoo("eval", str(result.run), "--episodes", "1")
+    assert_one_line_error(proc, "vecnormalize.npz was saved with the model of step 2,048, but ")
+    assert "resume the run to write both again" in proc.stderr
+
+
 def test_divergence_stops_training_and_names_the_last_good_checkpoint(tmp_path: Path) -> None:
     result = run_zoo("train", "cartpole", "--steps", "8192", "--set", "learning_rate=1e20",
                      "--set", "checkpoint_freq=256", "--runs-dir", str(tmp_path), "--quiet")

@@ -6,6 +6,7 @@ previous checkpoint whole. The two newest are kept."""
 
 from __future__ import annotations
 
+import contextlib
 import errno
 import json
 import os
@@ -21,7 +22,7 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
 from zoo import runs, weights
-from zoo.errors import ZooError
+from zoo.errors import DiskFull, ZooError
 
 FOLDER = "checkpoints"
 LATEST = "latest"
@@ -132,14 +133,19 @@ def step_of(path: Path) -> int:
 
 
 def save_model(model: BaseAlgorithm, run: Path, name: str = runs.MODEL) -> None:
-    """Save the model and, beside it, the normalisation statistics it acts with, atomically: the best
-    model keeps those of the moment it was best (training goes on updating them)."""
-    with runs.atomic_path(run / name) as tmp:
-        weights.save_model(model, tmp)
+    """Save the model and, beside it, the normalisation statistics it acts with (the best model keeps
+    those of the moment it was best: training goes on updating them) as one unit: both are written
+    and flushed before either is renamed into place, and the statistics carry the model's step, so
+    the one moment a kill could part them (between the two renames) is caught when they are read
+    (``zoo.weights.check_pair``)."""
     venv = model.get_vec_normalize_env()
-    if venv is not None:
-        with runs.atomic_path(runs.stats_file(run, name)) as tmp:
-            weights.save_stats(venv, tmp)
+    with contextlib.ExitStack() as stack:
+        stats = stack.enter_context(runs.atomic_path(runs.stats_file(run, name))) if venv is not None else None
+        tmp = stack.enter_context(runs.atomic_path(run / name))
+        weights.save_model(model, tmp)
+        if stats is not None:
+            weights.save_stats(venv, stats, step=model.num_timesteps)
+    # the ExitStack renames the model first, then its statistics
 
 
 def save(run: Path, model: BaseAlgorithm, state: dict[str, Any]) -> Path:
@@ -156,20 +162,23 @@ def save(run: Path, model: BaseAlgorithm, state: dict[str, Any]) -> Path:
         weights.save_model(model, tmp / "model.zip")
         venv = model.get_vec_normalize_env()
         if venv is not None:
-            weights.save_stats(venv, tmp / runs.VECNORMALIZE)
+            weights.save_stats(venv, tmp / runs.VECNORMALIZE, step=model.num_timesteps)
         if isinstance(model, OffPolicyAlgorithm) and model.replay_buffer is not None:
             save_buffer(model.replay_buffer, tmp / BUFFER)
         (tmp / "rng.json").write_text(json.dumps(rng_state()))
         (tmp / "state.json").write_text(json.dumps({**state, "step": model.num_timesteps}))
+        for path in [*tmp.iterdir(), tmp]:  # on disk before the rename that makes it the newest
+            runs.fsync(path)
         if final.exists():
             shutil.rmtree(final)
         os.replace(tmp, final)
+        runs.fsync(folder)
         runs.write_text(folder / LATEST, final.name + "\n")
     except OSError as exc:
         shutil.rmtree(tmp, ignore_errors=True)
         if exc.errno == errno.ENOSPC:
             kept = f"the previous checkpoint {previous} is intact" if previous else "no checkpoint was kept"
-            raise ZooError(f"disk full while writing checkpoint {final}; {kept}: free space, then "
+            raise DiskFull(f"disk full while writing checkpoint {final}; {kept}: free space, then "
                            f"resume with: zoo train --resume {run}") from None
         raise
     prune(folder, final)

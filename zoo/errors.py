@@ -15,4 +15,8 @@ class Diverged(ZooError):
     """Training produced NaN or inf (loss, parameters, action or reward)."""
 
 
-__all__ = ["KNOWN_ERRORS", "Diverged", "TaskError", "ZooError", "nearest"]
+class DiskFull(ZooError):
+    """A write ran out of space (ENOSPC); what was there before it is intact."""
+
+
+__all__ = ["KNOWN_ERRORS", "DiskFull", "Diverged", "TaskError", "ZooError", "nearest"]

@@ -4,14 +4,15 @@
 ``command.txt``, ``meta.yml`` (seed, package versions, device), ``model.zip``, ``best_model.zip``,
 ``vecnormalize.npz`` and ``best_vecnormalize.npz`` where used, ``checkpoints/``, ``evaluations.csv``,
 ``status.yml`` and ``tb/`` (TensorBoard); a tabular run holds ``q_table.npy`` instead of the models.
-Every file is written under a temporary name and renamed into place, so a kill never leaves a
-half-written file.
+Every file is written under a temporary name, flushed to disk and renamed into place, so a kill or
+a power cut never leaves a half-written file.
 """
 
 from __future__ import annotations
 
 import contextlib
 import csv
+import errno
 import io
 import os
 import platform
@@ -28,7 +29,7 @@ import yaml
 from zoo import schema
 from zoo.algos import get_algo
 from zoo.config import read_yaml
-from zoo.errors import ZooError
+from zoo.errors import DiskFull, ZooError
 from zoo.schema import Hyperparams, TabularHyperparams
 from zoo.timing import Phases
 
@@ -39,7 +40,7 @@ VECNORMALIZE = "vecnormalize.npz"  # arrays + JSON (zoo.weights): never a pickle
 BEST_VECNORMALIZE = "best_vecnormalize.npz"  # the statistics best_model.zip was evaluated with
 LEGACY_STATS = {VECNORMALIZE: "vecnormalize.pkl", BEST_VECNORMALIZE: "best_vecnormalize.pkl"}
 EVALUATIONS = "evaluations.csv"
-STATUS = "status.yml"  # finished | interrupted | diverged, with the step reached
+STATUS = "status.yml"  # finished | interrupted | diverged | disk full, with the step reached
 COMMAND = "command.txt"
 META = "meta.yml"
 # Each env a run makes is seeded from the run's seed plus its own offset, so that no two of them
@@ -55,14 +56,41 @@ PACKAGES = ("robot-zoo", "stable-baselines3", "sb3-contrib", "torch", "gymnasium
 
 @contextlib.contextmanager
 def atomic_path(path: Path) -> Iterator[Path]:
-    """Yield a temporary sibling of ``path``; on success rename it over ``path``, else remove it. The
+    """Yield a temporary sibling of ``path``; on success flush it to disk (fsync), rename it over
+    ``path`` and flush the folder's entry, else remove it: after a crash or a power cut ``path`` is
+    the old file or the new one, whole. A full disk is a ``DiskFull`` naming the file kept. The
     temporary keeps ``path``'s suffix last, for writers that pick their format by it (imageio)."""
     tmp = path.with_name(f".{path.stem}.tmp{os.getpid()}{path.suffix}")
     try:
         yield tmp
+        fsync(tmp)
         os.replace(tmp, path)
+        fsync(path.parent)
+    except OSError as exc:
+        if exc.errno == errno.ENOSPC:
+            raise DiskFull(disk_full(path)) from None
+        raise
     finally:
         tmp.unlink(missing_ok=True)
+
+
+def disk_full(path: Path) -> str:
+    kept = f"the previous {path.name} is intact" if path.exists() else f"nothing was written to {path}"
+    return f"disk full while writing {path}; {kept}: free space, then try again"
+
+
+def fsync(path: Path) -> None:
+    """Flush a file's data, or a folder's entries (the renames in it), to disk; a folder's is
+    skipped where the OS cannot open one (Windows)."""
+    flags = os.O_RDONLY | (getattr(os, "O_DIRECTORY", 0) if path.is_dir() else 0)
+    try:
+        fd = os.open(path, flags)
+    except (IsADirectoryError, PermissionError):
+        return
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
 
 
 def clean_temporaries(run: Path) -> None:
@@ -149,6 +177,10 @@ def stats_for(spec: RunSpec, which: str = MODEL, run: Path | None = None) -> Pat
         return None
     path = stats_file(spec.path, which)
     if path.is_file():
+        if (spec.path / which).is_file():
+            from zoo.weights import check_pair  # zoo.weights imports this module
+
+            check_pair(spec.path / which, path)
         return path
     legacy = spec.path / LEGACY_STATS[path.name]
     if legacy.is_file():

@@ -115,8 +115,9 @@ def _restore_jax(model: BaseAlgorithm, blob: bytes) -> None:
         setattr(model.policy if owner == "policy" else model, attr, restored)
 
 
-def save_stats(venv: VecNormalize, path: Path) -> None:
-    """VecNormalize's running statistics and settings as ``.npz`` arrays plus JSON, no pickle."""
+def save_stats(venv: VecNormalize, path: Path, step: int | None = None) -> None:
+    """VecNormalize's running statistics and settings as ``.npz`` arrays plus JSON, no pickle;
+    ``step``: that of the model saved with them (``check_pair``)."""
     arrays: dict[str, np.ndarray] = {}
     obs = venv.obs_rms if isinstance(venv.obs_rms, dict) else {"": venv.obs_rms}
     for key, rms in obs.items():
@@ -126,6 +127,8 @@ def save_stats(venv: VecNormalize, path: Path) -> None:
         arrays[f"ret/{field}"] = np.asarray(getattr(venv.ret_rms, field), dtype=np.float64)
     settings = {k: getattr(venv, k) for k in STATS_SETTINGS}
     settings["obs_keys"] = sorted(obs) if isinstance(venv.obs_rms, dict) else None
+    if step is not None:
+        settings["model_step"] = int(step)
     with path.open("wb") as fh:
         np.savez(fh, __settings__=np.array(json.dumps(settings)), **arrays)
 
@@ -153,3 +156,18 @@ def load_stats(path: Path, venv: VecEnv, run: Path | str) -> VecNormalize:
     out.ret_rms = rms("ret")
     return out
 
+
+def check_pair(model: Path, stats: Path) -> None:
+    """Refuse, in one line, statistics saved with another step's model: a kill between the two
+    renames of ``zoo.checkpoint.save_model``. Files from before the step was kept pass."""
+    try:
+        with np.load(stats, allow_pickle=False) as data:
+            step = json.loads(str(data["__settings__"])).get("model_step")
+        with zipfile.ZipFile(model) as archive:
+            trained = _plain_counters(archive).get("num_timesteps")
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile):
+        return  # unreadable: the loader that reads it says so
+    if step is not None and trained is not None and step != trained:
+        raise ZooError(f"{stats.name} was saved with the model of step {step:,d}, but {model} is of step "
+                       f"{trained:,d} (the run was stopped between writing them): resume the run to write "
+                       f"both again, or evaluate its newest checkpoint")

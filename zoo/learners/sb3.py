@@ -20,7 +20,7 @@ from zoo.algos import Algo, get_algo
 from zoo.callbacks import (Checkpoint, DivergenceGuard, Evaluation, Progress, ShapedReturns, StopOnSignal,
                            TensorBoardClock, TrainingEpisodes)
 from zoo.envs import make_vec_env
-from zoo.errors import Diverged, ZooError
+from zoo.errors import DiskFull, Diverged, ZooError
 from zoo.evaluate import evaluate as evaluate_model
 from zoo.evaluate import load_model, put_weights
 from zoo.learners.base import OnEval
@@ -106,6 +106,12 @@ class Job:
                     status = "interrupted"
             except KeyboardInterrupt:
                 status = "interrupted"
+            except DiskFull as exc:  # the files before the write that failed are intact: say so in status.yml
+                with contextlib.suppress(OSError, ZooError):
+                    runs.write_status(run, "disk full", model.num_timesteps, phases=phases)
+                said = str(exc)
+                raise DiskFull(said if "--resume" in said else
+                               said.replace("then try again", f"then resume with: zoo train --resume {run}")) from None
             except (Diverged, ValueError, RuntimeError) as exc:
                 if not isinstance(exc, Diverged) and not any(sign in str(exc) for sign in NON_FINITE):
                     raise
