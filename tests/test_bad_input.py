@@ -21,6 +21,10 @@ CONFIGS = {
     "wrong-type.yml": "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n  batch_size: big\n",
     "eval-string.yml": "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n  policy_kwargs: 'dict(net_arch=[8])'\n",
     "wrong-action-space.yml": "half-cheetah:\n  n_timesteps: 1000\n  policy: MlpPolicy\n",
+    # nine levels of nine aliases: 9^9 values from 10 lines ("billion laughs")
+    "alias-bomb.yml": "cartpole:\n  a0: &a0 [x, x, x, x, x, x, x, x, x]\n" + "".join(
+        f"  a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 9)}]\n" for i in range(1, 10)),
+    "recursive.yml": "cartpole: &c\n  n_timesteps: 1000\n  policy_kwargs: {net_arch: *c}\n",
 }
 
 
@@ -45,6 +49,11 @@ def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
           if not torch.cuda.is_available() else []),
         (["train", "cartpole", "--algo", "a2c", "--backend", "sbx"], "SBX has no a2c"),
         (["train", "cartpole", "--resume", str(run), "--backend", "sbx"], "--resume continues a run as it was"),
+        (["train", "cartpole", "--set", "n_envs=100000"], "n_envs=100,000 is more than 1,024 envs in one process"),
+        (["train", "cartpole", "--set", "n_envs=1000", "--set", "vec_env=subproc"],
+         "n_envs=1,000 with vec_env: subproc is 1,000 processes for"),
+        (["train", "cartpole", "--algo", "dqn", "--set", "buffer_size=100000000000000"],
+         "buffer_size=100,000,000,000,000 needs about"),
         (["train", "cartpole", "--set", "n_step=8"], "unknown key 'n_step' (did you mean: n_steps"),
         (["train", "cartpole", "--set", "learning_rate"], "expected key=value"),
         (["train", "cartpole", "--set", "n_steps=many"], "n_steps: Input should be a valid integer"),
@@ -73,6 +82,9 @@ def cases(d: Path, run: Path, port: int) -> list[tuple[list[str], str]]:
         (["train", "half-cheetah", "--algo", "dqn", "--config", str(c / "wrong-action-space.yml")],
          "dqn cannot act in half-cheetah's Box action space"),
         (["train", "cartpole", "--config", str(c / "missing.yml")], "does not exist"),
+        (["train", "cartpole", "--config", str(c / "alias-bomb.yml")], "its aliases expand it past 100,000 values"),
+        (["train", "cartpole", "--config", str(c / "recursive.yml")], "an alias refers to the node that contains it"),
+        (["train", "cartpole", "--set", "policy_kwargs.net_arch=&a [*a]"], "the value is not valid YAML"),
         (["train", "--resume", str(run)], "already finished"),
         (["train", "--resume", str(d / "foreign")], "is not a run folder (no config.yml)"),
         (["train", "--resume", str(d / "nowhere")], "does not exist"),

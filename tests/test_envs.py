@@ -90,3 +90,27 @@ def test_an_evaluation_gives_success_per_kind_of_goal() -> None:
     assert sum(n for n, _ in result.by_goal().values()) == 4
     assert result.goal_line().startswith("success by goal: ")
     assert EvalResult((1.0,), (5,), (1.0,)).goal_line() == ""  # tasks without kinds print nothing
+
+
+def test_more_envs_than_free_memory_holds_are_refused_from_the_second_envs_size(monkeypatch) -> None:
+    """``zoo.bounds.measured``: the second env's memory times the env count, against free memory."""
+    import gymnasium as gym
+    import numpy as np
+    import pytest
+
+    from zoo import bounds
+    from zoo.errors import ZooError
+
+    class Heavy(gym.Env):
+        observation_space = gym.spaces.Box(-1, 1, (1,))
+        action_space = gym.spaces.Discrete(2)
+
+        def __init__(self) -> None:
+            self.ballast = np.ones(50_000_000 // 8)  # 50 MB, touched
+
+    monkeypatch.setattr(bounds, "available", lambda: 1_000_000_000)
+    assert isinstance(bounds.measured(Heavy, 10)(), Heavy)  # below MEASURE_FROM: not measured
+    assert isinstance(bounds.measured(Heavy, 16)(), Heavy)  # 16 x 50 MB = 0.8 GB fits in 1 GB
+    with pytest.raises(ZooError, match=r"n_envs=100 needs about 5\.\d GB \(5\d MB an env, measured\), "
+                                       r"more than the 1\.0 GB free here; lower n_envs"):
+        bounds.measured(Heavy, 100)()

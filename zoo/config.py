@@ -75,10 +75,47 @@ def is_validated(task: str, algo: str, directory: Path = HYPERPARAMS_DIR) -> boo
     return block_path(task, algo, directory).parent == directory
 
 
+# what a YAML document may expand to, its aliases followed: every shipped file is under 5,000 nodes; a
+# few lines of nested aliases ("billion laughs") reach 10^9, which validating would walk for minutes
+MAX_NODES = 100_000
+
+
+class _BoundedLoader(yaml.SafeLoader):
+    """``yaml.SafeLoader`` that refuses a document whose aliases expand it past ``MAX_NODES`` nodes,
+    or refer to themselves, before anything is built from it."""
+
+    def construct_document(self, node: yaml.Node) -> Any:
+        _expanded_size(node, {}, set())
+        return super().construct_document(node)
+
+
+def _expanded_size(node: yaml.Node, sizes: dict[int, int], open_nodes: set[int]) -> int:
+    if id(node) in sizes:  # an alias of a node already counted: counted again, in linear time
+        return sizes[id(node)]
+    if id(node) in open_nodes:
+        raise yaml.YAMLError("an alias refers to the node that contains it (a recursive document)")
+    open_nodes.add(id(node))
+    children = ([item for pair in node.value for item in pair] if isinstance(node, yaml.MappingNode) else
+                node.value if isinstance(node, yaml.SequenceNode) else [])
+    size = 1 + sum(_expanded_size(child, sizes, open_nodes) for child in children)
+    open_nodes.discard(id(node))
+    if size > MAX_NODES:
+        raise yaml.YAMLError(f"its aliases expand it past {MAX_NODES:,d} values (an alias bomb?)")
+    sizes[id(node)] = size
+    return size
+
+
+def load_yaml(text: str) -> Any:
+    """``yaml.safe_load`` (tags that would build Python objects refused) with aliases bounded."""
+    return yaml.load(text, Loader=_BoundedLoader)  # noqa: S506 (a SafeLoader subclass)
+
+
 def read_yaml(path: Path) -> Any:
-    """Read a YAML file with ``yaml.safe_load``: tags that would build Python objects are refused."""
+    """Read a YAML file with ``load_yaml``: safe tags only, aliases bounded (``MAX_NODES``)."""
     try:
-        return yaml.safe_load(path.read_text())
+        return load_yaml(path.read_text())
+    except RecursionError:
+        raise ZooError(f"{path}: not valid YAML: nested too deeply") from None
     except FileNotFoundError:
         raise ZooError(f"{path}: file not found") from None
     except yaml.YAMLError as exc:
@@ -114,8 +151,8 @@ def cli_value(raw: str, what: str) -> Any:
     if _EXPONENT.fullmatch(raw.strip()):
         return float(raw)
     try:
-        return yaml.safe_load(raw) if raw else ""
-    except yaml.YAMLError:
+        return load_yaml(raw) if raw else ""
+    except (yaml.YAMLError, RecursionError):
         raise ZooError(f"{what}: the value is not valid YAML (quote or bracket it as YAML does)") from None
 
 

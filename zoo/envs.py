@@ -20,7 +20,7 @@ from tasks import Task
 from tasks._gym import TrueReward
 from tasks.randomize import Randomized
 from tasks.shaping import Shaped
-from zoo import weights
+from zoo import bounds, weights
 from zoo.schema import Hyperparams, NormalizeKwargs
 
 
@@ -76,8 +76,11 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
             return env
         return build
 
-    cls = SubprocVecEnv if subproc else DummyVecEnv
-    venv: VecEnv = cls([factory(i) for i in range(n)])
+    bounds.check_env_count(n, subproc)
+    builders = [factory(i) for i in range(n)]
+    if not subproc and n > 1:
+        builders[1] = bounds.measured(builders[1], n)
+    venv: VecEnv = (SubprocVecEnv if subproc else DummyVecEnv)(builders)
     venv.seed(seed)
     if task.frame_stack:
         venv = VecFrameStack(venv, task.frame_stack)

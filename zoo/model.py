@@ -15,6 +15,7 @@ from stable_baselines3.common.noise import (
 from stable_baselines3.common.vec_env import VecEnv
 
 from tasks import Task
+from zoo import bounds
 from zoo.algos import Algo, activation, replay_buffer
 from zoo.schema import Hyperparams, algo_kwargs, cadence
 from zoo.errors import ZooError
@@ -80,9 +81,12 @@ def build_model(algo: Algo, hp: Hyperparams, env: VecEnv, seed: int | None, devi
     cls = algo.load_class(hp.backend)
     if hp.backend == "sb3":
         without_compiler_hooks()  # about a second less start-up: no torch._dynamo import (zoo.optim)
+    kwargs = resolve_kwargs(hp, env)
+    if algo.off_policy:
+        bounds.check_buffer(cls, kwargs, env.observation_space, env.action_space)
     try:
         model = cls(hp.policy, env, seed=seed, device=device, verbose=0,
-                    tensorboard_log=tensorboard_log, **resolve_kwargs(hp, env))
+                    tensorboard_log=tensorboard_log, **kwargs)
     except (AssertionError, ValueError, TypeError) as exc:
         raise ZooError(f"{algo.cls} rejected the config: {str(exc).splitlines()[0] or type(exc).__name__}") \
             from None

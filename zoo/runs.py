@@ -14,16 +14,19 @@ import contextlib
 import csv
 import errno
 import io
+import json
 import os
 import platform
 import shlex
 import time
+import zipfile
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from zoo import schema
@@ -178,8 +181,6 @@ def stats_for(spec: RunSpec, which: str = MODEL, run: Path | None = None) -> Pat
     path = stats_file(spec.path, which)
     if path.is_file():
         if (spec.path / which).is_file():
-            from zoo.weights import check_pair  # zoo.weights imports this module
-
             check_pair(spec.path / which, path)
         return path
     legacy = spec.path / LEGACY_STATS[path.name]
@@ -189,6 +190,23 @@ def stats_for(spec: RunSpec, which: str = MODEL, run: Path | None = None) -> Pat
     todo = (" (runs made before it was saved with best_model.zip); evaluate model.zip instead (no --best), "
             "or retrain" if which == BEST_MODEL else "; retrain it")
     raise ZooError(f"{spec.path} normalises observations but has no {path.name}{todo}")
+
+
+def check_pair(model: Path, stats: Path) -> None:
+    """Refuse, in one line, statistics saved with another step's model (``model_step`` in their
+    settings, ``num_timesteps`` in the plain JSON of the model's ``data``): a kill between the two
+    renames of ``zoo.checkpoint.save_model``. Files from before the step was kept pass."""
+    try:
+        with np.load(stats, allow_pickle=False) as data:
+            step = json.loads(str(data["__settings__"])).get("model_step")
+        with zipfile.ZipFile(model) as archive:
+            trained = json.loads(archive.read("data")).get("num_timesteps")
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile):
+        return  # unreadable: the loader that reads it says so
+    if isinstance(step, int) and isinstance(trained, int) and step != trained:
+        raise ZooError(f"{stats.name} was saved with the model of step {step:,d}, but {model} is of step "
+                       f"{trained:,d} (the run was stopped between writing them): resume the run to write "
+                       f"both again, or evaluate its newest checkpoint")
 
 
 def package_versions() -> dict[str, str]:

@@ -156,18 +156,3 @@ def load_stats(path: Path, venv: VecEnv, run: Path | str) -> VecNormalize:
     out.ret_rms = rms("ret")
     return out
 
-
-def check_pair(model: Path, stats: Path) -> None:
-    """Refuse, in one line, statistics saved with another step's model: a kill between the two
-    renames of ``zoo.checkpoint.save_model``. Files from before the step was kept pass."""
-    try:
-        with np.load(stats, allow_pickle=False) as data:
-            step = json.loads(str(data["__settings__"])).get("model_step")
-        with zipfile.ZipFile(model) as archive:
-            trained = _plain_counters(archive).get("num_timesteps")
-    except (OSError, ValueError, KeyError, zipfile.BadZipFile):
-        return  # unreadable: the loader that reads it says so
-    if step is not None and trained is not None and step != trained:
-        raise ZooError(f"{stats.name} was saved with the model of step {step:,d}, but {model} is of step "
-                       f"{trained:,d} (the run was stopped between writing them): resume the run to write "
-                       f"both again, or evaluate its newest checkpoint")
