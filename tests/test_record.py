@@ -5,6 +5,7 @@ from __future__ import annotations
 import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -160,3 +161,32 @@ def test_every_viewer_binds_the_host_asked_and_warns_beyond_loopback(capsys: pyt
     assert capsys.readouterr().err == ""
     exposed("0.0.0.0", "the Rerun viewer")
     assert "no authentication" in capsys.readouterr().err
+
+
+def test_recording_workers_end_with_a_killed_training_run_and_leave_no_files(tmp_path: Path) -> None:
+    """SIGKILL of training gives its ``--record-every`` worker SIGTERM (zoo.lifetime): it ends within
+    seconds and removes its snapshot files and log; a resume removes anything a kill left."""
+    proc = subprocess.Popen([sys.executable, "-m", "zoo.cli", "train", "hand-reach", "--steps", "1000000",
+                             "--record-every", "500", "--set", "learning_starts=500", "--set", "stop_when=null",
+                             "--runs-dir", str(tmp_path), "--quiet"], cwd=ROOT,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        deadline = time.monotonic() + 240
+        workers: list[psutil.Process] = []
+        while not workers:
+            assert time.monotonic() < deadline and proc.poll() is None, "no recording worker started"
+            workers = [p for p in psutil.Process(proc.pid).children() if "zoo.record_worker" in " ".join(p.cmdline())]
+            time.sleep(0.05)
+        time.sleep(3)  # inside its import of torch, MuJoCo and Rerun, or recording
+    finally:
+        proc.kill()
+        proc.wait()
+    gone, alive = psutil.wait_procs(workers, timeout=20)
+    assert not alive, f"left running after training was killed: {alive}"
+    rollouts = next(tmp_path.rglob("rollouts"))
+    assert not [p.name for p in rollouts.iterdir() if p.name.startswith(".")]
+    from zoo import runs
+
+    (rollouts / ".snapshot-1000.zip").write_bytes(b"left by a kill")  # as a kill -9 of both would
+    runs.clean_temporaries(rollouts.parent)
+    assert not list(rollouts.glob(".snapshot-*"))

@@ -12,6 +12,7 @@ recording), ``episode``, and ``train_step`` for episodes recorded during trainin
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import time
@@ -30,6 +31,7 @@ from zoo import runs, weights
 from zoo.envs import make_vec_env
 from zoo.errors import ZooError
 from zoo.evaluate import load_for_rollout
+from zoo.lifetime import die_with
 from zoo.scene import log_poses, log_static, mujoco_handles
 
 APP_ID = "robot-zoo"
@@ -196,15 +198,16 @@ class RecordEvery(BaseCallback):
         step = self.num_timesteps
         snapshot = folder / f".snapshot-{step}.zip"
         weights.save_model(self.model, snapshot)
-        cmd = [sys.executable, "-m", "zoo.record", str(self.run), str(snapshot),
+        cmd = [sys.executable, "-m", "zoo.record_worker", str(self.run), str(snapshot),
                str(folder / f"train-step-{step}.rrd"), str(step), str(self.seed + step)]
         venv = self.model.get_vec_normalize_env()
         if venv is not None:  # the recording normalises with the statistics of this moment
             weights.save_stats(venv, snapshot.with_suffix(".npz"))
             cmd.append(str(snapshot.with_suffix(".npz")))
         log = (folder / f".record-{step}.log").open("w")
-        self.workers.append((subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT,
-                                              start_new_session=True), folder / log.name))
+        parent = os.getpid()  # a worker ends with training, however it ends (zoo.lifetime)
+        self.workers.append((subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+                                              preexec_fn=lambda: die_with(parent)), folder / log.name))
         log.close()
         self.seconds += time.monotonic() - start
 
@@ -224,24 +227,11 @@ class RecordEvery(BaseCallback):
         self.seconds += time.monotonic() - start
 
 
-def _record_snapshot(argv: list[str]) -> None:
-    """Worker for ``--record-every``: ``RUN SNAPSHOT OUT TRAIN_STEP SEED [STATS]``; records one
-    episode of the snapshot, then deletes the snapshot files."""
+def record_snapshot(run: Path, snapshot: Path, out: Path, train_step: int, seed: int, stats: Path | None) -> None:
+    """What a ``--record-every`` worker (``zoo.record_worker``) does: record one episode of the snapshot."""
     import torch
 
     torch.set_num_threads(1)  # leave the other core to the training process
-    run, snapshot, out = Path(argv[0]), Path(argv[1]), Path(argv[2])
-    train_step, seed = int(argv[3]), int(argv[4])
-    stats = Path(argv[5]) if len(argv) > 5 else None
-    try:
-        spec = runs.load_run(run)
-        model = load_for_rollout(spec, snapshot, stats)
-        record_episodes(model, spec.task, spec.hyperparams, out, 1, seed, stats, train_step=train_step)
-    finally:
-        snapshot.unlink(missing_ok=True)
-        if stats is not None:
-            stats.unlink(missing_ok=True)
-
-
-if __name__ == "__main__":
-    _record_snapshot(sys.argv[1:])
+    spec = runs.load_run(run)
+    model = load_for_rollout(spec, snapshot, stats)
+    record_episodes(model, spec.task, spec.hyperparams, out, 1, seed, stats, train_step=train_step)

@@ -4,7 +4,6 @@ process with it. A viewer whose ``zoo replay`` was killed outright (SIGKILL) exi
 
 from __future__ import annotations
 
-import ctypes
 import os
 import signal
 import socket
@@ -14,6 +13,7 @@ import warnings
 from pathlib import Path
 
 from zoo import runs
+from zoo.lifetime import die_with
 from zoo.errors import ZooError
 
 
@@ -109,7 +109,7 @@ def replay(files: list[Path], web: bool | None = None, host: str = "127.0.0.1", 
     parent = os.getpid()
     # its own session, so that stop() can end the viewer's whole process group
     proc = subprocess.Popen(viewer_command(files, web, host, port, grpc_port), start_new_session=True,
-                            preexec_fn=lambda: _die_with(parent))
+                            preexec_fn=lambda: die_with(parent))
     # SIGTERM (timeout, a service manager) and SIGHUP (a closed ssh session) stop like Ctrl-C
     previous = {sig: signal.signal(sig, signal.default_int_handler) for sig in (signal.SIGTERM, signal.SIGHUP)}
     try:
@@ -120,18 +120,6 @@ def replay(files: list[Path], web: bool | None = None, host: str = "127.0.0.1", 
         for sig, handler in previous.items():
             signal.signal(sig, handler)
         stop(proc)
-
-
-_PR_SET_PDEATHSIG = 1
-
-
-def _die_with(parent: int) -> None:
-    """In the viewer, before it starts: on Linux, get SIGTERM when ``zoo replay`` dies, even by
-    SIGKILL, which leaves no chance to stop it; exit at once if the parent is already gone."""
-    if sys.platform.startswith("linux"):
-        ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
-    if os.getppid() != parent:
-        os._exit(1)
 
 
 def stop(proc: subprocess.Popen) -> None:

@@ -97,10 +97,12 @@ def fsync(path: Path) -> None:
 
 
 def clean_temporaries(run: Path) -> None:
-    """Remove what a killed process left mid-write (``atomic_path``'s hidden temporaries)."""
-    for stale in run.rglob(".*.tmp*"):
-        if stale.is_file():
-            stale.unlink(missing_ok=True)
+    """Remove what a killed process left mid-write: ``atomic_path``'s hidden temporaries, and the
+    snapshots and logs of ``--record-every`` workers killed before they could remove their own."""
+    for pattern in (".*.tmp*", "rollouts/.snapshot-*", "rollouts/.record-*.log"):
+        for stale in run.glob(pattern) if "/" in pattern else run.rglob(pattern):
+            if stale.is_file():
+                stale.unlink(missing_ok=True)
 
 
 def write_text(path: Path, text: str) -> None:
