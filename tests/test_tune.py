@@ -6,12 +6,14 @@ import csv
 import os
 import shlex
 import signal
+import socket
 import subprocess
 import sys
 import time
 from pathlib import Path
 
 import optuna
+import psutil
 import pytest
 import yaml
 from optuna.storages import RetryHeartbeatStaleTrialCallback
@@ -277,3 +279,48 @@ def test_a_study_half_created_by_another_worker_is_the_same_study() -> None:
     study.set_user_attr("algo", "a2c")
     with pytest.raises(ZooError, match="tunes a2c on cartpole, not ppo on cartpole"):
         _check_same_spec(study, TuneSpec("cartpole", "ppo", trials=1))
+
+
+def test_a_dead_workers_journal_trial_is_failed_and_its_parameters_queued_again(tmp_path: Path) -> None:
+    """Journal files have no heartbeats: a worker starting on the host of a dead one fails its RUNNING
+    trial and queues its parameters again; a live worker's trial, and a trial whose worker cannot be
+    told (another host, or none named), are left alone."""
+    from zoo import stale
+
+    spec, study = _study(tmp_path, "dead", trials=1, evaluations=2)
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    trials = [study.ask() for _ in range(3)]
+    for trial, (host, pid, started) in zip(trials, [
+            (socket.gethostname(), dead.pid, psutil.Process().create_time()),  # gone
+            (socket.gethostname(), os.getpid(), psutil.Process().create_time()),  # this process: alive
+            ("elsewhere", dead.pid, 0.0)]):  # another host: cannot tell
+        trial.suggest_float("learning_rate", 1e-4, 1e-3, log=True)
+        trial.set_user_attr(stale.WORKER, f"{host}:{pid}")
+        trial.set_user_attr(stale.STARTED, started)
+    assert stale.reclaim(study) == [trials[0].number]
+    states = {t.number: t.state for t in study.get_trials()}
+    assert states[trials[0].number] == TrialState.FAIL
+    assert states[trials[1].number] == states[trials[2].number] == TrialState.RUNNING
+    (waiting,) = study.get_trials(states=(TrialState.WAITING,))
+    assert waiting.system_attrs["fixed_params"] == trials[0].params
+    assert waiting.user_attrs["retried_from"] == trials[0].number
+
+
+def test_an_enqueued_trial_cut_short_is_queued_again_by_the_next_run(tmp_path: Path) -> None:
+    from zoo import stale
+
+    _, study = _study(tmp_path, "again", trials=1, evaluations=2)
+    values = {"learning_rate": 0.0005}
+    stale.enqueue(study, [values])
+    stale.enqueue(study, [values])  # waiting: once
+    trial = study.ask()
+    assert trial.suggest_float("learning_rate", 1e-4, 1e-3, log=True) == 0.0005
+    study.tell(trial, state=TrialState.FAIL)  # Ctrl-C: Optuna fails the trial
+    stale.enqueue(study, [values])
+    assert len(study.get_trials(states=(TrialState.WAITING,))) == 1
+    trial = study.ask()
+    trial.suggest_float("learning_rate", 1e-4, 1e-3, log=True)
+    study.tell(trial, 1.0)
+    stale.enqueue(study, [values])  # completed: tried
+    assert not study.get_trials(states=(TrialState.WAITING,))

@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import logging
 import math
-import os
-import socket
 import time
 import warnings
 from dataclasses import dataclass
@@ -24,7 +22,7 @@ from optuna.study import MaxTrialsCallback
 from optuna.trial import TrialState
 
 import tasks
-from zoo import config, runs, spaces
+from zoo import config, runs, spaces, stale
 from zoo.algos import get_algo
 from zoo.errors import Diverged, ZooError
 from zoo.results import EvalResult
@@ -122,7 +120,7 @@ def objective(spec: TuneSpec, runs_dir: Path, heartbeats: bool = False,
             trial.set_user_attr("reason", "not needed: the study has its trials")
             trial.study.stop()
             raise Surplus
-        trial.set_user_attr("worker", f"{socket.gethostname()}:{os.getpid()}")
+        stale.mark(trial)
         value, wall = fit(spec, block, space(trial, n_envs, goal), study_dir(runs_dir, trial.study.study_name),
                           f"trial-{trial.number}", trial)
         return (value, wall) if spec.multi_objective else value
@@ -310,8 +308,12 @@ def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
     logging.getLogger("optuna.study._optimize").addFilter(QUIET_STOP)  # the logger that reports trials
     study = open_study(spec, runs_dir, name or f"{spec.task}-{spec.algo}", storage_url, resume,
                        heartbeat, seed)
-    for values in spec.enqueued:  # once per study: a rerun of the same command finds them there
-        study.enqueue_trial(dict(values), skip_if_exists=True)
+    if not heartbeats:  # a database fails a dead worker's trials by its heartbeats (zoo.storage)
+        for number in stale.reclaim(study):
+            print(f"trial {number} failed: its worker on this host died; its parameters are queued again",
+                  flush=True)
+    # once per study, and again when cut short: a rerun of the same command finds them tried
+    stale.enqueue(study, [dict(values) for values in spec.enqueued])
     if spec.baseline:
         baseline(study, spec, block, runs_dir)
     remaining = spec.trials - done_count(study)
