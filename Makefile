@@ -30,7 +30,7 @@ RESUME ?=
 export MUJOCO_GL ?= egl
 
 .PHONY: install train eval tasks policies show record replay video tune dashboard test docs docs-serve ship bench \
-	bench-versus bench-default-job bench-learn clean
+	bench-versus bench-default-job bench-faults bench-learn clean
 
 install: $(STAMP)
 
@@ -115,6 +115,10 @@ bench: install
 	$(BIN)/python -m benchmarks.conv_layout
 	$(BIN)/python -m benchmarks.versus
 	$(BIN)/python -m benchmarks.default_job
+
+# SIGKILL at 12 points of a run, each resumed to its end (about 5 minutes): docs/benchmarks/faults.md
+bench-faults: install
+	$(BIN)/python -m benchmarks.faults $(ARGS)
 
 # a validation record of one shipped config: make bench-learn TASK=cartpole ALGO=ppo [SEEDS=3] [STEPS=N]
 SEEDS ?= 3

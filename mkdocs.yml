@@ -68,5 +68,6 @@ nav:
       - Against RL Zoo and plain SB3: benchmarks/versus.md
       - Throughput: benchmarks/throughput.md
       - The test suite: benchmarks/test-suite.md
+      - Fault injection: benchmarks/faults.md
   - Changelog: changelog.md
   - License: license.md

@@ -147,3 +147,13 @@ def test_the_default_job_can_give_both_systems_one_shorter_budget(tmp_path: Path
     assert (old["budget"], new["budget"]) == ("default", 100_000)
     runs.write_csv(tmp_path / "merged.csv", [old, new])
     assert [r["budget"] for r in rows(tmp_path / "merged.csv")] == ["default", "100000"]
+
+
+def test_fault_injection_kills_where_it_says_and_the_resume_loses_nothing(tmp_path: Path) -> None:
+    """One point of ``make bench-faults`` (the whole matrix takes minutes): SIGKILL between a
+    checkpoint's rename and its ``latest`` pointer, then resume to the end."""
+    from benchmarks import faults
+
+    row = faults.run_point(faults.BY_NAME["checkpoint-latest"], tmp_path)
+    assert row["killed"] and faults.ok(row), row
+    assert row["resumed_from"] == 3 * faults.EVERY  # the renamed checkpoint counts, whatever latest says
