@@ -56,7 +56,7 @@ def positive_float(text: str) -> float:
 
 def _size(text: str) -> tuple[int, int]:
     width, sep, height = text.lower().partition("x")
-    if not sep or not width.isdigit() or not height.isdigit() or int(width) < 16 or int(height) < 16:
+    if not sep or not width.isdecimal() or not height.isdecimal() or int(width) < 16 or int(height) < 16:
         raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT of at least 16x16, e.g. 160x120, got {text!r}")
     return int(width), int(height)
 
