@@ -10,7 +10,7 @@ then ``mkdocs build --strict``.
 
     python -m benchmarks.docs_pages            # print what would change, exit 1 if anything would
     python -m benchmarks.docs_pages --write
-    python -m benchmarks.docs_pages --film --write
+    python -m benchmarks.docs_pages --film [TASK ...] --write
 """
 
 from __future__ import annotations
@@ -91,12 +91,12 @@ def gallery(prefix: str = "gallery/", most: int = len(GALLERY), attrs: str = '{ 
     return "\n".join(f"![{clip.stem}]({prefix}{clip.name}){attrs}" for clip in clips)
 
 
-def film() -> None:
-    """One fresh episode of each gallery task's shipped policy, as a small looping GIF."""
+def film(which: tuple[str, ...] | list[str] = GALLERY) -> None:
+    """One fresh episode of each gallery task's shipped policy (of ``which``), as a small looping GIF."""
     from zoo.video import video
 
     GALLERY_DIR.mkdir(exist_ok=True)
-    for task in GALLERY:
+    for task in [t for t in GALLERY if t in which]:
         try:
             policy = pretrained.find(task, pretrained.POLICIES_DIR)
         except Exception:  # not shipped yet
@@ -131,10 +131,11 @@ def pages() -> dict[Path, str]:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks.docs_pages", description=__doc__.splitlines()[0])
     parser.add_argument("--write", action="store_true", help="write the pages and copy the figures")
-    parser.add_argument("--film", action="store_true", help="first film the gallery's GIFs (docs/gallery/)")
+    parser.add_argument("--film", nargs="*", metavar="TASK", choices=GALLERY,
+                        help="first film the gallery's GIFs (docs/gallery/): these tasks', or all")
     args = parser.parse_args(argv)
-    if args.film:
-        film()
+    if args.film is not None:
+        film(args.film or GALLERY)
     stale = [path for path, text in pages().items() if not path.is_file() or path.read_text() != text]
     if not args.write:
         for path in stale:

@@ -12,7 +12,9 @@ step count and time limits aside, as records compare configs); the folder is rep
 from __future__ import annotations
 
 import argparse
+import csv
 import json
+import re
 import shutil
 import sys
 import tempfile
@@ -85,12 +87,25 @@ def _build(run: Path, spec: runs.RunSpec, status: dict[str, Any], record: dict[s
             "deterministic": True, "mean_return": round(result.mean, 4), "std_return": round(result.std, 4),
             "success_rate": round(result.success_rate, 4) if result.successes else None},
         "trained_on": {**{k: (status.get("machine") or {}).get(k) for k in ("cpu", "cpus", "others_busy_cpus")},
-                       "seconds": (status.get("seconds") or {}).get("total")},
+                       **_training_time(run, status)},
         **({"model_zip": f"data without {', '.join(dropped)} (pickled copies of the msgpack weights); load it "
                           f"with zoo (api.load), not SBX's own load"} if dropped else {}),
         "shipped": time.strftime("%Y-%m-%d"),
         "files": files,
     })
+
+
+def _training_time(run: Path, status: dict[str, Any]) -> dict[str, Any]:
+    """The run's training wall-clock over all its processes (``evaluations.csv``'s ``wall_s``, which a
+    resume carries on; ``status.yml`` has the last process's only) and the steps it resumed at."""
+    rows: list[dict[str, str]] = []
+    if (run / runs.EVALUATIONS).is_file():
+        with (run / runs.EVALUATIONS).open() as fh:
+            rows = list(csv.DictReader(fh))
+    resumed = [int(s) for s in re.findall(r"# resumed at step (\d+)", (run / runs.COMMAND).read_text())] \
+        if (run / runs.COMMAND).is_file() else []
+    seconds = float(rows[-1]["wall_s"]) if rows and rows[-1].get("wall_s") else (status.get("seconds") or {}).get("total")
+    return {"seconds": seconds, **({"resumed_at_steps": resumed} if resumed else {})}
 
 
 BIG_PICKLE = 64 * 1024

@@ -30,7 +30,7 @@ hyperparams:
   updates_per_step: 0.05
   stop_when:
     evaluations: 3
-    minutes: 145.0
+    minutes: 215.0
   learning_rate: 0.001
   batch_size: 1024
   gamma: 0.95

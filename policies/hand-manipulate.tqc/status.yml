@@ -1,17 +1,16 @@
 status: finished
-steps: 713188
-timed_out: 'time limit: 145 min of wall-clock (stop_when.minutes)'
+steps: 1000004
 seconds:
-  start_up: 11.09
-  training: 8515.376
-  evaluation: 129.876
-  checkpoints: 39.048
-  model_saves: 14.87
-  tensorboard: 4.186
-  total: 8714.446
+  start_up: 9.004
+  training: 3175.65
+  evaluation: 45.439
+  checkpoints: 18.64
+  model_saves: 4.088
+  tensorboard: 1.288
+  total: 3254.109
 machine:
   cpus: 2
-  others_busy_cpus: 1.35
+  others_busy_cpus: 1.2
   alone: false
-  core_gflops: 83.3
+  core_gflops: 89.4
   cpu: AMD EPYC (family 25, model 1; avx2)
