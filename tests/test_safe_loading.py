@@ -200,10 +200,16 @@ def test_old_folders_are_refused_then_convert_and_load_the_same(trained: dict[st
     assert_one_line_error(refused, f"zoo convert {old}")
     shutil.copy(trained["sbx"] / runs.VECNORMALIZE, old / runs.VECNORMALIZE)
     refused = run_zoo("eval", str(old), "--episodes", "3")
-    assert_one_line_error(refused, f"keeps its SBX weights only as a pickle (made before safe loading); "
-                                   f"convert it on a machine where you trust its files: zoo convert {old}")
+    assert_one_line_error(refused, f"keeps its SBX weights only as a pickle (made before safe loading), which "
+                                   f"runs code when read; only if you made the folder yourself: zoo convert {old} "
+                                   f"--trust")
     (old / runs.VECNORMALIZE).unlink()
-    converted = run_zoo("convert", str(old))
+    untouched = {p: p.read_bytes() for p in old.rglob("*") if p.is_file()}
+    refused = run_zoo("convert", str(old))  # the hint without --trust: nothing unpickled, nothing written
+    assert_one_line_error(refused, f"keeps its SBX weights only in pickled objects, which run code when read; "
+                                   f"only if you made {old} yourself: zoo convert {old} --trust")
+    assert {p: p.read_bytes() for p in old.rglob("*") if p.is_file()} == untouched
+    converted = run_zoo("convert", str(old), "--trust")
     assert converted.returncode == 0, converted.stderr
     assert "4 file(s) converted" in converted.stdout
     assert not list(old.glob("*.pkl"))
@@ -211,7 +217,7 @@ def test_old_folders_are_refused_then_convert_and_load_the_same(trained: dict[st
     assert after.returncode == 0, after.stderr
     assert after.stdout == before.stdout
     again = run_zoo("convert", str(old))
-    assert "nothing to convert" in again.stdout
+    assert "nothing to convert" in again.stdout, again.stderr
 
 
 def test_convert_reads_old_statistics_through_an_allow_list(trained: dict[str, Path], tmp_path: Path) -> None:

@@ -210,9 +210,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("policies", help="list the trained policies shipped with the suite, with their numbers")
 
-    p = sub.add_parser("convert", help="make a run folder from before safe loading load as data (unpickles: "
-                                       "only on files you trust)")
+    p = sub.add_parser("convert", help="make a run folder from before safe loading load as data (old statistics "
+                                       "through an allow-list; old SBX models only with --trust)")
     p.add_argument("run", type=Path, help="run folder")
+    p.add_argument("--trust", action="store_true",
+                   help="also convert old SBX model files, which only SBX's own loader reads, by unpickling: "
+                        "code in them runs. Only for folders you made yourself")
 
     p = sub.add_parser("tune", help="Optuna search: TPE + pruning, embedded journal or a database")
     p.add_argument("task", nargs="?", help="task name (see `zoo tasks`)")
@@ -453,7 +456,7 @@ def _policies(args: argparse.Namespace) -> int:
 def _convert(args: argparse.Namespace) -> int:
     from zoo.convert import convert
 
-    written = convert(args.run)
+    written = convert(args.run, trust=args.trust)
     for path in written:
         print(f"wrote {path}")
     print(f"{args.run}: {len(written)} file(s) converted; zoo now reads the folder as data" if written else

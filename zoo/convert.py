@@ -1,9 +1,12 @@
 """``zoo convert RUN``: bring a run folder made before safe loading into the data-only format.
 
-This is the one command that unpickles, and only what the user asks it to, on files they trust:
-old ``vecnormalize.pkl`` statistics become ``vecnormalize.npz`` (the pickle is then removed), and
-SBX model files gain the msgpack entry of their weights. SB3 (torch) model files already load as
-data (their ``.pth`` weights), so they are left as they are."""
+This is the one command that unpickles. Old ``vecnormalize.pkl`` statistics are read through an
+allow-list of the classes they hold (anything else is refused unread) and become
+``vecnormalize.npz`` (the pickle is then removed). Old SBX model files keep their weights only in
+cloudpickled objects (train states whose optimisers are closures: code), which no allow-list can
+read safely, so they are converted (gaining the msgpack entry of their weights) only with
+``trust=True`` (``zoo convert RUN --trust``), for folders the user made. SB3 (torch) model files
+already load as data (their ``.pth`` weights), so they are left as they are."""
 
 from __future__ import annotations
 
@@ -71,19 +74,23 @@ def _stats(run: Path) -> list[Path]:
     return converted
 
 
-def _models(spec: runs.RunSpec) -> list[Path]:
-    """SBX model files without their msgpack weights: loaded the old (pickle) way, entry added."""
+def _old_models(spec: runs.RunSpec) -> list[Path]:
+    """The SBX model files of the run without their msgpack weights."""
     if spec.hyperparams.backend != "sbx":
+        return []
+    files = [spec.path / runs.MODEL, spec.path / runs.BEST_MODEL,
+             *sorted((spec.path / "checkpoints").glob("step-*/model.zip"))]
+    return [f for f in files if f.is_file() and weights.JAX_PARAMS not in zipfile.ZipFile(f).namelist()]
+
+
+def _models(spec: runs.RunSpec, todo: list[Path]) -> list[Path]:
+    """Old SBX model files loaded the old (pickle) way, SBX's own loader, and given the entry."""
+    if not todo:
         return []
     import tasks
     from zoo.algos import get_algo
     from zoo.envs import make_vec_env
 
-    files = [spec.path / runs.MODEL, spec.path / runs.BEST_MODEL,
-             *sorted((spec.path / "checkpoints").glob("step-*/model.zip"))]
-    todo = [f for f in files if f.is_file() and weights.JAX_PARAMS not in zipfile.ZipFile(f).namelist()]
-    if not todo:
-        return []
     cls = get_algo(spec.algo).load_class("sbx")
     env = make_vec_env(tasks.get(spec.task), spec.hyperparams, spec.seed, n_envs=1, training=False)
     try:
@@ -96,13 +103,18 @@ def _models(spec: runs.RunSpec) -> list[Path]:
     return todo
 
 
-def convert(run: Path) -> list[Path]:
-    """Convert ``run`` in place; returns the files written (none when it was already converted)."""
+def convert(run: Path, trust: bool = False) -> list[Path]:
+    """Convert ``run`` in place; returns the files written (none when it was already converted).
+    ``trust``: also old SBX model files, by unpickling them."""
     spec = runs.load_run(run)
     if getattr(spec.hyperparams, "backend", None) is None:  # tabular: a .npy table, already data
         return []
     try:
-        return _stats(run) + _models(spec)
+        models = _old_models(spec)
+        if models and not trust:  # refused before anything is written
+            raise ZooError(f"{models[0]} keeps its SBX weights only in pickled objects, which run code when read; "
+                           f"only if you made {run} yourself: zoo convert {run} --trust (or retrain it)")
+        return _stats(run) + _models(spec, models)
     except (OSError, zipfile.BadZipFile, EOFError, AttributeError, ModuleNotFoundError) as exc:
         raise ZooError(f"{run} could not be converted ({type(exc).__name__}: {exc}); its files are "
                        f"corrupt or from another program") from None

@@ -80,8 +80,9 @@ def load_weights(model: BaseAlgorithm, path: Path, run: Path | str) -> None:
         jax_params = archive.read(JAX_PARAMS) if JAX_PARAMS in names else None
     if is_jax(model):
         if jax_params is None:
-            raise Unsafe(f"{path} keeps its SBX weights only as a pickle (made before safe loading); "
-                         f"{convert_hint(run)}")
+            raise Unsafe(f"{path} keeps its SBX weights only as a pickle (made before safe loading), which "
+                         f"runs code when read; only if you made the folder yourself: zoo convert {run} --trust "
+                         f"(or retrain it)")
         _restore_jax(model, jax_params)
     else:
         if "policy.pth" not in names:
