@@ -37,7 +37,11 @@ from pathlib import Path
 from benchmarks.common import RESULTS, write_csv
 
 ROOT = Path(__file__).resolve().parent.parent
-RLZOO_VENV = ROOT / "benchmarks" / "venvs" / "rlzoo"
+# RL Zoo's own virtual environment, built on first use and kept in the user's cache (XDG_CACHE_HOME,
+# or ZOO_BENCH_VENVS), so that every clone on a machine, CI's fresh ones too, builds it once
+VENVS = Path(os.environ.get("ZOO_BENCH_VENVS") or
+             Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "robot-zoo" / "venvs")
+RLZOO_VENV = VENVS / "rlzoo-2.9.0"
 SYSTEMS = ("suite", "rlzoo", "plain")
 
 

@@ -28,7 +28,7 @@ def rows(path: Path) -> list[dict]:
 
 
 def test_time_to_solve_against_rl_zoo_and_plain_sb3(tmp_path: Path) -> None:
-    # builds RL Zoo's own virtual environment on first use (benchmarks/venvs/rlzoo)
+    # builds RL Zoo's own virtual environment on first use (~/.cache/robot-zoo/venvs/rlzoo-2.9.0)
     bench("versus", "--tasks", "cartpole", "--seeds", "1", "--max-steps", "1000", "--out", "tiny",
           results=tmp_path)
     runs = rows(tmp_path / "tiny.csv")
