@@ -22,7 +22,6 @@ import numpy as np
 from tasks.registry import TaskError
 
 PHYSICAL = ("mass", "friction", "damping", "actuator_gain", "gravity")
-DISTRIBUTIONS = ("uniform", "log-uniform")
 PLURAL = {"body": "bodies", "geom": "geoms", "joint": "joints", "actuator": "actuators"}
 
 

@@ -41,7 +41,6 @@ def _tabular() -> object:
     return tabular
 
 
-BACKENDS = ("sb3", "sbx")
 DEEP, TABULAR = "deep", "tabular"
 
 
@@ -161,6 +160,12 @@ def get_algo(name: str) -> Algo:
                        f"choose one of: {', '.join(ALGOS)}") from None
 
 
+# ``policy_kwargs.activation_fn`` names (those of flax.linen's functions) -> torch.nn's module classes
+TORCH_ACTIVATIONS = {"tanh": "Tanh", "relu": "ReLU", "elu": "ELU", "leaky_relu": "LeakyReLU", "gelu": "GELU",
+                     "silu": "SiLU"}
+ACTIVATIONS = tuple(TORCH_ACTIVATIONS)
+
+
 def activation(name: str, backend: str = "sb3") -> object:
     """``policy_kwargs.activation_fn`` name -> torch module class, or flax function for SBX."""
     if backend == "sbx":
@@ -169,11 +174,7 @@ def activation(name: str, backend: str = "sb3") -> object:
         return getattr(linen, name)  # name is one of ACTIVATIONS, each a flax.linen function
     from torch import nn
 
-    return {"tanh": nn.Tanh, "relu": nn.ReLU, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU,
-            "gelu": nn.GELU, "silu": nn.SiLU}[name]
-
-
-ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu", "gelu", "silu")
+    return getattr(nn, TORCH_ACTIVATIONS[name])
 REPLAY_BUFFERS = ("HerReplayBuffer",)
 NOISE_TYPES = ("normal", "ornstein-uhlenbeck")
 

@@ -18,6 +18,7 @@ from pathlib import Path
 from stable_baselines3.common.vec_env import VecNormalize
 
 from zoo import runs, weights
+from zoo.algos import get_algo
 from zoo.errors import ZooError
 
 
@@ -88,7 +89,6 @@ def _models(spec: runs.RunSpec, todo: list[Path]) -> list[Path]:
     if not todo:
         return []
     import tasks
-    from zoo.algos import get_algo
     from zoo.envs import make_vec_env
 
     cls = get_algo(spec.algo).load_class("sbx")
@@ -107,7 +107,7 @@ def convert(run: Path, trust: bool = False) -> list[Path]:
     """Convert ``run`` in place; returns the files written (none when it was already converted).
     ``trust``: also old SBX model files, by unpickling them."""
     spec = runs.load_run(run)
-    if getattr(spec.hyperparams, "backend", None) is None:  # tabular: a .npy table, already data
+    if get_algo(spec.algo).tabular:  # a .npy table, already data
         return []
     try:
         models = _old_models(spec)

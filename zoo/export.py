@@ -27,6 +27,7 @@ from torch import nn
 
 import tasks
 from zoo import runs, weights
+from zoo.algos import activation as torch_activation, get_algo
 from zoo.envs import make_vec_env
 from zoo.errors import ZooError
 from zoo.evaluate import load_model
@@ -35,8 +36,6 @@ OPSET = 17
 TOLERANCE = 1e-4  # of the action range; float32 reductions differ between torch and onnxruntime by ~1e-6
 TIE = 1e-4  # discrete actions whose scores are closer than this may come out either way (float32 sums)
 PARITY_STEPS = 2000
-ACTIVATIONS = {"relu": nn.ReLU, "tanh": nn.Tanh, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU, "gelu": nn.GELU,
-               "silu": nn.SiLU}
 
 
 @dataclass(frozen=True)
@@ -87,7 +86,7 @@ def _sbx_actor(model: BaseAlgorithm, activation: str) -> nn.Module:
         linear.weight.data = torch.as_tensor(kernel.T.copy(), dtype=torch.float32)
         linear.bias.data = torch.as_tensor(bias, dtype=torch.float32)
         layers.append(linear)
-        layers.append(ACTIVATIONS[activation]() if i < len(dense) - 2 else nn.Tanh())
+        layers.append(torch_activation(activation)() if i < len(dense) - 2 else nn.Tanh())
     return nn.Sequential(*layers)
 
 
@@ -176,7 +175,7 @@ def _feeds(raw: list[Any], keys: list[str] | None) -> dict[str, np.ndarray]:
 
 def export(run: Path, out: Path | None = None, best: bool = False, steps: int = PARITY_STEPS) -> Exported:
     spec = runs.load_run(run)
-    if getattr(spec.hyperparams, "backend", None) is None:
+    if get_algo(spec.algo).tabular:
         raise ZooError(f"{run} is a tabular run: its policy is q_table.npy (argmax of a row), nothing to export")
     which = runs.BEST_MODEL if best else runs.MODEL
     out = out or run / ("best_policy.onnx" if best else "policy.onnx")

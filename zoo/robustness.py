@@ -18,6 +18,7 @@ import numpy as np
 import tasks
 from tasks.randomize import PHYSICAL
 from zoo import figures, runs
+from zoo.algos import get_algo
 from zoo.envs import make_vec_env
 from zoo.errors import ZooError, nearest
 from zoo.evaluate import evaluate, load_model
@@ -67,7 +68,7 @@ def check_comparable(folders: list[Path], onnx: Path | None, out: Path | None = 
         raise ZooError("a run is named twice: give each run folder once")
     specs = [runs.load_run(folder) for folder in folders]
     for spec in specs:
-        if getattr(spec.hyperparams, "backend", None) is None:
+        if get_algo(spec.algo).tabular:
             raise ZooError(f"{spec.path} is a tabular run on a grid world: it has no physics to vary")
         if onnx is None:  # an old-format folder is refused before any sweep has run
             runs.stats_for(spec)
