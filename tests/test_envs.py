@@ -94,8 +94,9 @@ def test_an_evaluation_gives_success_per_kind_of_goal() -> None:
 
 def test_more_envs_than_free_memory_holds_are_refused_from_the_second_envs_size(monkeypatch) -> None:
     """``zoo.bounds.measured``: the second env's memory times the env count, against free memory."""
+    import mmap
+
     import gymnasium as gym
-    import numpy as np
     import pytest
 
     from zoo import bounds
@@ -106,7 +107,10 @@ def test_more_envs_than_free_memory_holds_are_refused_from_the_second_envs_size(
         action_space = gym.spaces.Discrete(2)
 
         def __init__(self) -> None:
-            self.ballast = np.ones(50_000_000 // 8)  # 50 MB, touched
+            # 50 MB of fresh pages, touched: mapped anew each time (malloc could hand back memory that
+            # an earlier test freed and the process still holds, which RSS does not show)
+            self.ballast = mmap.mmap(-1, 50_000_000)
+            self.ballast.write(b"\1" * 50_000_000)
 
     monkeypatch.setattr(bounds, "available", lambda: 1_000_000_000)
     assert isinstance(bounds.measured(Heavy, 10)(), Heavy)  # below MEASURE_FROM: not measured

@@ -13,9 +13,10 @@ import time
 from pathlib import Path
 
 import pytest
+import yaml
 
 from tests.conftest import ROOT, assert_one_line_error, run_zoo
-from zoo import checkpoint, runs
+from zoo import checkpoint, config, runs
 from zoo.errors import ZooError
 from zoo.train import evaluate_run
 
@@ -230,7 +231,8 @@ def test_same_seed_same_results_in_two_fresh_processes(tmp_path: Path) -> None:
     assert tables[0] == tables[1] and len(tables[0]) == 4
 
 
-FORBIDDEN = re.compile(r"\beval\(|\bexec\(|yaml\.load\(|yaml\.unsafe_load|UnsafeLoader|FullLoader|"
+# yaml.load only with the one loader the config reader bounds, a SafeLoader subclass (checked below)
+FORBIDDEN = re.compile(r"\beval\(|\bexec\(|yaml\.load\((?!text, Loader=_BoundedLoader\))|yaml\.unsafe_load|UnsafeLoader|FullLoader|"
                        r"import_module|__import__\(|pydoc\.locate")
 # what unpickles: pickle itself, SB3's and VecNormalize's loaders (cloudpickle inside), torch.load
 # without weights_only; only `zoo convert` may, on the folder a user names (README, safe loading)
@@ -252,6 +254,9 @@ def test_no_code_is_ever_evaluated_or_imported_by_name() -> None:
                     offenders.append(f"{name}:{number}: {line.strip()}")
     assert not offenders, "\n".join(offenders)
     assert unpickling == TRUSTED
+    # the config reader's loader builds only what SafeLoader builds: no constructor of its own
+    assert issubclass(config._BoundedLoader, yaml.SafeLoader)
+    assert config._BoundedLoader.yaml_constructors == yaml.SafeLoader.yaml_constructors
 
 
 def test_one_writer_per_run_folder_and_a_killed_writer_leaves_no_stale_lock(tmp_path: Path) -> None:

@@ -3,7 +3,7 @@
 This is the one command that unpickles. Old ``vecnormalize.pkl`` statistics are read through an
 allow-list of the classes they hold (anything else is refused unread) and become
 ``vecnormalize.npz`` (the pickle is then removed). Old SBX model files keep their weights only in
-cloudpickled objects (train states whose optimisers are closures: code), which no allow-list can
+pickled objects (SBX train states whose optimisers are closures: code), which no allow-list can
 read safely, so they are converted (gaining the msgpack entry of their weights) only with
 ``trust=True`` (``zoo convert RUN --trust``), for folders the user made. SB3 (torch) model files
 already load as data (their ``.pth`` weights), so they are left as they are."""
