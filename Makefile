@@ -29,7 +29,7 @@ RESUME ?=
 
 export MUJOCO_GL ?= egl
 
-.PHONY: install train eval tasks policies show record replay video tune dashboard test docs docs-serve ship bench \
+.PHONY: install train eval tasks policies show record replay video tune dashboard test lint docs docs-serve ship bench \
 	bench-versus bench-default-job bench-faults bench-learn clean
 
 install: $(STAMP)
@@ -91,6 +91,11 @@ dashboard: install
 test: install
 	@scripts/system-deps.sh
 	$(BIN)/python -m pytest -n auto --dist worksteal --durations=25 $(ARGS)
+
+# ruff (the rules and their reasons: pyproject.toml) and the import-layer contract; make test runs both too
+lint: install
+	$(BIN)/ruff check zoo tasks tests benchmarks scripts examples
+	$(BIN)/python -m pytest -q tests/test_architecture.py
 
 # the documentation site (MkDocs Material) into site/: the generated pages (CLI reference, policies
 # table, record figures) first, then --strict, which fails on a broken link or anchor

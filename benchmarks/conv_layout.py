@@ -1,4 +1,4 @@
-"""What the channels-last layout (``zoo.layout``) buys Atari's PPO on this CPU.
+"""What the channels-last layout (``zoo.learners.sb3.conv_layout``) buys Atari's PPO on this CPU.
 
 Two measurements, each in alternating rounds (a busy machine slows both layouts alike), median of
 ``--rounds``:
@@ -8,7 +8,7 @@ Two measurements, each in alternating rounds (a busy machine slows both layouts 
 - ``train``: ``--steps`` env steps of the shipped Pong PPO config (8 envs, rollouts of 128, 4 epochs
   of minibatches of 256, ``NoFrameskip-v4``), rollouts and updates together, no evaluations.
 
-Both layouts train the same network from the same seed; only ``zoo.layout.channels_last`` differs.
+Both layouts train the same network from the same seed; only ``zoo.learners.sb3.conv_layout.channels_last`` differs.
 Writes ``benchmarks/results/conv_layout.csv``. ``python -m benchmarks.conv_layout [--steps 8192]``.
 """
 
@@ -25,17 +25,18 @@ LAYOUTS = ("contiguous", "channels-last")
 
 
 def pong_model(layout: str, n_steps: int | None = None):
-    """The shipped Pong PPO model as ``zoo train`` builds it (``zoo.model.build_model``), in
+    """The shipped Pong PPO model as ``zoo train`` builds it (``zoo.learners.sb3.model.build_model``), in
     ``layout``: the contiguous baseline is the same build with ``channels_last`` switched off."""
     from unittest import mock
 
     import tasks
-    from zoo import config, model as zoo_model
-    from zoo.algos import get_algo
-    from zoo.envs import make_vec_env
+    from zoo.config import loading
+    from zoo.config.algos import get_algo
+    from zoo.learners.sb3 import model as zoo_model
+    from zoo.learners.sb3.envs import make_vec_env
 
     task = tasks.get("pong")
-    hp = config.load(task.name, "ppo", [] if n_steps is None else [f"n_timesteps={n_steps}"])
+    hp = loading.load(task.name, "ppo", [] if n_steps is None else [f"n_timesteps={n_steps}"])
     env = make_vec_env(task, hp, seed=0, training=True)
     off = mock.patch.object(zoo_model, "channels_last", lambda model: 0)
     with off if layout == "contiguous" else contextlib.nullcontext():

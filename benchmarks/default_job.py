@@ -5,7 +5,7 @@ Each seed runs the pair back to back (the suite, then RL Zoo) on the same machin
 spell slows both. The suite's run stops where its config says (``stop_when`` where one is shipped,
 else its budget); RL Zoo has no early stop and trains its full ``n_timesteps`` with its own
 evaluation cadence. The clock runs from the process start to its exit. The suite's run folder
-says where its seconds went (``status.yml``, ``zoo.timing``: start-up, training, evaluation,
+says where its seconds went (``status.yml``, ``zoo.core.timing``: start-up, training, evaluation,
 checkpoints, model saves, TensorBoard); ``exit`` is the process's remainder (interpreter start and
 shut-down). The suite's fresh ``final:`` evaluation is kept beside it, to show what the early stop
 handed over.
@@ -38,7 +38,7 @@ import yaml
 from benchmarks.common import RESULTS, write_csv
 from benchmarks.versus import CASES, ROOT, ensure_rlzoo, machine, rlzoo_command
 from zoo.cli import positive_int
-from zoo.timing import PHASES
+from zoo.core.timing import PHASES
 
 # half-cheetah's default job is 1M steps for both systems: hours each on a small CPU
 TASKS = ("cartpole", "fetch-reach", "half-cheetah")
@@ -125,7 +125,8 @@ def main() -> None:
     parser.add_argument("--combine", nargs="*", metavar="CSV", help="run nothing: merge earlier default_job CSVs")
     args = parser.parse_args()
     if args.combine:
-        return _write([_typed(r) for path in args.combine for r in csv.DictReader(Path(path).open())])
+        _write([_typed(r) for path in args.combine for r in csv.DictReader(Path(path).read_text().splitlines())])
+        return
     if "rlzoo" in args.systems:
         ensure_rlzoo()
     rows: list[dict] = []

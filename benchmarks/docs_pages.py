@@ -21,9 +21,9 @@ import shutil
 import sys
 from pathlib import Path
 
-from zoo import pretrained
 from zoo.cli import build_parser
-from zoo.config import HYPERPARAMS_DIR
+from zoo.config.loading import HYPERPARAMS_DIR
+from zoo.deploy import pretrained
 
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"
@@ -93,7 +93,7 @@ def gallery(prefix: str = "gallery/", most: int = len(GALLERY), attrs: str = '{ 
 
 def film(which: tuple[str, ...] | list[str] = GALLERY) -> None:
     """One fresh episode of each gallery task's shipped policy (of ``which``), as a small looping GIF."""
-    from zoo.video import video
+    from zoo.see.video import video
 
     GALLERY_DIR.mkdir(exist_ok=True)
     for task in [t for t in GALLERY if t in which]:

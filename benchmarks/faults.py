@@ -79,7 +79,7 @@ def _arm_rollout() -> None:
 
 
 def _arm_evaluation() -> None:
-    from zoo import callbacks
+    from zoo.learners.sb3 import callbacks
 
     _on_call(callbacks, "evaluate", after=3)  # inside the third evaluation
 
@@ -89,15 +89,15 @@ def _arm_csv() -> None:
 
 
 def _arm_checkpoint() -> None:
-    from zoo import checkpoint
+    from zoo.runs import checkpoint
 
     _on_call(checkpoint, "rng_state", after=3)  # model and statistics in the temporary folder, no RNG yet
 
 
 def _arm_latest() -> None:
-    from zoo import runs
+    from zoo.runs import layout
 
-    _on_call(runs, "write_text", after=3, when=lambda path, text: path.name == "latest")  # renamed, unnamed
+    _on_call(layout, "write_text", after=3, when=lambda path, text: path.name == "latest")  # renamed, unnamed
 
 
 def _arm_model_stats() -> None:
@@ -115,7 +115,7 @@ def _arm_pruning() -> None:
 
 
 def _arm_snapshot() -> None:
-    from zoo import weights
+    from zoo.runs import weights
 
     _on_call(weights, "save_model", after=1, when=lambda model, path: Path(path).name.startswith(".snapshot-"),
              before=False)  # a --record-every snapshot written, its worker not started
@@ -126,7 +126,7 @@ def _arm_final_save() -> None:
 
 
 def _arm_resume() -> None:
-    from zoo import checkpoint
+    from zoo.runs import checkpoint
 
     _on_call(checkpoint, "restore", after=1, before=False)  # the resume itself, checkpoint loaded
 

@@ -26,33 +26,35 @@ from pathlib import Path
 import numpy as np
 
 import tasks
-from zoo import config, figures, records, runs, timing
-from zoo.errors import KNOWN_ERRORS, ZooError
-from zoo.runs import STATUS
+from zoo.config import loading, records
+from zoo.core import figures, timing
+from zoo.core.errors import KNOWN_ERRORS, ZooError
+from zoo.runs import layout
+from zoo.runs.layout import STATUS
 from zoo.train import evaluate_run, train
 
 ROOT = Path(__file__).resolve().parent.parent
 RECORDS = Path(os.environ.get("RECORDS_DIR") or records.RECORDS_DIR)
-EVAL_SEED = runs.RECORD_EVAL_SEED
-# what a record keeps per seed from each run's status.yml machine block (zoo.timing.MachineShare.summary)
+EVAL_SEED = layout.RECORD_EVAL_SEED
+# what a record keeps per seed from each run's status.yml machine block (zoo.core.timing.MachineShare.summary)
 MACHINE_KEYS = ("others_busy_cpus", "core_gflops", "cpu")
 
 
 def config_hash(task: str, algo: str) -> tuple[dict, str]:
     """The shipped config as data, and a hash of it that changes when any setting does."""
-    data = runs.resolved(config.load(task, algo))
+    data = layout.resolved(loading.load(task, algo))
     return data, records.digest(data)
 
 
 def check_run(run: Path, task: str, algo: str, data: dict, budget: int) -> int:
     """A finished run of exactly the shipped config at ``budget`` steps: its seed, or a ZooError."""
-    spec = runs.load_run(run)
-    trained = config.read_yaml(run / runs.CONFIG)["hyperparams"]
+    spec = layout.load_run(run)
+    trained = loading.read_yaml(run / layout.CONFIG)["hyperparams"]
     if (spec.task, spec.algo) != (task, algo):
         raise ZooError(f"{run} is a {spec.task}/{spec.algo} run, not {task}/{algo}")
     if records.comparable({**trained, "n_timesteps": budget}) != records.comparable({**data, "n_timesteps": budget}):
         raise ZooError(f"{run} was not trained with the shipped {algo} config for {task}; retrain it")
-    status = runs.read_status(run)
+    status = layout.read_status(run)
     limit = (trained.get("stop_when") or {}).get("steps")
     cut = limit == budget and trained["n_timesteps"] == data["n_timesteps"] and status.get("steps") == budget
     if status.get("status") != "finished" or not (trained["n_timesteps"] == budget or cut):
@@ -67,7 +69,7 @@ def check_run(run: Path, task: str, algo: str, data: dict, budget: int) -> int:
 
 def resumed(run: Path) -> bool:
     """Whether ``zoo train --resume`` continued this run (it adds a line to ``command.txt``)."""
-    path = run / runs.COMMAND
+    path = run / layout.COMMAND
     return path.is_file() and "# resumed at step" in path.read_text()
 
 
@@ -79,17 +81,17 @@ def run_wall_s(run: Path) -> float:
     between the processes not at all)."""
     if resumed(run) and (rows := evaluation_rows(run)) and rows[-1].get("wall_s"):
         return float(rows[-1]["wall_s"])
-    meta = config.read_yaml(run / "meta.yml") if (run / "meta.yml").is_file() else {}
+    meta = loading.read_yaml(run / "meta.yml") if (run / "meta.yml").is_file() else {}
     if isinstance(meta, dict) and "started" in meta:
         started = datetime.datetime.strptime(str(meta["started"]), "%Y-%m-%dT%H:%M:%S%z").timestamp()
     else:  # tabular runs made before they wrote meta.yml: their config file is written at the start
-        started = (run / runs.CONFIG).stat().st_mtime
+        started = (run / layout.CONFIG).stat().st_mtime
     return (run / STATUS).stat().st_mtime - started
 
 
 def evaluation_rows(run: Path) -> list[dict]:
     """The run's periodic evaluations (``evaluations.csv``), one mapping per row."""
-    path = run / runs.EVALUATIONS
+    path = run / layout.EVALUATIONS
     if not path.is_file():
         return []
     with path.open() as fh:
@@ -144,7 +146,7 @@ def earlier_record(stem: str, digest: str, budget: int, episodes: int, seeds: li
     path = RECORDS / f"{stem}.yml"
     if not path.is_file():
         raise ZooError(f"--add: there is no record {path} to add to; leave out --add to make one")
-    old = config.read_yaml(path)
+    old = loading.read_yaml(path)
     if old.get("config_sha") != digest or old.get("budget_steps") != budget:
         raise ZooError(f"--add: {path} is of another config or budget ({old.get('config_sha')}, "
                        f"{old.get('budget_steps')} steps); leave out --add to replace it")
@@ -195,7 +197,7 @@ def main() -> None:
     if args.add:  # before any training: a record that cannot take these seeds is said at once
         old, old_curves = earlier_record(stem, digest, budget, args.episodes, seeds, args.stochastic)
     walls, returns, successes, curves, trained_steps, sampled = [], [], [], [], [], []
-    # per seed, what each run's status.yml says of its machine (zoo.timing; None: not measured)
+    # per seed, what each run's status.yml says of its machine (zoo.core.timing; None: not measured)
     machine: dict[str, list] = {key: [] for key in MACHINE_KEYS}
     solved = timed_out = None
     for k, seed in enumerate(seeds):
@@ -209,7 +211,7 @@ def main() -> None:
                         overrides=short, quiet=True).run
             wall = time.perf_counter() - start
         walls.append(wall)
-        status = runs.read_status(run)
+        status = layout.read_status(run)
         trained_steps.append(int(status["steps"]))
         for key in MACHINE_KEYS:
             machine[key].append(status.get("machine", {}).get(key))
@@ -258,7 +260,7 @@ def main() -> None:
         **({"time_limit": timed_out} if timed_out else {}),
         "wall_s": spread([round(w, 1) for w in walls]),
         # per seed, the CPUs other processes kept busy on average while it trained, how fast one core
-        # multiplied matrices meanwhile and which CPU it was (zoo.timing; None: not measured)
+        # multiplied matrices meanwhile and which CPU it was (zoo.core.timing; None: not measured)
         "machine_share": {"others_busy_cpus": machine["others_busy_cpus"],
                           "seeds": sharing(seeds, machine["others_busy_cpus"]),
                           "core_gflops": machine["core_gflops"], "cpu": machine["cpu"]},
@@ -270,15 +272,15 @@ def main() -> None:
                              **({"stochastic_return": spread(sampled)} if sampled else {})},
         "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "python": platform.python_version(),
                     "gpu": "none used" if data.get("device", "auto") != "cuda" else "cuda",
-                    "packages": runs.package_versions()},
+                    "packages": layout.package_versions()},
         "date": time.strftime("%Y-%m-%d"),
         "config_sha": digest, "config": data,
     }
     RECORDS.mkdir(parents=True, exist_ok=True)
-    runs.write_csv(RECORDS / f"{stem}.csv", curves)
+    layout.write_csv(RECORDS / f"{stem}.csv", curves)
     metric = "success_rate" if successes else "mean_return"
     plot(curves, RECORDS / f"{stem}.png", f"{task.name} · {args.algo} · seeds {', '.join(map(str, seeds))}", metric)
-    runs.write_yaml(RECORDS / f"{stem}.yml", record)
+    layout.write_yaml(RECORDS / f"{stem}.yml", record)
     print(RECORDS / f"{stem}.yml")
 
 

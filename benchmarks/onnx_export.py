@@ -38,14 +38,14 @@ def latency(run: Path, onnx: Path, calls: int) -> tuple[float, float]:
     from stable_baselines3.common.vec_env import VecNormalize
 
     import tasks
-    from zoo import runs
-    from zoo.envs import make_vec_env
-    from zoo.evaluate import load_model
-    from zoo.export import OnnxPolicy
+    from zoo.deploy.runtime import OnnxPolicy
+    from zoo.learners.sb3.envs import make_vec_env
+    from zoo.learners.sb3.evaluate import load_model
+    from zoo.runs import layout
 
-    spec = runs.load_run(run)
+    spec = layout.load_run(run)
     env = make_vec_env(tasks.get(spec.task), spec.hyperparams, 0, n_envs=1, training=False,
-                       stats=runs.stats_for(spec))
+                       stats=layout.stats_for(spec))
     model = load_model(spec, env, device="cpu")
     obs = env.reset()
     raw = env.get_original_obs() if isinstance(env, VecNormalize) else obs

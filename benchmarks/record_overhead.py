@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 
 from benchmarks.common import write_csv
-from zoo.record import record_run
+from zoo.see.record import record_run
 from zoo.train import train
 
 CASES = [("cartpole", "ppo", None, 25_000), ("fetch-reach", "sac", None, 5_000)]

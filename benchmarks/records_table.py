@@ -15,7 +15,7 @@ from pathlib import Path
 import yaml
 
 from benchmarks.learn import RECORDS, ROOT
-from zoo.records import alone_walls
+from zoo.config.records import alone_walls
 
 PUBLISHED = Path(__file__).resolve().parent / "published.yml"
 README = ROOT / "README.md"

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from zoo.timing import fastest_call_s
+from zoo.core.timing import fastest_call_s
 
 # (m, k, n): a 256x256 layer on a batch of 256 (SAC's shape), the same layer on a batch of 2,048
 # (the large-batch recipes), and a square product big enough to show the cores' limit.

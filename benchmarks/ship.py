@@ -2,7 +2,7 @@
 
 Copies the run's data-only files into ``policies/<task>.<algo>/``, exports the deterministic policy as
 ONNX (``zoo export``'s parity check included), evaluates it on fresh held-out episodes (seeds
-``zoo.pretrained.MANIFEST_SEED`` + the run's seed, which no record or ``zoo eval`` uses) and writes
+``zoo.deploy.pretrained.MANIFEST_SEED`` + the run's seed, which no record or ``zoo eval`` uses) and writes
 ``manifest.yml`` with every file's SHA-256 and size. The run must train the record's config (the
 step count and time limits aside, as records compare configs); the folder is replaced whole.
 
@@ -23,9 +23,12 @@ import zipfile
 from pathlib import Path
 from typing import Any
 
-from zoo import pretrained, records, runs
-from zoo.errors import KNOWN_ERRORS, ZooError
-from zoo.export import export
+from zoo.config import records
+from zoo.core.atomic import atomic_path
+from zoo.core.errors import KNOWN_ERRORS, ZooError
+from zoo.deploy import pretrained
+from zoo.deploy.export import export
+from zoo.runs import layout
 from zoo.train import evaluate_run
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -33,14 +36,14 @@ POLICIES = ROOT / "policies"
 
 
 def ship(run: Path, episodes: int) -> Path:
-    spec = runs.load_run(run)
-    status = runs.read_status(run)
-    if status.get("status") not in ("finished", "interrupted") or not (run / runs.MODEL).is_file():
+    spec = layout.load_run(run)
+    status = layout.read_status(run)
+    if status.get("status") not in ("finished", "interrupted") or not (run / layout.MODEL).is_file():
         raise ZooError(f"{run}: no finished model.zip to ship (status {status.get('status')!r})")
     record = records.read(spec.task, spec.algo)
     if record is None:
         raise ZooError(f"{spec.task}/{spec.algo} has no validation record; ship policies of validated configs only")
-    data = runs.resolved(spec.hyperparams)
+    data = layout.resolved(spec.hyperparams)
     if records.comparable(record["config"]) != records.comparable({**data, "n_timesteps": record["config"]["n_timesteps"]}):
         raise ZooError(f"{run} trained other settings than its record ({record['config_sha']}); retrain with the "
                        f"shipped config")
@@ -59,12 +62,12 @@ def ship(run: Path, episodes: int) -> Path:
     return target
 
 
-def _build(run: Path, spec: runs.RunSpec, status: dict[str, Any], record: dict[str, Any], build: Path,
+def _build(run: Path, spec: layout.RunSpec, status: dict[str, Any], record: dict[str, Any], build: Path,
            episodes: int) -> None:
     for name in pretrained.FILES:
         if (run / name).is_file() and name not in ("policy.onnx", "policy.json"):
             shutil.copyfile(run / name, build / name)
-    dropped = slim(build / runs.MODEL)
+    dropped = slim(build / layout.MODEL)
     if dropped:
         print(f"model.zip: dropped {', '.join(dropped)} from its data (pickles zoo never reads)")
     done = export(build, build / "policy.onnx")
@@ -77,7 +80,7 @@ def _build(run: Path, spec: runs.RunSpec, status: dict[str, Any], record: dict[s
     print(f"fresh: {result.line()} ({time.monotonic() - started:.0f} s)")
     files = {name: {"bytes": (build / name).stat().st_size, "sha256": pretrained.sha256(build / name)}
              for name in pretrained.FILES if (build / name).is_file()}
-    runs.write_yaml(build / pretrained.MANIFEST, {
+    layout.write_yaml(build / pretrained.MANIFEST, {
         "task": spec.task, "algo": spec.algo, "seed": spec.seed, "steps": int(status["steps"]),
         "status": status.get("status"), **({"timed_out": status["timed_out"]} if status.get("timed_out") else {}),
         "record": f"hyperparams/records/{spec.task}.{spec.algo}.yml", "config_sha": record["config_sha"],
@@ -99,11 +102,11 @@ def _training_time(run: Path, status: dict[str, Any]) -> dict[str, Any]:
     """The run's training wall-clock over all its processes (``evaluations.csv``'s ``wall_s``, which a
     resume carries on; ``status.yml`` has the last process's only) and the steps it resumed at."""
     rows: list[dict[str, str]] = []
-    if (run / runs.EVALUATIONS).is_file():
-        with (run / runs.EVALUATIONS).open() as fh:
+    if (run / layout.EVALUATIONS).is_file():
+        with (run / layout.EVALUATIONS).open() as fh:
             rows = list(csv.DictReader(fh))
-    resumed = [int(s) for s in re.findall(r"# resumed at step (\d+)", (run / runs.COMMAND).read_text())] \
-        if (run / runs.COMMAND).is_file() else []
+    resumed = [int(s) for s in re.findall(r"# resumed at step (\d+)", (run / layout.COMMAND).read_text())] \
+        if (run / layout.COMMAND).is_file() else []
     seconds = float(rows[-1]["wall_s"]) if rows and rows[-1].get("wall_s") else (status.get("seconds") or {}).get("total")
     return {"seconds": seconds, **({"resumed_at_steps": resumed} if resumed else {})}
 
@@ -124,7 +127,7 @@ def slim(model: Path) -> list[str]:
     for key in dropped:
         del data[key]
     entries["data"] = json.dumps(data, indent=4).encode()
-    with runs.atomic_path(model) as tmp, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as archive:
+    with atomic_path(model) as tmp, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as archive:
         for name, blob in entries.items():
             archive.writestr(name, blob)
     return dropped

@@ -19,7 +19,7 @@ import torch
 
 import tasks
 from benchmarks.common import RESULTS, steps_per_s, write_csv
-from zoo import config
+from zoo.config import loading
 from zoo.train import train
 
 CASES = [  # (task, algo, steps)
@@ -47,7 +47,7 @@ def raw_rate(task_name: str, seconds: float = 3.0) -> float:
 
 def gradient_steps(task: str, algo: str, n_updates: int) -> int:
     """SB3 counts epochs for PPO; each epoch takes ``n_steps * n_envs / batch_size`` minibatch steps."""
-    hp = config.load(task, algo)
+    hp = loading.load(task, algo)
     if algo != "ppo":
         return n_updates
     return n_updates * max((hp.n_steps or 2048) * hp.n_envs // (hp.batch_size or 64), 1)

@@ -16,8 +16,8 @@ import optuna
 
 from benchmarks.common import write_csv
 from tests.postgres import postgres_server
-from zoo.storage import open_storage
-from zoo.tune import TuneSpec, tune
+from zoo.search.storage import open_storage
+from zoo.search.tune import TuneSpec, tune
 
 N_TRIVIAL = 50
 N_CARTPOLE = 6

@@ -253,7 +253,8 @@ def main() -> None:
     args = parser.parse_args()
     if args.combine:
         rows = [_typed(r) for stem in args.combine for r in _read(RESULTS / f"{stem}.csv")]
-        return _write(rows, args.out)
+        _write(rows, args.out)
+        return
     if "rlzoo" in args.systems:
         ensure_rlzoo()
     if args.max_steps:

@@ -8,8 +8,8 @@ import os
 # Offscreen MuJoCo rendering only works through EGL on a headless machine; respect a user's choice.
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-# Registration order is the order of the task table.
-# isort: off  (registration order is the order of the task table)
+# Registration order is the order of the task table: not sorted.
+# isort: off
 from tasks import classic, locomotion, dmc, hands, fetch, atari, grids  # noqa: E402,F401
 # isort: on
 from tasks.registry import Task, TaskError, all_tasks, get, register  # noqa: E402

@@ -18,7 +18,6 @@ import gymnasium as gym
 from tasks import _gym
 from tasks.registry import Task, TaskError, register
 
-
 PROTOCOLS = {"v5": {}, "noframeskip-v4": {"frameskip": 1, "repeat_action_probability": 0.0}}
 
 

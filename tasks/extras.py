@@ -6,6 +6,7 @@ fixed name (nothing is imported by a name held in a variable)."""
 from __future__ import annotations
 
 import importlib.util
+
 from tasks.errors import TaskError
 
 # import name -> extra; pyproject.toml lists what each extra installs (tests/test_package.py checks both agree)

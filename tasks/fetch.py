@@ -10,7 +10,6 @@ import numpy as np
 from tasks import _gym
 from tasks.registry import Task, TaskError, register, reward_weight
 
-
 # the block's half-width: a finger joint at this opening touches its side
 BLOCK_HALF_WIDTH = 0.025
 FINGERS = ("robot0:l_gripper_finger_joint", "robot0:r_gripper_finger_joint")

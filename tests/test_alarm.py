@@ -5,7 +5,7 @@ from __future__ import annotations
 import csv
 from pathlib import Path
 
-from zoo.alarm import ALERTS, HackingAlarm
+from zoo.learners.alarm import ALERTS, HackingAlarm
 
 
 def _feed(alarm: HackingAlarm, shaped: list[float], true: list[float]) -> list[bool]:

@@ -2,58 +2,55 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import grimp
+from grimp import Layer
 
 from tests.conftest import ROOT
 
-
-def _cycles(graph: grimp.ImportGraph, modules: set[str]) -> list[list[str]]:
-    """Strongly connected groups of more than one module (Tarjan), imports inside functions included."""
-    index: dict[str, int] = {}
-    low: dict[str, int] = {}
-    stack: list[str] = []
-    groups: list[list[str]] = []
-
-    def visit(v: str) -> None:
-        index[v] = low[v] = len(index)
-        stack.append(v)
-        for w in graph.find_modules_directly_imported_by(v) & modules:
-            if w not in index:
-                visit(w)
-                low[v] = min(low[v], low[w])
-            elif w in stack:
-                low[v] = min(low[v], index[w])
-        if low[v] == index[v]:
-            group = []
-            while True:
-                w = stack.pop()
-                group.append(w)
-                if w == v:
-                    break
-            if len(group) > 1:
-                groups.append(sorted(group))
-
-    for module in sorted(modules):
-        if module not in index:
-            visit(module)
-    return groups
+# zoo's packages from the top down (docs/architecture.md says why each sits where it does): a
+# module imports only from its own layer's package or from those below it, never from one above,
+# not even inside a function; search, see and deploy are siblings that do not import each other
+LAYERS = ["cli", "api", Layer("search", "see", "deploy"), Layer("train", "convert"), "learners", "runs", "config",
+          "core"]
 
 
-def test_no_import_circle_and_tasks_know_nothing_of_the_application() -> None:
-    graph = grimp.build_graph("zoo", "tasks", "benchmarks")
-    ours = {m for m in graph.modules if m.split(".")[0] in ("zoo", "tasks", "benchmarks")}
-    assert _cycles(graph, ours) == []
-    for module in (m for m in ours if m.startswith("tasks")):
+def _graph() -> grimp.ImportGraph:
+    return grimp.build_graph("zoo", "tasks", "benchmarks")
+
+
+def test_zoo_keeps_its_layers() -> None:
+    illegal = _graph().find_illegal_dependencies_for_layers(layers=LAYERS, containers={"zoo"})
+    assert not illegal, "; ".join(f"{d.importer} imports {d.imported} ({', '.join(sorted(h for r in d.routes for h in r.heads))})"
+                                  for d in illegal)
+
+
+def test_no_import_circle_inside_any_package_and_tasks_know_nothing_of_the_application() -> None:
+    graph = _graph()
+    packages = sorted(m for m in graph.modules if m.split(".")[0] in ("zoo", "tasks", "benchmarks")
+                      and graph.find_children(m))
+    # grimp's own answer: the imports to remove to make each package's children acyclic (none)
+    assert {p: graph.nominate_cycle_breakers(p) for p in packages if graph.nominate_cycle_breakers(p)} == {}
+    for module in (m for m in graph.modules if m.startswith("tasks")):
         assert not {m for m in graph.find_modules_directly_imported_by(module) if m.startswith("zoo")}, module
-    # the learners do not reach back up to the module that dispatches to them
-    for module in ("zoo.learners.sb3", "zoo.learners.tabular", "zoo.runs", "zoo.config", "zoo.schema"):
-        assert not graph.chain_exists(importer=module, imported="zoo.train"), module
+
+
+def test_the_top_level_is_a_dozen_names() -> None:
+    """A new engineer reads the architecture from the folder tree: a few modules at the top of
+    zoo/, the rest in the packages the layers name."""
+    top = sorted(p.stem if p.is_file() else p.name for p in (ROOT / "zoo").iterdir()
+                 if (p.suffix == ".py" and p.stem != "__init__") or (p / "__init__.py").is_file())
+    assert len(top) <= 12, top
+    packages = {p.name for p in (ROOT / "zoo").iterdir() if (p / "__init__.py").is_file()}
+    named = {name for layer in LAYERS for name in (layer.module_tails if isinstance(layer, Layer) else [layer])}
+    assert packages <= named, packages - named
 
 
 def test_no_module_keeps_its_own_list_of_algorithm_names() -> None:
-    """Kinds and capabilities come from ``zoo.algos``' entries; a quoted algorithm name outside
+    """Kinds and capabilities come from ``zoo.config.algos``' entries; a quoted algorithm name outside
     the registry, the search spaces and the config files is a list kept elsewhere."""
     names = ('"q-learning"', '"value-iteration"', '"sarsa-lambda"', '"crossq"', '"qrdqn"')
     for path in sorted((ROOT / "zoo").rglob("*.py")):
@@ -61,3 +58,10 @@ def test_no_module_keeps_its_own_list_of_algorithm_names() -> None:
             continue
         text = path.read_text()
         assert not [n for n in names if n in text], Path(path).relative_to(ROOT)
+
+
+def test_ruff_is_clean() -> None:
+    """The rule set of pyproject.toml over everything the package and its tests hold (make lint)."""
+    result = subprocess.run([sys.executable, "-m", "ruff", "check", "--no-cache", "zoo", "tasks", "tests", "benchmarks",
+                             "scripts", "examples"], cwd=ROOT, capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout[-3000:]

@@ -31,10 +31,10 @@ def test_time_to_solve_against_rl_zoo_and_plain_sb3(tmp_path: Path) -> None:
     # builds RL Zoo's own virtual environment on first use (~/.cache/robot-zoo/venvs/rlzoo-2.9.0)
     bench("versus", "--tasks", "cartpole", "--seeds", "1", "--max-steps", "1000", "--out", "tiny",
           results=tmp_path)
-    runs = rows(tmp_path / "tiny.csv")
-    assert [r["system"] for r in runs] == ["suite", "rlzoo", "plain"]
-    assert set(runs[0]) >= {"task", "system", "seed", "threshold", "solved", "seconds", "steps"}
-    assert all(int(r["steps"]) >= 1000 and float(r["seconds"]) > 0 for r in runs)  # each reached an evaluation
+    found = rows(tmp_path / "tiny.csv")
+    assert [r["system"] for r in found] == ["suite", "rlzoo", "plain"]
+    assert set(found[0]) >= {"task", "system", "seed", "threshold", "solved", "seconds", "steps"}
+    assert all(int(r["steps"]) >= 1000 and float(r["seconds"]) > 0 for r in found)  # each reached an evaluation
     summary = rows(tmp_path / "tiny_summary.csv")
     assert set(summary[0]) >= {"median_s", "min_s", "max_s", "ratio_vs_rlzoo", "ratio_vs_plain"}
     assert "| cartpole | return ≥ 500 | rlzoo |" in (tmp_path / "tiny.md").read_text()
@@ -111,7 +111,7 @@ def test_the_default_job_table_reads_the_suites_phases_and_its_final_line() -> N
     found = default_job.FINAL.search(line)
     assert found and (found.group(1), found.group(2)) == ("-12.40", "0.85")
     assert default_job.FINAL.search("final: return 500.00 ± 0.00 over 10 episodes at 70,000 steps").group(2) is None
-    phases = {p: 1.0 for p in default_job.PHASES}
+    phases = dict.fromkeys(default_job.PHASES, 1.0)
     rows = [{"task": "cartpole", "system": "suite", "seed": s, "seconds": t, "steps": 60000, **phases, "exit": 0.5}
             for s, t in ((0, 20.0), (1, 24.0), (2, 22.0))]
     rows += [{"task": "cartpole", "system": "rlzoo", "seed": s, "seconds": t} for s, t in ((0, 40.0), (1, 44.0))]
@@ -124,14 +124,14 @@ def test_the_default_job_table_reads_the_suites_phases_and_its_final_line() -> N
 
 def test_the_default_job_can_give_both_systems_one_shorter_budget(tmp_path: Path) -> None:
     from benchmarks import default_job
-    from zoo import runs
+    from zoo.runs import layout
 
     suite = default_job.command("suite", "half-cheetah", 1, Path("/tmp/x"), steps=100_000)
     rlzoo = default_job.command("rlzoo", "half-cheetah", 1, Path("/tmp/x"), steps=100_000)
     assert suite[-2:] == ["--steps", "100000"] and rlzoo[-2:] == ["-n", "100000"]
     assert "--steps" not in default_job.command("suite", "cartpole", 0, Path("/tmp/x"))
     assert "-n" not in default_job.command("rlzoo", "cartpole", 0, Path("/tmp/x"))
-    phases = {p: 1.0 for p in default_job.PHASES}
+    phases = dict.fromkeys(default_job.PHASES, 1.0)
     made = [{"task": "half-cheetah", "budget": 100_000, "system": "suite", "seed": 0, "seconds": 600.0,
              "steps": 100_000, **phases, "exit": 0.5},
             {"task": "half-cheetah", "budget": 100_000, "system": "rlzoo", "seed": 0, "seconds": 1000.0},
@@ -145,7 +145,7 @@ def test_the_default_job_can_give_both_systems_one_shorter_budget(tmp_path: Path
     new = default_job._typed({"task": "half-cheetah", "budget": "100000", "system": "rlzoo", "seed": "0",
                               "seconds": "1000.0"})
     assert (old["budget"], new["budget"]) == ("default", 100_000)
-    runs.write_csv(tmp_path / "merged.csv", [old, new])
+    layout.write_csv(tmp_path / "merged.csv", [old, new])
     assert [r["budget"] for r in rows(tmp_path / "merged.csv")] == ["default", "100000"]
 
 

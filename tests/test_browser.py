@@ -26,7 +26,7 @@ VIEWPORT = {"width": 1400, "height": 900}
 
 
 def _panels(shot: Path) -> dict[str, np.ndarray]:
-    """The blueprint's regions (zoo/record.py): camera top left, 3D scene bottom left, the reward,
+    """The blueprint's regions (zoo/see/record.py): camera top left, 3D scene bottom left, the reward,
     action and episode plots stacked on the right; title bar and time panel left out."""
     px = np.asarray(Image.open(shot).convert("RGB")).astype(int)
     h, w, _ = px.shape

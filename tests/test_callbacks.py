@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-from zoo.callbacks import StopOnSignal
+from zoo.learners.sb3.callbacks import StopOnSignal
 from zoo.train import train
 
 

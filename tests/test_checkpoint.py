@@ -14,10 +14,11 @@ from stable_baselines3.common.buffers import DictReplayBuffer, ReplayBuffer
 
 import tasks
 from tests.conftest import assert_one_line_error, run_zoo
-from zoo import checkpoint, config, runs
-from zoo.algos import get_algo
-from zoo.envs import make_vec_env
-from zoo.model import build_model
+from zoo.config import loading
+from zoo.config.algos import get_algo
+from zoo.learners.sb3.envs import make_vec_env
+from zoo.learners.sb3.model import build_model
+from zoo.runs import checkpoint, layout
 
 
 def _filled(cls, obs_space, n: int = 7):
@@ -52,7 +53,7 @@ def test_rng_states_come_back_exactly() -> None:
 
 
 def test_the_newest_two_are_kept_and_the_model_saved_with_its_statistics(tmp_path: Path) -> None:
-    hp = config.load("inverted-pendulum", "ppo", ["n_steps=64", "batch_size=64"])
+    hp = loading.load("inverted-pendulum", "ppo", ["n_steps=64", "batch_size=64"])
     assert hp.normalize  # the case where statistics must travel with the model
     env = make_vec_env(tasks.get("inverted-pendulum"), hp, seed=0)
     model = build_model(get_algo("ppo"), hp, env, seed=0, device="cpu")
@@ -61,10 +62,10 @@ def test_the_newest_two_are_kept_and_the_model_saved_with_its_statistics(tmp_pat
         checkpoint.save(tmp_path, model, {"last_eval": step})
     assert sorted(p.name for p in (tmp_path / checkpoint.FOLDER).iterdir()) == ["latest", "step-200", "step-300"]
     newest = checkpoint.latest(tmp_path)
-    assert checkpoint.step_of(newest) == 300 and (newest / runs.VECNORMALIZE).is_file()
+    assert checkpoint.step_of(newest) == 300 and (newest / layout.VECNORMALIZE).is_file()
     assert checkpoint.restore(newest, model) == {"last_eval": 300, "step": 300}
-    checkpoint.save_model(model, tmp_path, runs.BEST_MODEL)
-    assert (tmp_path / runs.BEST_MODEL).is_file() and runs.stats_file(tmp_path, runs.BEST_MODEL).is_file()
+    checkpoint.save_model(model, tmp_path, layout.BEST_MODEL)
+    assert (tmp_path / layout.BEST_MODEL).is_file() and layout.stats_file(tmp_path, layout.BEST_MODEL).is_file()
     env.close()
 
 
@@ -72,7 +73,7 @@ def test_a_missing_or_foreign_latest_name_falls_back_to_the_newest_complete_chec
     """Issue 44's case: the newest checkpoint deleted (as a corrupt one's message advises), or
     `latest` edited to point elsewhere, must resume from the newest complete one, never from zero;
     and pruning after that resume keeps the new checkpoint, not older higher-step leftovers."""
-    hp = config.load("cartpole", "ppo", ["n_steps=64", "batch_size=64"])
+    hp = loading.load("cartpole", "ppo", ["n_steps=64", "batch_size=64"])
     env = make_vec_env(tasks.get("cartpole"), hp, seed=0)
     model = build_model(get_algo("ppo"), hp, env, seed=0, device="cpu")
     for step in (100, 200):
@@ -96,8 +97,8 @@ def test_resume_without_a_complete_checkpoint_refuses_to_start_over(tmp_path: Pa
                      "--set", "checkpoint_freq=1024", "--runs-dir", str(tmp_path), "--quiet")
     assert result.returncode == 0, result.stderr
     run = Path(result.stdout.strip().splitlines()[-1])
-    before = (run / runs.EVALUATIONS).read_text()
-    (run / runs.STATUS).write_text("status: interrupted\nsteps: 2048\n")
+    before = (run / layout.EVALUATIONS).read_text()
+    (run / layout.STATUS).write_text("status: interrupted\nsteps: 2048\n")
     shutil.rmtree(run / checkpoint.FOLDER)
     assert_one_line_error(run_zoo("train", "--resume", str(run)), "has no complete checkpoint to resume from")
-    assert (run / runs.EVALUATIONS).read_text() == before  # nothing overwritten
+    assert (run / layout.EVALUATIONS).read_text() == before  # nothing overwritten

@@ -9,11 +9,11 @@ import pytest
 import yaml
 
 import tasks
-from zoo import config
-from zoo.algos import get_algo
-from zoo.errors import ZooError
+from zoo.config import loading
+from zoo.config.algos import get_algo
+from zoo.core.errors import ZooError
 
-SHIPPED = [(path.stem, task) for folder in (config.HYPERPARAMS_DIR, config.HYPERPARAMS_DIR / config.UNVALIDATED)
+SHIPPED = [(path.stem, task) for folder in (loading.HYPERPARAMS_DIR, loading.HYPERPARAMS_DIR / loading.UNVALIDATED)
            for path in sorted(folder.glob("*.yml"))
            for task in yaml.safe_load(path.read_text())]
 
@@ -22,11 +22,11 @@ SHIPPED = [(path.stem, task) for folder in (config.HYPERPARAMS_DIR, config.HYPER
 def test_every_shipped_config_validates(algo: str, task: str) -> None:
     get_algo(algo)  # every file is named for a registered algorithm
     tasks.get(task)  # keyed by a registered task name
-    config.load(task, algo)  # validates against the algorithm's schema and class
+    loading.load(task, algo)  # validates against the algorithm's schema and class
 
 
 def test_every_task_has_a_config_for_its_default_algorithm() -> None:
-    have = config.tasks_with_config()
+    have = loading.tasks_with_config()
     for task in tasks.all_tasks():
         assert task.default_algo in have.get(task.name, []), task.name
 
@@ -40,67 +40,67 @@ def test_misspelled_key_names_file_key_and_nearest(tmp_path: Path) -> None:
     d = _write(tmp_path, "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n  learning_rat: 0.001\n")
     with pytest.raises(ZooError, match=r"ppo\.yml: cartpole: unknown key 'learning_rat' "
                                        r"\(did you mean: learning_rate"):
-        config.load("cartpole", "ppo", directory=d)
+        loading.load("cartpole", "ppo", directory=d)
 
 
 def test_misspelled_nested_key(tmp_path: Path) -> None:
     d = _write(tmp_path, "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n"
                          "  policy_kwargs: {net_arc: [64]}\n")
     with pytest.raises(ZooError, match=r"unknown key policy_kwargs\.net_arc \(did you mean: net_arch"):
-        config.load("cartpole", "ppo", directory=d)
+        loading.load("cartpole", "ppo", directory=d)
 
 
 def test_eval_style_string_is_refused(tmp_path: Path) -> None:
     d = _write(tmp_path, "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n"
                          "  policy_kwargs: \"dict(net_arch=[64, 64], activation_fn=nn.ReLU)\"\n")
     with pytest.raises(ZooError, match="policy_kwargs must be a YAML mapping.*never evaluated"):
-        config.load("cartpole", "ppo", directory=d)
+        loading.load("cartpole", "ppo", directory=d)
 
 
 def test_unknown_activation_lists_the_choices(tmp_path: Path) -> None:
     d = _write(tmp_path, "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n"
                          "  policy_kwargs: {activation_fn: nn.ReLU}\n")
     with pytest.raises(ZooError, match=r"policy_kwargs\.activation_fn: Input should be 'tanh', 'relu'"):
-        config.load("cartpole", "ppo", directory=d)
+        loading.load("cartpole", "ppo", directory=d)
 
 
 def test_python_tags_are_refused(tmp_path: Path) -> None:
     d = _write(tmp_path, "cartpole: !!python/object/apply:os.system ['echo owned']\n")
     with pytest.raises(ZooError, match=r"ppo\.yml: not valid YAML"):
-        config.load("cartpole", "ppo", directory=d)
+        loading.load("cartpole", "ppo", directory=d)
 
 
 def test_parameter_the_algorithm_lacks(tmp_path: Path) -> None:
     d = _write(tmp_path, "cartpole:\n  n_timesteps: 1000\n  policy: MlpPolicy\n  buffer_size: 100\n")
     with pytest.raises(ZooError, match="'buffer_size' is not a parameter of PPO"):
-        config.load("cartpole", "ppo", directory=d)
+        loading.load("cartpole", "ppo", directory=d)
 
 
 def test_policy_option_the_backend_lacks_names_the_backend_that_has_it() -> None:
     with pytest.raises(ZooError, match=r"policy_kwargs\.layer_norm is not an option of SAC's "
                                        r"MultiInputPolicy \(it is SBX's: set backend: sbx\)"):
-        config.load("fetch-push", "sac", ["backend=sb3", "policy_kwargs.layer_norm=true"])
-    assert config.load("fetch-push", "sac", ["policy_kwargs.layer_norm=true"]).policy_kwargs.layer_norm
+        loading.load("fetch-push", "sac", ["backend=sb3", "policy_kwargs.layer_norm=true"])
+    assert loading.load("fetch-push", "sac", ["policy_kwargs.layer_norm=true"]).policy_kwargs.layer_norm
 
 
 def test_wrong_type_names_the_key(tmp_path: Path) -> None:
     d = _write(tmp_path, "cartpole:\n  n_timesteps: lots\n  policy: MlpPolicy\n")
     with pytest.raises(ZooError, match="cartpole: n_timesteps: .*got 'lots'"):
-        config.load("cartpole", "ppo", directory=d)
+        loading.load("cartpole", "ppo", directory=d)
 
 
 def test_missing_config_lists_algorithms_that_have_one() -> None:
     with pytest.raises(ZooError, match="no td3 config for task 'hand-manipulate'.*: tqc, sac"):
-        config.load("hand-manipulate", "td3")
+        loading.load("hand-manipulate", "td3")
 
 
 def test_overrides_apply_and_nest() -> None:
-    hp = config.load("cartpole", "ppo", ["learning_rate=3e-4", "policy_kwargs.net_arch=[32, 32]",
+    hp = loading.load("cartpole", "ppo", ["learning_rate=3e-4", "policy_kwargs.net_arch=[32, 32]",
                                          "n_envs=2"])
     assert hp.learning_rate == pytest.approx(3e-4)
     assert hp.policy_kwargs.net_arch == [32, 32]
     assert hp.n_envs == 2
-    assert config.load("cartpole", "ppo", ["learning_rate=lin_0.01"]).learning_rate == "lin_0.01"
+    assert loading.load("cartpole", "ppo", ["learning_rate=lin_0.01"]).learning_rate == "lin_0.01"
 
 
 @pytest.mark.parametrize(("raw", "value"), [("1e-8", 1e-8), ("-3E5", -3e5), ("2.5e-4", 2.5e-4), ("0.25", 0.25),
@@ -108,13 +108,13 @@ def test_overrides_apply_and_nest() -> None:
 def test_command_line_values_read_as_users_mean_them(raw: str, value: object) -> None:
     """PyYAML reads ``1e-8`` (no dot) as a string; ``zoo tune --fix ent_coef=1e-8`` was refused as
     outside the search space because of it."""
-    assert config.cli_value(raw, "--fix") == value
-    assert type(config.cli_value(raw, "--fix")) is type(value)
+    assert loading.cli_value(raw, "--fix") == value
+    assert type(loading.cli_value(raw, "--fix")) is type(value)
 
 
 def test_tune_fix_takes_an_exponent_as_the_number() -> None:
-    from zoo import spaces
     from zoo.cli import _fixed
+    from zoo.search import spaces
 
     fixed = dict(_fixed(["ent_coef=1e-8", "net_arch=small"]))
     assert fixed == {"ent_coef": 1e-8, "net_arch": "small"}
@@ -123,16 +123,16 @@ def test_tune_fix_takes_an_exponent_as_the_number() -> None:
 
 def test_unknown_override_key_suggests_nearest() -> None:
     with pytest.raises(ZooError, match=r"--set 'n_step=64': unknown key 'n_step' \(did you mean: n_steps"):
-        config.load("cartpole", "ppo", ["n_step=64"])
+        loading.load("cartpole", "ppo", ["n_step=64"])
 
 
 @pytest.mark.parametrize(("ratio", "n_envs", "sb3"), [(0.05, 4, (5, 1)), (0.05, 1, (20, 1)), (0.05, 3, (20, 3)),
                                                       (0.5, 8, (1, 4)), (2.5, 1, (2, 5))])
 def test_updates_per_step_means_the_same_for_any_n_envs(ratio: float, n_envs: int, sb3: tuple) -> None:
     """SB3 counts train_freq per vectorised step: the ratio fixes updates per env step over all envs."""
-    from zoo.model import resolve_kwargs
+    from zoo.learners.sb3.model import resolve_kwargs
 
-    hp = config.load("fetch-push", "tqc", [f"updates_per_step={ratio}", f"n_envs={n_envs}"])
+    hp = loading.load("fetch-push", "tqc", [f"updates_per_step={ratio}", f"n_envs={n_envs}"])
     kwargs = resolve_kwargs(hp, env=None)
     assert (kwargs["train_freq"], kwargs["gradient_steps"]) == sb3
     assert kwargs["gradient_steps"] / (kwargs["train_freq"] * n_envs) == pytest.approx(ratio)
@@ -142,7 +142,7 @@ def test_updates_per_step_means_the_same_for_any_n_envs(ratio: float, n_envs: in
 def test_an_arbitrary_ratio_gets_the_shortest_cadence_within_one_percent() -> None:
     """A searched float is updates spread as evenly as SB3 allows, not the exact fraction with a
     train_freq in the hundreds (hand-reach's trial 5 ran 415 updates every 373 vectorised steps)."""
-    from zoo.schema import cadence
+    from zoo.config.schema import cadence
 
     assert cadence(0.2781501317417715, 4) == (9, 10)  # 0.2778 per env step, 0.13 % from the draw
     assert cadence(0.334, 1) == (3, 1) and cadence(0.9, 2) == (5, 9)
@@ -156,13 +156,13 @@ def test_an_arbitrary_ratio_gets_the_shortest_cadence_within_one_percent() -> No
 def test_a_cadence_set_one_way_replaces_the_other(tmp_path: Path) -> None:
     """--set updates_per_step over a block with train_freq replaces it (and back); in one block,
     both at once is refused."""
-    hp = config.load("fetch-push", "tqc", ["train_freq=4", "gradient_steps=2", "updates_per_step=0.1"])
+    hp = loading.load("fetch-push", "tqc", ["train_freq=4", "gradient_steps=2", "updates_per_step=0.1"])
     assert hp.updates_per_step == 0.1 and hp.train_freq is None and hp.gradient_steps is None
-    assert config.load("fetch-push", "tqc", ["updates_per_step=0.1", "train_freq=8"]).updates_per_step is None
+    assert loading.load("fetch-push", "tqc", ["updates_per_step=0.1", "train_freq=8"]).updates_per_step is None
     d = _write(tmp_path, "fetch-push:\n  n_timesteps: 1000\n  policy: MultiInputPolicy\n  updates_per_step: 0.1\n"
                          "  gradient_steps: 2\n", algo="tqc")
     with pytest.raises(ZooError, match="tqc.yml: fetch-push: set updates_per_step or gradient_steps, not both"):
-        config.load("fetch-push", "tqc", directory=d)
+        loading.load("fetch-push", "tqc", directory=d)
 
 
 @pytest.mark.parametrize(("task", "algo", "sets", "message"), [
@@ -172,17 +172,17 @@ def test_a_cadence_set_one_way_replaces_the_other(tmp_path: Path) -> None:
 ])
 def test_bad_update_cadence_is_one_line(task: str, algo: str, sets: list[str], message: str) -> None:
     with pytest.raises(ZooError, match=re.escape(message)):
-        config.load(task, algo, sets)
+        loading.load(task, algo, sets)
 
 
 def test_a_her_recipe_resolves_for_a_bigger_machine_and_a_gpu() -> None:
     """The knobs README gives for more cores and a GPU: more envs in subprocesses keep the shipped
     update-to-data ratio (updates_per_step), on either backend, with the updates on CUDA."""
-    from zoo.model import resolve_kwargs
+    from zoo.learners.sb3.model import resolve_kwargs
 
-    shipped = config.load("hand-reach", "sac")
+    shipped = loading.load("hand-reach", "sac")
     for backend in ("sbx", "sb3"):
-        big = config.load("hand-reach", "sac", ["n_envs=16", "vec_env=subproc", f"backend={backend}",
+        big = loading.load("hand-reach", "sac", ["n_envs=16", "vec_env=subproc", f"backend={backend}",
                                                 "device=cuda", "batch_size=2048"])
         kwargs = resolve_kwargs(big, env=None)
         assert kwargs["gradient_steps"] / (kwargs["train_freq"] * 16) == pytest.approx(shipped.updates_per_step)
@@ -190,7 +190,7 @@ def test_a_her_recipe_resolves_for_a_bigger_machine_and_a_gpu() -> None:
 
 
 def test_stop_when_counts_evaluations_in_a_row_as_the_csv_holds_them() -> None:
-    from zoo.schema import StopWhen
+    from zoo.config.schema import StopWhen
 
     stop = StopWhen(success_rate=0.9, evaluations=2)
     rows = [{"success_rate": "0.95"}, {"success_rate": "0.85"}, {"success_rate": "0.9"}]  # read back

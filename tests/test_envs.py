@@ -5,12 +5,13 @@ from __future__ import annotations
 import numpy as np
 
 import tasks
-from zoo import config, weights
-from zoo.algos import get_algo
-from zoo.envs import make_vec_env
-from zoo.evaluate import evaluate
-from zoo.model import build_model
-from zoo.results import EvalResult
+from zoo.config import loading
+from zoo.config.algos import get_algo
+from zoo.core.results import EvalResult
+from zoo.learners.sb3.envs import make_vec_env
+from zoo.learners.sb3.evaluate import evaluate
+from zoo.learners.sb3.model import build_model
+from zoo.runs import weights
 
 
 def _rollout(env, steps: int = 30) -> tuple[list, list]:
@@ -25,8 +26,8 @@ def _rollout(env, steps: int = 30) -> tuple[list, list]:
 
 def test_shaping_changes_what_the_agent_gets_and_never_the_true_reward() -> None:
     task = tasks.get("half-cheetah")
-    plain = config.load(task.name, "sac", ["n_envs=1"])
-    shaped = config.load(task.name, "sac", ["n_envs=1", "shaping={time_penalty: 0.5}"])
+    plain = loading.load(task.name, "sac", ["n_envs=1"])
+    shaped = loading.load(task.name, "sac", ["n_envs=1", "shaping={time_penalty: 0.5}"])
     envs = [make_vec_env(task, hp, seed=3) for hp in (plain, shaped)]
     for env in envs:
         env.action_space.seed(0)
@@ -40,7 +41,7 @@ def test_training_only_options_leave_evaluation_envs_on_the_task_s_own_episodes(
     """grasp_start 1: every training episode starts with the block in the gripper, every
     evaluation episode with it on the table."""
     task = tasks.get("fetch-pick-place")
-    hp = config.load(task.name, "sac", ["n_envs=2", "env_kwargs={grasp_start: 1.0}"])
+    hp = loading.load(task.name, "sac", ["n_envs=2", "env_kwargs={grasp_start: 1.0}"])
     train_env, eval_env = make_vec_env(task, hp, seed=0), make_vec_env(task, hp, seed=0, training=False)
     height = task.make().unwrapped.height_offset
     for env in (train_env, eval_env):
@@ -53,7 +54,7 @@ def test_training_only_options_leave_evaluation_envs_on_the_task_s_own_episodes(
 
 def test_evaluation_envs_use_saved_statistics_frozen_and_never_normalise_reward(tmp_path) -> None:
     task = tasks.get("inverted-pendulum")
-    hp = config.load(task.name, "ppo")
+    hp = loading.load(task.name, "ppo")
     train_env = make_vec_env(task, hp, seed=0, n_envs=2)
     _rollout(train_env, 50)
     weights.save_stats(train_env, tmp_path / "stats.npz")
@@ -68,7 +69,7 @@ def test_evaluation_envs_use_saved_statistics_frozen_and_never_normalise_reward(
 
 def test_the_same_seed_gives_the_same_episodes_and_envs_differ_within_a_run() -> None:
     task = tasks.get("cartpole")
-    hp = config.load(task.name, "ppo", ["n_envs=2"])
+    hp = loading.load(task.name, "ppo", ["n_envs=2"])
     a, b = (make_vec_env(task, hp, seed=5) for _ in range(2))
     first_a, first_b = a.reset(), b.reset()
     assert np.array_equal(first_a, first_b)
@@ -81,7 +82,7 @@ def test_an_evaluation_gives_success_per_kind_of_goal() -> None:
     """Through the vectorised, normalised evaluation env: one kind per episode, aligned with its
     success, and the line zoo eval prints."""
     task = tasks.get("fetch-pick-place")
-    hp = config.load(task.name, "sac", ["n_envs=1", "learning_starts=10"])
+    hp = loading.load(task.name, "sac", ["n_envs=1", "learning_starts=10"])
     env = make_vec_env(task, hp, seed=7, n_envs=1, training=False)
     result = evaluate(build_model(get_algo("sac"), hp, env, 0, "cpu"), env, episodes=4)
     env.close()
@@ -93,14 +94,14 @@ def test_an_evaluation_gives_success_per_kind_of_goal() -> None:
 
 
 def test_more_envs_than_free_memory_holds_are_refused_from_the_second_envs_size(monkeypatch) -> None:
-    """``zoo.bounds.measured``: the second env's memory times the env count, against free memory."""
+    """``zoo.core.bounds.measured``: the second env's memory times the env count, against free memory."""
     import mmap
 
     import gymnasium as gym
     import pytest
 
-    from zoo import bounds
-    from zoo.errors import ZooError
+    from zoo.core import bounds
+    from zoo.core.errors import ZooError
 
     class Heavy(gym.Env):
         observation_space = gym.spaces.Box(-1, 1, (1,))

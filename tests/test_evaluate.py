@@ -3,15 +3,14 @@
 from __future__ import annotations
 
 import csv
-import numpy as np
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from zoo import runs
-from zoo.errors import ZooError
-from zoo.train import evaluate_run
-from zoo.train import train
+from zoo.core.errors import ZooError
+from zoo.runs import layout
+from zoo.train import evaluate_run, train
 
 
 def _count(stats: Path) -> float:
@@ -25,16 +24,16 @@ def test_best_model_keeps_the_normalisation_statistics_it_was_best_with(tmp_path
     result = train("fetch-reach", "sac", steps=600, runs_dir=tmp_path, quiet=True,
                    overrides=["eval_freq=200", "learning_starts=10000"])
     run = result.run
-    with (run / runs.EVALUATIONS).open() as fh:
+    with (run / layout.EVALUATIONS).open() as fh:
         rows = list(csv.DictReader(fh))
     scores = [(float(r["success_rate"]), float(r["mean_return"])) for r in rows]
     best_step = int(rows[scores.index(max(scores))]["timesteps"])  # the first of the best, as kept
-    best, final = runs.stats_file(run, runs.BEST_MODEL), runs.stats_file(run, runs.MODEL)
-    assert best.name == runs.BEST_VECNORMALIZE and best.is_file()
+    best, final = layout.stats_file(run, layout.BEST_MODEL), layout.stats_file(run, layout.MODEL)
+    assert best.name == layout.BEST_VECNORMALIZE and best.is_file()
     assert abs(_count(best) - best_step) <= 2, (best_step, _count(best))  # one update a step (and a reset)
     assert abs(_count(final) - 600) <= 2
-    assert len(evaluate_run(run, 2, runs.BEST_MODEL).returns) == 2
+    assert len(evaluate_run(run, 2, layout.BEST_MODEL).returns) == 2
 
     best.unlink()  # a run folder made before the statistics were kept with the best model
     with pytest.raises(ZooError, match="has no best_vecnormalize.npz .*evaluate model.zip instead"):
-        evaluate_run(run, 2, runs.BEST_MODEL)
+        evaluate_run(run, 2, layout.BEST_MODEL)

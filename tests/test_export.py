@@ -14,10 +14,10 @@ import pytest
 from gymnasium import spaces
 
 from tests.conftest import assert_one_line_error, run_zoo
+from zoo.core.errors import ZooError
+from zoo.deploy.export import _check_parity
 
 ROOT = Path(__file__).resolve().parents[1]
-from zoo.errors import ZooError
-from zoo.export import _check_parity
 
 # (task, extra args): PPO on Discrete with normalisation, PPO on Box, DQN, SBX SAC + HER (dict
 # observations), SB3 TQC + HER, and the Atari CNN on frame-stacked uint8 pixels

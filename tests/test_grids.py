@@ -10,11 +10,21 @@ import pytest
 from tasks.grids import WORLDS, TabularEnv, mdp_of
 from tasks.shaping import Shaping, shaped_rewards
 from tests.conftest import run_zoo
-from zoo import config, runs
-from zoo.algos import get_algo
+from zoo.config import loading
+from zoo.config.algos import get_algo
+from zoo.learners.tabular import methods
+from zoo.learners.tabular.methods import (
+    Exploration,
+    Learner,
+    discounted_return,
+    greedy,
+    policy_iteration,
+    q_values,
+    rollout_return,
+    value_iteration,
+)
+from zoo.runs import layout
 from zoo.train import evaluate_run, train
-from zoo.tabular import (Exploration, Learner, discounted_return, greedy, policy_iteration, q_values,
-                         rollout_return, value_iteration)
 
 
 @pytest.mark.parametrize("world", sorted(WORLDS))
@@ -56,11 +66,11 @@ def _optimal_return(world: str) -> float:
 @pytest.mark.parametrize("world", ["mine-field", "maze"])
 def test_learners_reach_the_optimal_true_return(algo: str, world: str) -> None:
     mdp = mdp_of(world)
-    hp = config.load(world, algo)  # the shipped config
+    hp = loading.load(world, algo)  # the shipped config
     e = hp.exploration
     learner = Learner(steps=hp.n_timesteps, alpha=hp.alpha, gamma=mdp.gamma, n=hp.n, lam=hp.lam,
                       explore=Exploration(e.kind, e.epsilon, e.epsilon_final, e.decay_fraction))
-    Q = get_algo(algo).load_class()(TabularEnv(mdp), learner, seed=0)
+    Q = getattr(methods, get_algo(algo).cls)(TabularEnv(mdp), learner, seed=0)
     assert rollout_return(TabularEnv(mdp), greedy(Q))[0] == _optimal_return(world)
 
 
@@ -80,9 +90,9 @@ def test_a_learner_stops_once_solved_and_keeps_the_optimal_table(tmp_path: Path)
     result = train("maze", "q-learning", runs_dir=tmp_path, quiet=True,
                    overrides=[f"stop_when.mean_return={best}"])
     assert result.solved == f"mean_return >= {best:g} in 3 evaluations in a row"
-    assert result.steps < config.load("maze", get_algo("q-learning")).n_timesteps
+    assert result.steps < loading.load("maze", get_algo("q-learning")).n_timesteps
     assert [r.mean for _, r in result.evaluations[-3:]] == [best] * 3
-    assert runs.read_status(result.run)["solved"] == result.solved
+    assert layout.read_status(result.run)["solved"] == result.solved
     assert evaluate_run(result.run, episodes=5, seed=777).mean == best  # the saved table, fresh episodes
 
 
@@ -93,8 +103,8 @@ def test_a_learner_stops_at_a_step_limit_with_its_exploration_over_the_whole_bud
     assert result.timed_out == "step limit: 700 env steps (stop_when.steps)" and result.solved is None
     assert 700 <= result.steps < 2000
     assert result.evaluations[-1][0] == result.steps  # the evaluation at the limit
-    assert runs.read_status(result.run)["timed_out"] == result.timed_out
-    assert config.read_yaml(result.run / runs.CONFIG)["hyperparams"]["n_timesteps"] == 2000
+    assert layout.read_status(result.run)["timed_out"] == result.timed_out
+    assert loading.read_yaml(result.run / layout.CONFIG)["hyperparams"]["n_timesteps"] == 2000
 
 def test_q_learning_through_the_cli_and_show(tmp_path: Path) -> None:
     result = run_zoo("train", "mine-field", "--algo", "q-learning", "--runs-dir", str(tmp_path), "--quiet")

@@ -1,4 +1,4 @@
-"""zoo.layout: a CNN policy's convolutions in the channels-last layout compute the same network."""
+"""zoo.learners.sb3.conv_layout: a CNN policy's convolutions in the channels-last layout compute the same network."""
 
 from __future__ import annotations
 
@@ -8,18 +8,18 @@ import torch
 from stable_baselines3 import PPO
 
 import tasks
-from zoo import config
-from zoo.algos import get_algo
-from zoo.envs import make_vec_env
-from zoo.layout import channels_last
-from zoo.model import build_model
+from zoo.config import loading
+from zoo.config.algos import get_algo
+from zoo.learners.sb3.conv_layout import channels_last
+from zoo.learners.sb3.envs import make_vec_env
+from zoo.learners.sb3.model import build_model
 
 CL = torch.channels_last
 
 
 def test_pongs_model_is_built_channels_last_and_computes_the_stock_networks_values() -> None:
     task = tasks.get("pong")
-    hp = config.load(task.name, "ppo", ["n_envs=2", "n_steps=16", "batch_size=32"])
+    hp = loading.load(task.name, "ppo", ["n_envs=2", "n_steps=16", "batch_size=32"])
     env = make_vec_env(task, hp, seed=0)
     model = build_model(get_algo("ppo"), hp, env, seed=0, device="cpu")
     convs = [m for m in model.policy.modules() if isinstance(m, torch.nn.Conv2d)]
@@ -46,7 +46,7 @@ def test_pongs_model_is_built_channels_last_and_computes_the_stock_networks_valu
 
 def test_models_without_convolutions_are_left_alone() -> None:
     task = tasks.get("cartpole")
-    hp = config.load(task.name, "ppo", [])
+    hp = loading.load(task.name, "ppo", [])
     env = make_vec_env(task, hp, seed=0)
     model = PPO("MlpPolicy", env, device="cpu")
     assert channels_last(model) == 0

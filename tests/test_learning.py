@@ -13,9 +13,9 @@ from pathlib import Path
 
 import tasks
 from tests.conftest import ROOT, assert_accounted, assert_one_line_error, run_zoo
-from zoo import runs
-from zoo.envs import make_vec_env
-from zoo.evaluate import load_model
+from zoo.learners.sb3.envs import make_vec_env
+from zoo.learners.sb3.evaluate import load_model
+from zoo.runs import layout
 from zoo.train import evaluate_run, train
 
 FETCH_REACH_STEPS = 4_000  # the shipped config solves FetchReach by ~3,000 steps
@@ -28,7 +28,7 @@ def test_cartpole_ppo_reaches_500_with_shipped_defaults_and_stops_there(tmp_path
     # stop_when: two evaluations of 500 in a row end the run before its 100k steps
     assert result.solved == "mean_return >= 500 in 2 evaluations in a row" and result.steps < 100_000
     assert [r.mean for _, r in result.evaluations[-2:]] == [500.0, 500.0]
-    status = runs.read_status(result.run)
+    status = layout.read_status(result.run)
     assert_accounted(status.pop("seconds"), {"start_up", "training", "evaluation", "model_saves", "tensorboard"})
     assert set(status.pop("machine")) == {"cpus", "others_busy_cpus", "alone", "core_gflops", "cpu"}
     assert status == {"status": "finished", "steps": result.steps, "solved": result.solved}
@@ -62,9 +62,9 @@ def test_ctrl_c_stops_hand_manipulate_cleanly_and_saves(tmp_path: Path) -> None:
     assert "Traceback" not in err, err
     assert "interrupted at" in out + err
     run = Path(out.strip().splitlines()[-1])
-    spec = runs.load_run(run)
+    spec = layout.load_run(run)
     env = make_vec_env(tasks.get(spec.task), spec.hyperparams, seed=0, training=False,
-                       stats=run / runs.VECNORMALIZE)
+                       stats=run / layout.VECNORMALIZE)
     model = load_model(spec, env=env)
     reached = int(re.search(r"interrupted at ([\d,]+) steps", err).group(1).replace(",", ""))
     assert model.num_timesteps == reached > 0  # the model so far, not an untrained one
@@ -82,10 +82,10 @@ def test_a_time_limit_ends_a_run_with_an_evaluation_at_the_limit(tmp_path: Path)
                               "checkpoint_freq=2000"])
     assert result.timed_out == "time limit: 0.05 min of wall-clock (stop_when.minutes)" and result.solved is None
     assert 0 < result.steps < 100_000  # 3 s of PPO on cartpole here: a few thousand steps
-    rows = list(csv.DictReader((result.run / runs.EVALUATIONS).open()))
+    rows = list(csv.DictReader((result.run / layout.EVALUATIONS).open()))
     assert int(rows[-1]["timesteps"]) == result.steps  # the evaluation at the limit, not the last periodic one
     assert 3.0 <= float(rows[-1]["wall_s"]) < 3.0 + 30  # trained at least the limit (plus one evaluation)
-    status = runs.read_status(result.run)
+    status = layout.read_status(result.run)
     assert (status["status"], status["steps"], status["timed_out"]) == ("finished", result.steps, result.timed_out)
     resumed = run_zoo("train", "--resume", str(result.run))
     assert_one_line_error(resumed, f"already finished (stopped by its {result.timed_out} at {result.steps} steps); "
@@ -95,13 +95,13 @@ def test_a_time_limit_ends_a_run_with_an_evaluation_at_the_limit(tmp_path: Path)
                           "already finished")
     longer = run_zoo("train", "--resume", str(result.run), "--set", "stop_when.minutes=0.1", "--quiet")
     assert longer.returncode == 0, longer.stderr
-    status = runs.read_status(result.run)
+    status = layout.read_status(result.run)
     assert status["timed_out"] == "time limit: 0.1 min of wall-clock (stop_when.minutes)"
     assert status["steps"] > result.steps, status  # it trained on, not over
-    assert runs.load_run(result.run).hyperparams.stop_when.minutes == 0.1
-    rows = list(csv.DictReader((result.run / runs.EVALUATIONS).open()))
+    assert layout.load_run(result.run).hyperparams.stop_when.minutes == 0.1
+    rows = list(csv.DictReader((result.run / layout.EVALUATIONS).open()))
     assert 6.0 <= float(rows[-1]["wall_s"]) < 6.0 + 30  # the run's whole training time, not the resume's
-    assert "# resumed at step " in (result.run / runs.COMMAND).read_text()
+    assert "# resumed at step " in (result.run / layout.COMMAND).read_text()
 
 
 def test_a_step_limit_ends_a_run_early_with_its_schedules_over_the_whole_budget(tmp_path: Path, capsys) -> None:
@@ -115,7 +115,7 @@ def test_a_step_limit_ends_a_run_early_with_its_schedules_over_the_whole_budget(
     assert result.timed_out == "step limit: 16,000 env steps (stop_when.steps)" and result.steps == 16000
     bar = capsys.readouterr().err
     assert "16.0k/16.0k" in bar and "/100k" not in bar, bar[-300:]
-    rows = list(csv.DictReader((result.run / runs.EVALUATIONS).open()))
+    rows = list(csv.DictReader((result.run / layout.EVALUATIONS).open()))
     assert [int(r["timesteps"]) for r in rows] == [16000]  # the evaluation at the limit
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
@@ -124,7 +124,7 @@ def test_a_step_limit_ends_a_run_early_with_its_schedules_over_the_whole_budget(
     acc.Reload()
     last = acc.Scalars("train/learning_rate")[-1].value  # lin_0.001 at the last update before 16k
     assert 0.001 * (1 - 16000 / 100_000) < last < 0.001 * (1 - 15000 / 100_000), last
-    status = runs.read_status(result.run)
+    status = layout.read_status(result.run)
     assert (status["status"], status["steps"], status["timed_out"]) == ("finished", 16000, result.timed_out)
     resumed = run_zoo("train", "--resume", str(result.run))
     assert_one_line_error(resumed, f"already finished (stopped by its {result.timed_out} at 16000 steps)")

@@ -5,16 +5,16 @@ from __future__ import annotations
 import pytest
 
 import tasks
-from zoo import config
-from zoo.algos import get_algo
-from zoo.envs import make_vec_env
-from zoo.errors import ZooError
-from zoo.model import build_model, check_compatible, resolve_kwargs
+from zoo.config import loading
+from zoo.config.algos import get_algo
+from zoo.core.errors import ZooError
+from zoo.learners.sb3.envs import make_vec_env
+from zoo.learners.sb3.model import build_model, check_compatible, resolve_kwargs
 
 
 def test_names_resolve_to_classes_and_schedules_to_functions() -> None:
     task = tasks.get("fetch-reach")
-    hp = config.load(task.name, "sac", ["learning_rate=lin_0.002", "updates_per_step=0.5", "n_envs=2",
+    hp = loading.load(task.name, "sac", ["learning_rate=lin_0.002", "updates_per_step=0.5", "n_envs=2",
                                         "policy_kwargs.activation_fn=elu", "noise_type=normal"])
     env = make_vec_env(task, hp, seed=0)
     kwargs = resolve_kwargs(hp, env)
@@ -34,7 +34,7 @@ def test_refusals_name_the_setting() -> None:
     task = tasks.get("fetch-reach")
     for sets, message in [(["policy=MlpPolicy"], "set policy: MultiInputPolicy"),
                           (["learning_starts=10", "n_envs=2"], "set learning_starts to at least 100")]:
-        hp = config.load(task.name, "sac", sets)
+        hp = loading.load(task.name, "sac", sets)
         env = make_vec_env(task, hp, seed=0)
         with pytest.raises(ZooError, match=message):
             check_compatible(task, hp, env)
@@ -43,7 +43,7 @@ def test_refusals_name_the_setting() -> None:
 
 def test_sb3s_own_argument_checks_become_one_line() -> None:
     task = tasks.get("cartpole")
-    hp = config.load(task.name, "ppo", ["n_steps=1", "batch_size=64", "n_envs=1"])
+    hp = loading.load(task.name, "ppo", ["n_steps=1", "batch_size=64", "n_envs=1"])
     env = make_vec_env(task, hp, seed=0)
     with pytest.raises(ZooError, match="PPO rejected the config"):
         build_model(get_algo("ppo"), hp, env, seed=0, device="cpu")

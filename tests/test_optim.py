@@ -1,4 +1,4 @@
-"""zoo.optim: SB3's optimisers without torch._dynamo, the same arithmetic and saved state."""
+"""zoo.learners.sb3.optim: SB3's optimisers without torch._dynamo, the same arithmetic and saved state."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import textwrap
 import pytest
 import torch
 
-from zoo.optim import eager_class
+from zoo.learners.sb3.optim import eager_class
 
 
 def _fit(opt_cls: type, steps: int = 5) -> tuple[torch.nn.Module, torch.optim.Optimizer]:
@@ -61,8 +61,8 @@ def test_every_sb3_algorithm_gets_eager_optimisers_and_still_learns_a_step(name)
     import gymnasium as gym
     from stable_baselines3.common.save_util import recursive_getattr
 
-    from zoo.algos import get_algo
-    from zoo.optim import eager, without_compiler_hooks
+    from zoo.config.algos import get_algo
+    from zoo.learners.sb3.optim import eager, without_compiler_hooks
 
     algo = get_algo(name)
     env = gym.make("CartPole-v1" if name in ("ppo", "a2c", "trpo", "dqn", "qrdqn") else "Pendulum-v1")

@@ -16,8 +16,8 @@ from pathlib import Path
 import pytest
 
 from tasks.extras import EXTRAS
-from zoo import config
 from tests.conftest import ROOT, assert_one_line_error, run_zoo
+from zoo.config import loading
 
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())
 # what the wheel is built from: the files pyproject.toml names, copied so the build leaves the checkout clean
@@ -75,7 +75,7 @@ def _zoo(venv: Path, *args: str, cwd: Path, env: dict[str, str] | None = None) -
 def test_the_installed_wheel_trains_and_evaluates_cartpole_away_from_the_checkout(installed: Path,
                                                                                  tmp_path: Path) -> None:
     where = subprocess.run([str(installed / "bin" / "python"), "-c",
-                            "import zoo, zoo.config as c; print(zoo.__file__); print(c.HYPERPARAMS_DIR)"],
+                            "import zoo, zoo.config.loading as c; print(zoo.__file__); print(c.HYPERPARAMS_DIR)"],
                            cwd=tmp_path, capture_output=True, text=True, check=True).stdout.split()
     assert all(Path(p).is_relative_to(installed) for p in where), where  # the wheel's code and configs
     listed = _zoo(installed, "tasks", cwd=tmp_path)
@@ -153,7 +153,7 @@ def test_a_users_config_folder_adds_and_replaces_blocks(tmp_path: Path) -> None:
     env = {"ZOO_CONFIG_DIR": str(mine)}  # the variable does the same, and adds a task's algorithm too
     (mine / "a2c.yml").write_text("inverted-pendulum:\n  policy: MlpPolicy\n  n_timesteps: 200\n"
                                   "  eval_freq: 100\n  eval_episodes: 2\n")
-    assert "a2c" not in config.tasks_with_config()["inverted-pendulum"]  # no shipped a2c config for it
+    assert "a2c" not in loading.tasks_with_config()["inverted-pendulum"]  # no shipped a2c config for it
     added = run_zoo("train", "inverted-pendulum", "--algo", "a2c", "--runs-dir", str(tmp_path / "runs"),
                     cwd=tmp_path, env=env)
     assert added.returncode == 0, added.stderr[-2000:]

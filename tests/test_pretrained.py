@@ -1,4 +1,4 @@
-"""The shipped trained policies (policies/, zoo.pretrained): each reaches its manifest's number on
+"""The shipped trained policies (policies/, zoo.deploy.pretrained): each reaches its manifest's number on
 fresh episodes no record, manifest or zoo eval used; files match their hashes; a changed or hostile
 file is refused in one line and runs no code; zoo video films what it says; fine-tuning starts from
 the shipped weights."""
@@ -16,7 +16,9 @@ import pytest
 import tasks
 from tests.conftest import assert_one_line_error, run_zoo
 from tests.test_safe_loading import Payload
-from zoo import pretrained, records, runs
+from zoo.config import records
+from zoo.deploy import pretrained
+from zoo.runs import layout
 from zoo.train import evaluate_run
 
 SHIPPED = pretrained.available()
@@ -34,11 +36,11 @@ def test_policies_ship_within_the_size_budget_with_records_of_their_configs() ->
         assert (m["task"], m["algo"]) in wanted, f"{policy.name} ships without a record that shows learning"
         record = records.read(m["task"], m["algo"])
         assert m["config_sha"] == record["config_sha"], f"{policy.name}: its record's config changed since"
-        trained = runs.resolved(runs.load_run(policy.folder).hyperparams)
+        trained = layout.resolved(layout.load_run(policy.folder).hyperparams)
         assert records.comparable({**trained, "n_timesteps": record["config"]["n_timesteps"]}) == \
             records.comparable(record["config"]), f"{policy.name} trained other settings than its record"
         assert m["seed"] == pretrained.median_seed(record) == m["record_median_seed"], policy.name
-        assert set(m["files"]) <= set(pretrained.FILES) and {"policy.onnx", runs.MODEL} <= set(m["files"])
+        assert set(m["files"]) <= set(pretrained.FILES) and {"policy.onnx", layout.MODEL} <= set(m["files"])
 
 
 @pytest.mark.parametrize("policy", SHIPPED, ids=lambda p: p.name)
@@ -60,13 +62,13 @@ def _copy(tmp_path: Path, name: str = "cartpole.ppo") -> tuple[Path, Path]:
 
 def test_changed_policy_file_is_refused_in_one_line(tmp_path: Path) -> None:
     folder, policy = _copy(tmp_path)
-    blob = bytearray((policy / runs.MODEL).read_bytes())
+    blob = bytearray((policy / layout.MODEL).read_bytes())
     blob[len(blob) // 2] ^= 0xFF
-    (policy / runs.MODEL).write_bytes(bytes(blob))
+    (policy / layout.MODEL).write_bytes(bytes(blob))
     env = {pretrained.POLICIES_DIR_ENV: str(folder)}
     assert_one_line_error(run_zoo("eval", "--pretrained", "cartpole", cwd=tmp_path, env=env),
                           "does not match its manifest's SHA-256")
-    (policy / runs.MODEL).unlink()
+    (policy / layout.MODEL).unlink()
     assert_one_line_error(run_zoo("eval", "--pretrained", "cartpole", cwd=tmp_path, env=env), "missing")
 
 
@@ -75,7 +77,7 @@ def test_hostile_policy_with_matching_hashes_runs_no_code(tmp_path: Path) -> Non
     loader still reads weights as data only and refuses."""
     folder, policy = _copy(tmp_path)
     marker = tmp_path / "owned"
-    model = policy / runs.MODEL
+    model = policy / layout.MODEL
     with zipfile.ZipFile(model) as old:
         entries = {n: old.read(n) for n in old.namelist()}
     entries["policy.pth"] = pickle.dumps(Payload(marker))

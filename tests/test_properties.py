@@ -18,9 +18,10 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from zoo import cli, config, schema
-from zoo.algos import get_algo
-from zoo.errors import KNOWN_ERRORS
+from zoo import cli
+from zoo.config import loading, schema
+from zoo.config.algos import get_algo
+from zoo.core.errors import KNOWN_ERRORS
 
 TASKS = ("cartpole", "hand-manipulate", "fetch-push", "walker-walk", "pong", "mine-field")
 KEYS = sorted({*schema.Hyperparams.model_fields, "stop_when.minutes", "stop_when.steps", "stop_when.mean_return",
@@ -80,7 +81,7 @@ def test_any_set_override_is_accepted_or_a_known_error(key: str, value: str, tas
 
     t = tasks.get(task)
     try:
-        config.resolve(t.name, get_algo(t.default_algo), [f"{key}={value}"])
+        loading.resolve(t.name, get_algo(t.default_algo), [f"{key}={value}"])
     except KNOWN_ERRORS as exc:
         assert str(exc) and "\n" not in str(exc).strip(), str(exc)
 

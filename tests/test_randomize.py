@@ -12,8 +12,8 @@ import tasks
 from tasks.randomize import Factor, Randomization, Randomized, mujoco_model
 from tasks.registry import TaskError
 from tests.conftest import assert_one_line_error, run_zoo
-from zoo import config
-from zoo.errors import ZooError
+from zoo.config import loading
+from zoo.core.errors import ZooError
 
 ALL = Randomization(mass=Factor(0.5, 1.5), friction=Factor(0.7, 1.3), damping=Factor(0.3, 3.0, "log-uniform"),
                     actuator_gain=Factor(0.75, 1.5, "log-uniform"), gravity=Factor(0.9, 1.1))
@@ -109,9 +109,9 @@ def test_bad_names_are_one_line_with_the_choices(tmp_path) -> None:
     with pytest.raises(TaskError, match=r"no body of half-cheetah matches 'torsx'; its bodies: torso, bthigh"):
         Randomized(tasks.get("half-cheetah").make(), Randomization(mass=Factor(1, 2, match="torsx")), "half-cheetah")
     with pytest.raises(ZooError, match=r"unknown key randomize\.frictoin \(did you mean: friction"):
-        config.load("half-cheetah", "sac", ["randomize.frictoin={range: [0.5, 1.5]}"])
+        loading.load("half-cheetah", "sac", ["randomize.frictoin={range: [0.5, 1.5]}"])
     with pytest.raises(ZooError, match="Input should be 'uniform' or 'log-uniform'"):
-        config.load("half-cheetah", "sac", ["randomize.mass={range: [0.5, 1.5], dist: normal}"])
+        loading.load("half-cheetah", "sac", ["randomize.mass={range: [0.5, 1.5], dist: normal}"])
     result = run_zoo("train", "pong", "--steps", "64", "--set", "randomize.mass={range: [0.8, 1.2]}",
                      "--runs-dir", str(tmp_path))
     assert_one_line_error(result, "randomize: pong does not run on MuJoCo, so its physics cannot be randomised")

@@ -38,8 +38,8 @@ def scalars(found: dict[str, list], entity: str) -> np.ndarray:
     return np.asarray(values)[np.argsort(steps)]
 
 
-def _train(runs: Path, *args: str) -> Path:
-    result = run_zoo("train", *args, "--runs-dir", str(runs), "--quiet")
+def _train(runs_dir: Path, *args: str) -> Path:
+    result = run_zoo("train", *args, "--runs-dir", str(runs_dir), "--quiet")
     assert result.returncode == 0, result.stderr
     return Path(result.stdout.strip().splitlines()[-1])
 
@@ -100,7 +100,7 @@ def test_fetch_arm_meshes_have_their_colours_and_normals() -> None:
     import mujoco
 
     import tasks
-    from zoo import scene
+    from zoo.see import scene
 
     env = tasks.get("fetch-reach").make()
     model = scene.mujoco_handles(env)[0]
@@ -152,7 +152,8 @@ def test_atari_records_the_screen_and_the_agents_stacked_frames(tmp_path: Path) 
 
 
 def test_every_viewer_binds_the_host_asked_and_warns_beyond_loopback(capsys: pytest.CaptureFixture) -> None:
-    from zoo.replay import exposed, viewer_command
+    from zoo.core.network import exposed
+    from zoo.see.replay import viewer_command
 
     for web in (False, True):  # the native viewer's data server too, not only the web viewer's
         cmd = viewer_command([Path("a.rrd")], web, "127.0.0.1", 9090, 9876)
@@ -164,7 +165,7 @@ def test_every_viewer_binds_the_host_asked_and_warns_beyond_loopback(capsys: pyt
 
 
 def test_recording_workers_end_with_a_killed_training_run_and_leave_no_files(tmp_path: Path) -> None:
-    """SIGKILL of training gives its ``--record-every`` worker SIGTERM (zoo.lifetime): it ends within
+    """SIGKILL of training gives its ``--record-every`` worker SIGTERM (zoo.core.lifetime): it ends within
     seconds and removes its snapshot files and log; a resume removes anything a kill left."""
     proc = subprocess.Popen([sys.executable, "-m", "zoo.cli", "train", "hand-reach", "--steps", "1000000",
                              "--record-every", "500", "--set", "learning_starts=500", "--set", "stop_when=null",
@@ -175,7 +176,7 @@ def test_recording_workers_end_with_a_killed_training_run_and_leave_no_files(tmp
         workers: list[psutil.Process] = []
         while not workers:
             assert time.monotonic() < deadline and proc.poll() is None, "no recording worker started"
-            workers = [p for p in psutil.Process(proc.pid).children() if "zoo.record_worker" in " ".join(p.cmdline())]
+            workers = [p for p in psutil.Process(proc.pid).children() if "zoo.see.record_worker" in " ".join(p.cmdline())]
             time.sleep(0.05)
         time.sleep(3)  # inside its import of torch, MuJoCo and Rerun, or recording
     finally:
@@ -185,8 +186,8 @@ def test_recording_workers_end_with_a_killed_training_run_and_leave_no_files(tmp
     assert not alive, f"left running after training was killed: {alive}"
     rollouts = next(tmp_path.rglob("rollouts"))
     assert not [p.name for p in rollouts.iterdir() if p.name.startswith(".")]
-    from zoo import runs
+    from zoo.runs import layout
 
     (rollouts / ".snapshot-1000.zip").write_bytes(b"left by a kill")  # as a kill -9 of both would
-    runs.clean_temporaries(rollouts.parent)
+    layout.clean_temporaries(rollouts.parent)
     assert not list(rollouts.glob(".snapshot-*"))

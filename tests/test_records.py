@@ -18,13 +18,14 @@ import yaml
 
 from benchmarks.learn import RECORDS, config_hash, run_wall_s
 from tests.conftest import ROOT, run_zoo
-from zoo import config, timing
+from zoo.config import loading
+from zoo.core import timing
 
 RECORD_FILES = sorted(RECORDS.glob("*.yml"))
 RECORDED = {tuple(p.stem.split(".", 1)) for p in RECORD_FILES}  # (task, algo)
-SHIPPED = sorted((task, algo) for task, algos in config.tasks_with_config(unvalidated=False).items()
+SHIPPED = sorted((task, algo) for task, algos in loading.tasks_with_config(unvalidated=False).items()
                  for algo in algos)
-UNVALIDATED = sorted((task, algo) for task, algos in config.tasks_with_config().items() for algo in algos
+UNVALIDATED = sorted((task, algo) for task, algos in loading.tasks_with_config().items() for algo in algos
                      if (task, algo) not in SHIPPED)
 
 
@@ -32,15 +33,15 @@ UNVALIDATED = sorted((task, algo) for task, algos in config.tasks_with_config().
 def test_every_shipped_config_has_a_record(task: str, algo: str) -> None:
     assert (task, algo) in RECORDED, (f"hyperparams/{algo}.yml ships {task} without a record: run "
                                       f"make bench-learn TASK={task} ALGO={algo}, or move it to "
-                                      f"hyperparams/{config.UNVALIDATED}/{algo}.yml")
+                                      f"hyperparams/{loading.UNVALIDATED}/{algo}.yml")
 
 
 def test_unvalidated_configs_have_no_record_and_live_in_one_place() -> None:
     assert UNVALIDATED, "hyperparams/unvalidated/ is expected to hold the configs not yet run"
     assert not RECORDED & set(UNVALIDATED), "a recorded config belongs in hyperparams/, not unvalidated/"
     for task, algo in UNVALIDATED:
-        assert not config.is_validated(task, algo)
-    for task, algos in config.tasks_with_config().items():  # lists an algorithm once per file
+        assert not loading.is_validated(task, algo)
+    for task, algos in loading.tasks_with_config().items():  # lists an algorithm once per file
         both = sorted({a for a in algos if algos.count(a) > 1})
         assert not both, f"{task}: {both} both validated and unvalidated"
 
@@ -189,7 +190,7 @@ def test_a_resumed_run_counts_its_training_clock_not_the_break(tmp_path: Path) -
 
 def test_a_run_of_the_same_cadence_in_sb3_terms_matches_the_shipped_config() -> None:
     """A run made with train_freq/gradient_steps counts for a config that says updates_per_step."""
-    from zoo.records import comparable
+    from zoo.config.records import comparable
 
     shipped = {"n_envs": 4, "updates_per_step": 0.05, "batch_size": 1024}
     assert comparable(shipped) == comparable({"n_envs": 4, "train_freq": 5, "gradient_steps": 1, "batch_size": 1024})
@@ -201,7 +202,7 @@ def test_a_time_limit_is_a_budget_not_another_config(tmp_path: Path) -> None:
     one is a run of the shipped config, and where the limit ended it first, the record, its table
     row and zoo train's line say so with the steps each seed reached."""
     from benchmarks.records_table import rows
-    from zoo.records import comparable, expectation
+    from zoo.config.records import comparable, expectation
 
     shipped = {"n_timesteps": 1000, "stop_when": {"mean_return": 500.0, "evaluations": 2, "minutes": None}}
     assert comparable(shipped) == comparable({**shipped, "stop_when": {**shipped["stop_when"], "minutes": 150.0}})
@@ -227,16 +228,17 @@ def test_a_time_limit_is_a_budget_not_another_config(tmp_path: Path) -> None:
 
 
 def test_zoo_train_says_what_the_record_reached() -> None:
-    from zoo import records, runs
+    from zoo.config import records
+    from zoo.runs import layout
 
     record = records.read("cartpole", "ppo")
-    line = records.expectation(record, runs.resolved(config.load("cartpole", "ppo")))
+    line = records.expectation(record, layout.resolved(loading.load("cartpole", "ppo")))
     assert line is not None and line.startswith(
         "validated: return 500 on fresh episodes, 3 seeds, solved and stopped at 20,000 of 100,000 steps")
-    assert records.expectation(record, runs.resolved(config.load("cartpole", "ppo", ["n_epochs=3"]))) is None
-    budgeted = records.expectation(record, runs.resolved(config.load("cartpole", "ppo", ["n_timesteps=512"])))
+    assert records.expectation(record, layout.resolved(loading.load("cartpole", "ppo", ["n_epochs=3"]))) is None
+    budgeted = records.expectation(record, layout.resolved(loading.load("cartpole", "ppo", ["n_timesteps=512"])))
     assert budgeted is not None and budgeted.endswith("this run is 512 steps")
-    timed = records.expectation(record, runs.resolved(config.load("cartpole", "ppo", ["stop_when.minutes=2"])))
+    timed = records.expectation(record, layout.resolved(loading.load("cartpole", "ppo", ["stop_when.minutes=2"])))
     assert timed is not None and timed.startswith(line) and timed.endswith("this run stops after 2 min of training")
 
 
@@ -244,10 +246,11 @@ def test_the_expected_wall_clock_is_that_of_the_seeds_timed_alone() -> None:
     """A seed that shared the CPUs ran slower than a user's will: the line quotes the seeds that had
     the machine to themselves, and the record names which ones those were."""
     from benchmarks.learn import sharing
-    from zoo import records, runs
+    from zoo.config import records
+    from zoo.runs import layout
 
     record = records.read("cartpole", "ppo")
-    data = runs.resolved(config.load("cartpole", "ppo"))
+    data = layout.resolved(loading.load("cartpole", "ppo"))
     timed = {**record, "wall_s": {"per_seed": [60.0, 400.0, 300.0]},
              "machine_share": {"others_busy_cpus": [1.02, 0.03, None]}}
     assert records.expectation(timed, data).endswith(f"about 7 min a seed with a {record['machine']['cpus']}-core "

@@ -16,8 +16,10 @@ import pytest
 import yaml
 
 from tests.conftest import ROOT, assert_one_line_error, run_zoo
-from zoo import checkpoint, config, runs
-from zoo.errors import ZooError
+from zoo.config import loading
+from zoo.core import atomic
+from zoo.core.errors import ZooError
+from zoo.runs import checkpoint, layout
 from zoo.train import evaluate_run
 
 # no stop when solved: the shipped config can reach two 500s in a row before the planned 16k steps
@@ -25,10 +27,10 @@ CARTPOLE = ["cartpole", "--steps", "16384", "--set", "checkpoint_freq=4096", "--
             "--set", "stop_when=null"]
 
 
-def _start(runs: Path, *args: str, group: bool = False) -> subprocess.Popen:
+def _start(runs_dir: Path, *args: str, group: bool = False) -> subprocess.Popen:
     """``zoo train`` in a subprocess; ``group``: in a process group of its own, as a terminal's
     job is, so a signal can go to it and its env workers at once (``os.killpg``)."""
-    return subprocess.Popen([sys.executable, "-m", "zoo.cli", "train", *args, "--runs-dir", str(runs),
+    return subprocess.Popen([sys.executable, "-m", "zoo.cli", "train", *args, "--runs-dir", str(runs_dir),
                              "--quiet"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True, env={**os.environ, "PYTHONUNBUFFERED": "1"}, start_new_session=group)
 
@@ -40,8 +42,8 @@ def _wait_for(condition, seconds: float = 180, every: float = 0.01) -> None:
         time.sleep(every)
 
 
-def _run_folder(runs: Path) -> Path:
-    found = [p.parent for p in runs.rglob("config.yml")]
+def _run_folder(runs_dir: Path) -> Path:
+    found = [p.parent for p in runs_dir.rglob("config.yml")]
     return found[0] if len(found) == 1 else None
 
 
@@ -118,7 +120,7 @@ def test_ctrl_c_to_the_whole_job_with_subprocess_envs_saves_a_checkpoint(tmp_pat
     assert proc.returncode == 130 and "Traceback" not in err and "EOFError" not in err, err
     step = int(re.search(r"interrupted at ([\d,]+) steps", err).group(1).replace(",", ""))
     assert checkpoint.latest(run).name == f"step-{step}"
-    assert runs.read_status(run)["status"] == "interrupted" and (run / runs.MODEL).is_file()
+    assert layout.read_status(run)["status"] == "interrupted" and (run / layout.MODEL).is_file()
 
 
 def test_a_signal_while_the_run_sets_up_stops_it_cleanly(tmp_path: Path) -> None:
@@ -165,11 +167,11 @@ def test_a_full_disk_anywhere_is_one_line_with_status_and_nothing_older_lost(tmp
     """ENOSPC outside a checkpoint (here the flush of evaluations.csv's third version, where a
     delayed-allocation file system reports it): one DiskFull line naming the file kept and the resume
     command, status.yml says so, the CSV keeps its earlier rows, and the run resumes to its end."""
-    from zoo.errors import DiskFull
+    from zoo.core.errors import DiskFull
     from zoo.train import resume, train
 
     flushes = {"n": 0}
-    real = runs.fsync
+    real = atomic.fsync
 
     def fsync_on_a_full_disk(path: Path) -> None:
         if path.name.startswith(".evaluations.tmp"):
@@ -178,20 +180,20 @@ def test_a_full_disk_anywhere_is_one_line_with_status_and_nothing_older_lost(tmp
                 raise OSError(errno.ENOSPC, "No space left on device")
         real(path)
 
-    monkeypatch.setattr(runs, "fsync", fsync_on_a_full_disk)
+    monkeypatch.setattr(atomic, "fsync", fsync_on_a_full_disk)
     with pytest.raises(DiskFull, match=r"disk full while writing .*evaluations.csv; the previous evaluations.csv "
                                        r"is intact: free space, then resume with: zoo train --resume "):
         train("cartpole", steps=8192, runs_dir=tmp_path, quiet=True,
               overrides=["checkpoint_freq=1024", "eval_freq=1024", "stop_when=null"])
-    monkeypatch.setattr(runs, "fsync", real)
+    monkeypatch.setattr(atomic, "fsync", real)
     run = _run_folder(tmp_path)
-    assert runs.read_status(run)["status"] == "disk full"
-    rows = list(csv.DictReader((run / runs.EVALUATIONS).open()))
+    assert layout.read_status(run)["status"] == "disk full"
+    rows = list(csv.DictReader((run / layout.EVALUATIONS).open()))
     assert [int(r["timesteps"]) for r in rows] == [1024]  # restore's rewrite, then row 1: the third write failed
     assert not list(run.glob(".*.tmp*"))  # no temporary left behind
     result = resume(run, quiet=True)
     assert result.steps == 8192
-    assert [int(r["timesteps"]) for r in csv.DictReader((run / runs.EVALUATIONS).open())] == \
+    assert [int(r["timesteps"]) for r in csv.DictReader((run / layout.EVALUATIONS).open())] == \
         list(range(1024, 8193, 1024))
 
 
@@ -203,9 +205,9 @@ def test_statistics_parted_from_their_model_are_refused_in_one_line(tmp_path: Pa
     result = train("inverted-pendulum", "ppo", steps=4096, runs_dir=tmp_path, quiet=True,
                    overrides=["checkpoint_freq=2048", "eval_freq=2048", "stop_when=null", "n_steps=256"])
     assert evaluate_run(result.run, episodes=1).returns  # paired: reads
-    older = checkpoint.latest(result.run).parent / "step-2048" / runs.VECNORMALIZE
+    older = checkpoint.latest(result.run).parent / "step-2048" / layout.VECNORMALIZE
     assert older.is_file()
-    (result.run / runs.VECNORMALIZE).write_bytes(older.read_bytes())  # as a kill between the renames leaves it
+    (result.run / layout.VECNORMALIZE).write_bytes(older.read_bytes())  # as a kill between the renames leaves it
     proc = run_zoo("eval", str(result.run), "--episodes", "1")
     assert_one_line_error(proc, "vecnormalize.npz was saved with the model of step 2,048, but ")
     assert "resume the run to write both again" in proc.stderr
@@ -255,8 +257,8 @@ def test_no_code_is_ever_evaluated_or_imported_by_name() -> None:
     assert not offenders, "\n".join(offenders)
     assert unpickling == TRUSTED
     # the config reader's loader builds only what SafeLoader builds: no constructor of its own
-    assert issubclass(config._BoundedLoader, yaml.SafeLoader)
-    assert config._BoundedLoader.yaml_constructors == yaml.SafeLoader.yaml_constructors
+    assert issubclass(loading._BoundedLoader, yaml.SafeLoader)
+    assert loading._BoundedLoader.yaml_constructors == yaml.SafeLoader.yaml_constructors
 
 
 def test_one_writer_per_run_folder_and_a_killed_writer_leaves_no_stale_lock(tmp_path: Path) -> None:

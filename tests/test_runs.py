@@ -16,9 +16,10 @@ import pytest
 import yaml
 
 from tests.conftest import assert_accounted
-from zoo import runs, timing
 from zoo.cli import main
-from zoo.errors import ZooError
+from zoo.core import timing
+from zoo.core.errors import ZooError
+from zoo.runs import layout
 from zoo.train import evaluate_run, resume, train
 
 
@@ -27,12 +28,12 @@ def test_a_tabular_run_folder_is_complete_and_its_command_retrains_it(tmp_path: 
             "--set", "alpha=0.3", "--runs-dir", str(tmp_path / "a b"), "--quiet"]  # a space: quoting
     assert main(argv) == 0
     run = Path(capsys.readouterr().out.strip().splitlines()[-1])
-    for name in (runs.CONFIG, runs.COMMAND, runs.META, runs.STATUS, runs.EVALUATIONS, "q_table.npy"):
+    for name in (layout.CONFIG, layout.COMMAND, layout.META, layout.STATUS, layout.EVALUATIONS, "q_table.npy"):
         assert (run / name).is_file(), name
-    assert shlex.split((run / runs.COMMAND).read_text()) == ["zoo", *argv]
-    meta = yaml.safe_load((run / runs.META).read_text())
+    assert shlex.split((run / layout.COMMAND).read_text()) == ["zoo", *argv]
+    meta = yaml.safe_load((run / layout.META).read_text())
     assert meta["seed"] == 3 and meta["backend"] == "numpy" and "numpy" in meta["packages"]
-    status = runs.read_status(run)
+    status = layout.read_status(run)
     assert_accounted(status.pop("seconds"), {"start_up", "training", "evaluation", "model_saves"})
     machine = status.pop("machine")
     assert machine["cpus"] == os.cpu_count() and machine["others_busy_cpus"] >= 0
@@ -40,13 +41,13 @@ def test_a_tabular_run_folder_is_complete_and_its_command_retrains_it(tmp_path: 
     assert machine["core_gflops"] is None  # a run of seconds never pays for the core-speed probe
     assert machine["cpu"] == timing.cpu_model() and "(" in machine["cpu"]  # which CPU, and its vector unit
     assert status == {"status": "finished", "steps": 3000}
-    saved = yaml.safe_load((run / runs.CONFIG).read_text())
+    saved = yaml.safe_load((run / layout.CONFIG).read_text())
     assert saved["hyperparams"]["alpha"] == 0.3 and saved["hyperparams"]["n_timesteps"] == 3000
 
-    assert main(shlex.split((run / runs.COMMAND).read_text())[1:]) == 0  # the command, run again
+    assert main(shlex.split((run / layout.COMMAND).read_text())[1:]) == 0  # the command, run again
     again = Path(capsys.readouterr().out.strip().splitlines()[-1])
     assert again != run
-    assert yaml.safe_load((again / runs.CONFIG).read_text()) == saved
+    assert yaml.safe_load((again / layout.CONFIG).read_text()) == saved
     assert np.array_equal(np.load(again / "q_table.npy"), np.load(run / "q_table.npy"))
 
 
@@ -54,27 +55,27 @@ def test_a_tabular_run_is_refused_what_it_does_not_have(tmp_path: Path) -> None:
     run = train("chain", "value-iteration", runs_dir=tmp_path, quiet=True).run
     assert evaluate_run(run, 2).mean == 7.0  # the solver's table, from the folder alone
     with pytest.raises(ZooError, match="keeps one table"):
-        evaluate_run(run, 2, runs.BEST_MODEL)
-    (run / runs.STATUS).unlink()  # as if it had been killed
+        evaluate_run(run, 2, layout.BEST_MODEL)
+    (run / layout.STATUS).unlink()  # as if it had been killed
     with pytest.raises(ZooError, match="no checkpoints"):
         resume(run)
 
 
 def test_csv_and_status_helpers(tmp_path: Path) -> None:
     rows = [{"timesteps": 1, "mean_return": 2.5}, {"timesteps": 2, "mean_return": ""}]
-    runs.write_csv(tmp_path / "a.csv", rows, ["timesteps", "mean_return"])
+    layout.write_csv(tmp_path / "a.csv", rows, ["timesteps", "mean_return"])
     assert (tmp_path / "a.csv").read_text().splitlines() == ["timesteps,mean_return", "1,2.5", "2,"]
-    assert runs.read_status(tmp_path) == {}
-    runs.write_status(tmp_path, "interrupted", np.int64(40))
-    assert runs.read_status(tmp_path) == {"status": "interrupted", "steps": 40}
+    assert layout.read_status(tmp_path) == {}
+    layout.write_status(tmp_path, "interrupted", np.int64(40))
+    assert layout.read_status(tmp_path) == {"status": "interrupted", "steps": 40}
     assert not list(tmp_path.glob(".*"))  # atomic writes leave no temporaries
 
 
 def test_resuming_appends_the_resume_command(tmp_path: Path) -> None:
-    run = runs.new_run_dir(tmp_path, "cartpole", "ppo", 0)
-    runs.write_text(run / runs.COMMAND, "zoo train cartpole\n")
-    runs.append_command(run, "# resumed at step 5: zoo train --resume x")
-    assert (run / runs.COMMAND).read_text() == "zoo train cartpole\n# resumed at step 5: zoo train --resume x\n"
+    run = layout.new_run_dir(tmp_path, "cartpole", "ppo", 0)
+    layout.write_text(run / layout.COMMAND, "zoo train cartpole\n")
+    layout.append_command(run, "# resumed at step 5: zoo train --resume x")
+    assert (run / layout.COMMAND).read_text() == "zoo train cartpole\n# resumed at step 5: zoo train --resume x\n"
 
 
 # Spins until it has used 1.5 s of CPU (at most 30 s of wall-clock): on a machine busy with the rest
@@ -106,7 +107,7 @@ def test_a_run_reads_its_core_speed_at_checkpoints_and_leaves_torch_s_threads_al
     assert main(argv) == 0
     run = Path(capsys.readouterr().out.strip().splitlines()[-1])
     assert len(readings) >= 3 and all(1.0 < r < 10_000.0 for r in readings), readings  # one per checkpoint
-    assert runs.read_status(run)["machine"]["core_gflops"] == round(sorted(readings)[len(readings) // 2], 1)
+    assert layout.read_status(run)["machine"]["core_gflops"] == round(sorted(readings)[len(readings) // 2], 1)
     threads = torch.get_num_threads()
     torch.set_num_threads(2)
     try:

@@ -19,9 +19,9 @@ import pytest
 
 import tasks
 from tests.conftest import assert_one_line_error, run_zoo
-from zoo import runs, weights
-from zoo.algos import get_algo
-from zoo.envs import make_vec_env
+from zoo.config.algos import get_algo
+from zoo.learners.sb3.envs import make_vec_env
+from zoo.runs import layout, weights
 
 
 class Payload:
@@ -55,7 +55,7 @@ def trained(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     finished SBX SAC + HER run."""
     d = tmp_path_factory.mktemp("safe")
     ppo = _trained(d, "cartpole", "--steps", "2048", "--set", "normalize=true", "--set", "checkpoint_freq=1024")
-    (ppo / runs.STATUS).write_text("status: interrupted\nsteps: 1024\n")
+    (ppo / layout.STATUS).write_text("status: interrupted\nsteps: 1024\n")
     shutil.rmtree(ppo / "checkpoints" / "step-2048")
     (ppo / "checkpoints" / "latest").write_text("step-1024\n")
     sbx = _trained(d, "fetch-reach", "--steps", "1500", "--set", "backend=sbx")
@@ -64,14 +64,14 @@ def trained(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
 
 @pytest.mark.parametrize("name", ["ppo", "sbx"])
 def test_safe_load_acts_as_sb3s_own_loader(trained: dict[str, Path], name: str) -> None:
-    spec = runs.load_run(trained[name])
+    spec = layout.load_run(trained[name])
     env = make_vec_env(tasks.get(spec.task), spec.hyperparams, seed=3, n_envs=1, training=False,
-                       stats=runs.stats_for(spec))
+                       stats=layout.stats_for(spec))
     try:
-        from zoo.evaluate import load_model
+        from zoo.learners.sb3.evaluate import load_model
 
         safe = load_model(spec, env)
-        trusted = get_algo(spec.algo).load_class(spec.hyperparams.backend).load(str(spec.path / runs.MODEL),
+        trusted = get_algo(spec.algo).load_class(spec.hyperparams.backend).load(str(spec.path / layout.MODEL),
                                                                                  env=env)
         assert safe.num_timesteps == trusted.num_timesteps > 0
         obs = env.reset()
@@ -85,7 +85,7 @@ def test_safe_load_acts_as_sb3s_own_loader(trained: dict[str, Path], name: str) 
 
 
 def test_normalisation_statistics_round_trip_as_arrays(trained: dict[str, Path], tmp_path: Path) -> None:
-    spec = runs.load_run(trained["sbx"])
+    spec = layout.load_run(trained["sbx"])
     task = tasks.get(spec.task)
     env = make_vec_env(task, spec.hyperparams, seed=0, n_envs=1, training=True)
     env.reset()
@@ -115,28 +115,28 @@ def _hostile(trained: dict[str, Path], d: Path) -> dict[str, Path]:
     evil = lambda name: pickle.dumps(Payload(d / f"owned-{name}"))  # noqa: E731
     for source in ("ppo", "sbx"):  # a pickled value in data: read as JSON, never decoded
         run = copy(f"data-{source}", source)
-        with zipfile.ZipFile(run / runs.MODEL) as z:
+        with zipfile.ZipFile(run / layout.MODEL) as z:
             data = json.loads(z.read("data"))
         data["observation_space"] = {":type:": "x", ":serialized:": base64.b64encode(evil(run.name)).decode()}
-        for target in [run / runs.MODEL, *run.glob("checkpoints/step-*/model.zip")]:
+        for target in [run / layout.MODEL, *run.glob("checkpoints/step-*/model.zip")]:
             _rezip(target, {"data": json.dumps(data).encode()})
     run = copy("pth", "ppo")  # weights that are a pickle: torch's weights-only reader refuses
-    for target in [run / runs.MODEL, *run.glob("checkpoints/step-*/model.zip")]:
+    for target in [run / layout.MODEL, *run.glob("checkpoints/step-*/model.zip")]:
         _rezip(target, {"policy.pth": evil(run.name)})
     run = copy("sbx-params", "sbx")  # the msgpack entry replaced by a pickle
-    _rezip(run / runs.MODEL, {weights.JAX_PARAMS: evil(run.name)})
+    _rezip(run / layout.MODEL, {weights.JAX_PARAMS: evil(run.name)})
     run = copy("legacy-stats", "ppo")  # an old vecnormalize.pkl: never opened, conversion named
     for folder in [run, *run.glob("checkpoints/step-*")]:
-        (folder / runs.VECNORMALIZE).unlink()
+        (folder / layout.VECNORMALIZE).unlink()
         (folder / "vecnormalize.pkl").write_bytes(evil(run.name))
     run = copy("npz-stats", "ppo")  # an .npz whose arrays are pickled objects
     for folder in [run, *run.glob("checkpoints/step-*")]:
-        with (folder / runs.VECNORMALIZE).open("wb") as fh:
+        with (folder / layout.VECNORMALIZE).open("wb") as fh:
             np.savez(fh, __settings__=np.array([Payload(markers["npz-stats"])], dtype=object))
     run = copy("buffer", "ppo")  # a checkpoint file that is not JSON data
     (run / "checkpoints" / "step-1024" / "state.json").write_bytes(evil(run.name))
     run = copy("config", "ppo")
-    (run / runs.CONFIG).write_text(f"task: !!python/object/apply:os.system ['touch {markers['config']}']\n")
+    (run / layout.CONFIG).write_text(f"task: !!python/object/apply:os.system ['touch {markers['config']}']\n")
     (d / "evil.rrd").write_bytes(evil("rrd"))
     markers["rrd"] = d / "owned-rrd"
     return markers
@@ -187,10 +187,10 @@ def test_old_folders_are_refused_then_convert_and_load_the_same(trained: dict[st
     assert before.returncode == 0, before.stderr
     old = tmp_path / "old"
     shutil.copytree(trained["sbx"], old)
-    for model in (runs.MODEL, runs.BEST_MODEL):
+    for model in (layout.MODEL, layout.BEST_MODEL):
         _rezip(old / model, {}, drop=(weights.JAX_PARAMS,))
-    for new, legacy in runs.LEGACY_STATS.items():
-        spec = runs.load_run(old)
+    for new, legacy in layout.LEGACY_STATS.items():
+        spec = layout.load_run(old)
         venv = make_vec_env(tasks.get(spec.task), spec.hyperparams, 0, n_envs=1, training=False,
                             stats=old / new)
         venv.save(str(old / legacy))  # SB3's own pickle, as the suite used to write
@@ -198,12 +198,12 @@ def test_old_folders_are_refused_then_convert_and_load_the_same(trained: dict[st
         (old / new).unlink()
     refused = run_zoo("eval", str(old), "--episodes", "3")
     assert_one_line_error(refused, f"zoo convert {old}")
-    shutil.copy(trained["sbx"] / runs.VECNORMALIZE, old / runs.VECNORMALIZE)
+    shutil.copy(trained["sbx"] / layout.VECNORMALIZE, old / layout.VECNORMALIZE)
     refused = run_zoo("eval", str(old), "--episodes", "3")
     assert_one_line_error(refused, f"keeps its SBX weights only as a pickle (made before safe loading), which "
                                    f"runs code when read; only if you made the folder yourself: zoo convert {old} "
                                    f"--trust")
-    (old / runs.VECNORMALIZE).unlink()
+    (old / layout.VECNORMALIZE).unlink()
     untouched = {p: p.read_bytes() for p in old.rglob("*") if p.is_file()}
     refused = run_zoo("convert", str(old))  # the hint without --trust: nothing unpickled, nothing written
     assert_one_line_error(refused, f"keeps its SBX weights only in pickled objects, which run code when read; "

@@ -9,10 +9,10 @@ import sys
 import warnings
 
 import gymnasium as gym
-from gymnasium.utils.env_checker import check_env as gym_check_env
-from stable_baselines3.common.env_checker import check_env as sb3_check_env
 import numpy as np
 import pytest
+from gymnasium.utils.env_checker import check_env as gym_check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import tasks
 from tasks.hands import manipulate_env_id

@@ -21,9 +21,11 @@ from optuna.trial import TrialState
 
 from tests.conftest import ROOT, listening_addresses, run_zoo, wait_http
 from tests.postgres import PASSWORD, postgres_server
-from zoo import config, runs, schema, spaces
-from zoo.algos import ALGOS, get_algo
-from zoo.tune import TuneSpec, open_study, tune
+from zoo.config import loading, schema
+from zoo.config.algos import ALGOS, get_algo
+from zoo.runs import layout
+from zoo.search import spaces
+from zoo.search.tune import TuneSpec, open_study, tune
 
 # a PPO sample close to the shipped CartPole config, in the search space's own parameter names
 GOOD_PPO = {"n_steps": 32, "batch_size_pow": 8, "one_minus_gamma": 0.02, "one_minus_gae_lambda": 0.2,
@@ -38,14 +40,14 @@ BASE_TASK = {"ppo": "cartpole", "a2c": "cartpole", "trpo": "cartpole", "dqn": "c
 def test_every_search_space_samples_valid_configs(algo: str) -> None:
     task = BASE_TASK[algo]
     goal = task.startswith("fetch")
-    block = yaml.safe_load(config.block_path(task, algo).read_text())[task]
+    block = yaml.safe_load(loading.block_path(task, algo).read_text())[task]
     study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=0))
-    space = get_algo(algo).search_space()
+    space = spaces.space_for(get_algo(algo))
     described = {line.split(":")[0] for line in spaces.describe(space, goal)}
     for _ in range(30):
         trial = study.ask()
         sampled = space(trial, block.get("n_envs", 1), goal)
-        schema.validate(config.merge(block, sampled), get_algo(algo), f"{algo} sample")
+        schema.validate(loading.merge(block, sampled), get_algo(algo), f"{algo} sample")
         assert set(trial.params) <= described  # every sampled parameter is in the description
         study.tell(trial, 0.0)
 
@@ -85,7 +87,7 @@ def test_study_completes_resumes_and_exports_a_config_that_trains(tmp_path: Path
     exported = run_zoo("tune", "--export", str(folder), "--out", str(tmp_path / "best.yml"))
     assert exported.returncode == 0, exported.stderr
     block = yaml.safe_load((tmp_path / "best.yml").read_text())["cartpole"]
-    assert block["n_timesteps"] == config.load("cartpole", "ppo").n_timesteps  # the full budget
+    assert block["n_timesteps"] == loading.load("cartpole", "ppo").n_timesteps  # the full budget
     trained = run_zoo("train", "cartpole", "--algo", "ppo", "--config", str(tmp_path / "best.yml"),
                       "--steps", "512", "--runs-dir", str(tmp_path / "runs"), "--quiet")
     assert trained.returncode == 0, trained.stderr
@@ -245,7 +247,7 @@ def test_a_search_by_time_to_success_scores_each_trial_within_its_time_limit(tmp
     folder = tmp_path / "tune" / "cartpole-ppo"
     rows = list(csv.DictReader((folder / "trials.csv").open()))
     assert [r["number"] for r in rows] == ["shipped", "0", "1"] and rows[0]["state"] == "BASELINE"
-    statuses = [runs.read_status(p.parent) for p in (folder / "trials").rglob("status.yml")]
+    statuses = [layout.read_status(p.parent) for p in (folder / "trials").rglob("status.yml")]
     # each stops at the limit, or sooner where it solves the task first (the shipped stop_when stays):
     # a fast core solves cartpole inside 3 s
     assert len(statuses) == 3, statuses
@@ -264,14 +266,14 @@ def test_a_search_by_time_to_success_scores_each_trial_within_its_time_limit(tmp
         assert shares == set(range(min(shares), max(shares) + 1)), shares  # shares between evaluations filled
         exported = trial.user_attrs["config"]
         assert "minutes" not in (exported.get("stop_when") or {})
-        assert exported["n_timesteps"] == config.load("cartpole", "ppo").n_timesteps
+        assert exported["n_timesteps"] == loading.load("cartpole", "ppo").n_timesteps
 
 
 def test_a_study_half_created_by_another_worker_is_the_same_study() -> None:
     """A second worker can open the study between the first one's writes of its task and its
     algorithm: what is written so far agrees, so it joins; a study of another algorithm is refused."""
-    from zoo.errors import ZooError
-    from zoo.tune import _check_same_spec
+    from zoo.core.errors import ZooError
+    from zoo.search.tune import _check_same_spec
 
     study = optuna.create_study()
     study.set_user_attr("task", "cartpole")  # the first worker has not written "algo" yet
@@ -285,7 +287,7 @@ def test_a_dead_workers_journal_trial_is_failed_and_its_parameters_queued_again(
     """Journal files have no heartbeats: a worker starting on the host of a dead one fails its RUNNING
     trial and queues its parameters again; a live worker's trial, and a trial whose worker cannot be
     told (another host, or none named), are left alone."""
-    from zoo import stale
+    from zoo.search import stale
 
     spec, study = _study(tmp_path, "dead", trials=1, evaluations=2)
     dead = subprocess.Popen([sys.executable, "-c", "pass"])
@@ -308,7 +310,7 @@ def test_a_dead_workers_journal_trial_is_failed_and_its_parameters_queued_again(
 
 
 def test_an_enqueued_trial_cut_short_is_queued_again_by_the_next_run(tmp_path: Path) -> None:
-    from zoo import stale
+    from zoo.search import stale
 
     _, study = _study(tmp_path, "again", trials=1, evaluations=2)
     values = {"learning_rate": 0.0005}

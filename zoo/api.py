@@ -28,14 +28,14 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.vec_env import VecEnv
 
 import tasks
-from zoo import runs
 from zoo import train as _train
-from zoo.algos import get_algo
-from zoo.envs import make_vec_env
-from zoo.errors import ZooError
-from zoo.evaluate import load_model
-from zoo.pretrained import resolve_run
-from zoo.results import EvalResult, TrainResult
+from zoo.config.algos import get_algo
+from zoo.core.errors import ZooError
+from zoo.core.results import EvalResult, TrainResult
+from zoo.deploy.pretrained import resolve_run
+from zoo.learners.sb3.envs import make_vec_env
+from zoo.learners.sb3.evaluate import load_model
+from zoo.runs import layout
 
 __all__ = ["EvalResult", "Loaded", "TrainResult", "evaluate", "load", "make_env", "resume", "task_names", "train"]
 
@@ -95,12 +95,12 @@ def load(run: str | Path | None = None, *, pretrained: str | None = None, best: 
     """Load a run folder's model (``best=True``: its ``best_model.zip``) or a shipped policy's, reading
     every file as data only. Grid-world (tabular) runs have no model to load: evaluate them instead."""
     path = resolve_run(Path(run) if run is not None else None, pretrained)
-    spec = runs.load_run(path)
+    spec = layout.load_run(path)
     if get_algo(spec.algo).tabular:
         raise ZooError(f"{path} is a tabular {spec.algo} run: it has a table, not a model; use api.evaluate")
-    which = runs.BEST_MODEL if best else runs.MODEL
-    env = make_vec_env(tasks.get(spec.task), spec.hyperparams, spec.seed + runs.FRESH_SEED if seed is None else seed,
-                       n_envs=1, training=False, stats=runs.stats_for(spec, which, path))
+    which = layout.BEST_MODEL if best else layout.MODEL
+    env = make_vec_env(tasks.get(spec.task), spec.hyperparams, spec.seed + layout.FRESH_SEED if seed is None else seed,
+                       n_envs=1, training=False, stats=layout.stats_for(spec, which, path))
     try:
         model = load_model(spec, env, which, run=path)
     except BaseException:

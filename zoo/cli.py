@@ -11,10 +11,10 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, NoReturn
 
-from zoo import timing  # noqa: F401  (imported first: a run's start-up counts from here)
+from zoo.core.timing import process_started
 
 if TYPE_CHECKING:  # the CLI imports what a command needs only when it runs
-    from zoo.results import TrainResult
+    from zoo.core.results import TrainResult
 
 EXIT_USAGE = 2
 
@@ -91,7 +91,7 @@ def _pretrained(parser: argparse.ArgumentParser) -> None:
 
 def _run(args: argparse.Namespace) -> Path:
     """The run folder a command works on: the one given, or a shipped policy's working copy."""
-    from zoo.pretrained import resolve_run
+    from zoo.deploy.pretrained import resolve_run
 
     return resolve_run(args.run, args.pretrained)
 
@@ -264,7 +264,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _train(args: argparse.Namespace) -> int:
-    from zoo.errors import ZooError
+    from zoo.core.errors import ZooError
     from zoo.train import resume, train
 
     if args.resume is not None:
@@ -275,18 +275,20 @@ def _train(args: argparse.Namespace) -> int:
             raise ZooError(f"--resume continues a run as it was configured (only --set stop_when.minutes=M, a "
                            f"longer time limit, may change); drop {', '.join(extra) or ' '.join(others) or '--set'}")
         minutes = _minutes(args.overrides[0].partition("=")[2]) if args.overrides else None
-        return _report(resume(args.resume, quiet=args.quiet, command=["zoo", *args.argv], minutes=minutes))
+        return _report(resume(args.resume, quiet=args.quiet, command=["zoo", *args.argv], minutes=minutes,
+                              started=process_started()))
     if not args.task:
         raise ZooError("give a TASK to train (see zoo tasks), or --resume RUN")
     overrides = args.overrides + ([f"record_every={args.record_every}"] if args.record_every is not None else [])
     overrides += [f"{key}={getattr(args, key)}" for key in ("device", "backend") if getattr(args, key)]
     init = args.init_from
     if args.init_from_pretrained:
-        from zoo.pretrained import find, working_copy
+        from zoo.deploy.pretrained import find, working_copy
 
         init = working_copy(find(f"{args.task}/{args.algo}" if args.algo else args.task))
     return _report(train(args.task, args.algo, args.steps, args.seed, args.runs_dir, overrides,
-                         quiet=args.quiet, command=["zoo", *args.argv], config_file=args.config, init_from=init))
+                         quiet=args.quiet, command=["zoo", *args.argv], config_file=args.config, init_from=init,
+                         started=process_started()))
 
 
 def _minutes(text: str) -> float:
@@ -295,7 +297,7 @@ def _minutes(text: str) -> float:
     except ValueError:
         value = float("nan")
     if not value > 0 or value == float("inf"):
-        from zoo.errors import ZooError
+        from zoo.core.errors import ZooError
 
         raise ZooError(f"stop_when.minutes must be a positive number of minutes, got {text!r}")
     return value
@@ -315,19 +317,19 @@ def _report(result: TrainResult) -> int:
 
 
 def _eval(args: argparse.Namespace) -> int:
-    from zoo import runs
-    from zoo.errors import ZooError
+    from zoo.core.errors import ZooError
+    from zoo.runs import layout
     from zoo.train import evaluate_run
 
     if args.onnx is not None:
         if args.stochastic:
             raise ZooError("--onnx holds the deterministic policy, with no actions to sample; leave out --stochastic")
         need("onnxruntime", "zoo eval --onnx")
-        from zoo.export import evaluate_onnx
+        from zoo.deploy.runtime import evaluate_onnx
 
         result = evaluate_onnx(_run(args), args.onnx, args.episodes, args.seed)
     else:
-        result = evaluate_run(_run(args), args.episodes, runs.BEST_MODEL if args.best else runs.MODEL, args.seed,
+        result = evaluate_run(_run(args), args.episodes, layout.BEST_MODEL if args.best else layout.MODEL, args.seed,
                               deterministic=not args.stochastic)
     print(result.line() + (" (actions sampled from the policy)" if args.stochastic else ""))
     if kinds := result.goal_line():
@@ -336,7 +338,7 @@ def _eval(args: argparse.Namespace) -> int:
 
 
 def _tasks(args: argparse.Namespace) -> int:
-    from zoo.table import task_table
+    from zoo.see.catalog import task_table
 
     print(task_table(args.refresh))
     return 0
@@ -344,7 +346,7 @@ def _tasks(args: argparse.Namespace) -> int:
 
 def _record(args: argparse.Namespace) -> int:
     need("rerun", "zoo record")
-    from zoo.record import record_run
+    from zoo.see.record import record_run
 
     rollout = record_run(_run(args), args.episodes, args.out, args.size)
     line = ", ".join(f"{r:.2f}" for r in rollout.returns)
@@ -354,18 +356,18 @@ def _record(args: argparse.Namespace) -> int:
 
 
 def _replay(args: argparse.Namespace) -> int:
-    from zoo.errors import ZooError
+    from zoo.core.errors import ZooError
 
     need("rerun", "zoo replay")
     need("rerun_cli", "zoo replay")
-    from zoo.replay import recordings_of, replay
+    from zoo.see.replay import recordings_of, replay
 
     if sum(x is not None for x in (args.run, args.file, args.pretrained)) != 1:
         raise ZooError("give one of a run folder, --file FILE.rrd or --pretrained TASK[/ALGO]")
     if args.pretrained is not None:
         run = _run(args)
         if not list((run / "rollouts").glob("*.rrd")):
-            from zoo.record import record_run
+            from zoo.see.record import record_run
 
             print(f"recording 3 episodes of {args.pretrained} into {run / 'rollouts'}", file=sys.stderr, flush=True)
             record_run(run, 3)
@@ -375,7 +377,7 @@ def _replay(args: argparse.Namespace) -> int:
 
 
 def _show(args: argparse.Namespace) -> int:
-    from zoo.show import show
+    from zoo.see.show import show
 
     print(show(_run(args), args.out))
     return 0
@@ -384,7 +386,7 @@ def _show(args: argparse.Namespace) -> int:
 def _export(args: argparse.Namespace) -> int:
     need("onnx", "zoo export")
     need("onnxruntime", "zoo export")
-    from zoo.export import export
+    from zoo.deploy.export import export
 
     done = export(_run(args), args.out, args.best, args.steps)
     print(f"parity: {done.observations} observations from rollouts, largest action difference "
@@ -397,17 +399,17 @@ def _export(args: argparse.Namespace) -> int:
 def _robustness(args: argparse.Namespace) -> int:
     if args.onnx is not None:
         need("onnxruntime", "zoo robustness --onnx")
-    from zoo.robustness import COMPARE_PNG, check_comparable, compare, parse_vary, robustness
+    from zoo.deploy.robustness import COMPARE_PNG, check_comparable, compare, parse_vary, robustness
 
     varies = [parse_vary(v) for v in args.vary]
     if args.pretrained is not None:
         if args.run:
-            from zoo.errors import ZooError
+            from zoo.core.errors import ZooError
 
             raise ZooError("give run folders or --pretrained TASK[/ALGO], not both")
         args.run = [_run(args)]
     elif not args.run:
-        from zoo.errors import ZooError
+        from zoo.core.errors import ZooError
 
         raise ZooError("give at least one run folder, or --pretrained TASK[/ALGO] (see zoo policies)")
     out = args.out or Path(COMPARE_PNG)
@@ -424,7 +426,7 @@ def _robustness(args: argparse.Namespace) -> int:
 
 
 def _video(args: argparse.Namespace) -> int:
-    from zoo.video import video
+    from zoo.see.video import video
 
     film = video(_run(args), args.out, args.episodes, args.size, args.seed)
     returns = ", ".join(f"{r:.1f}" for r in film.returns)
@@ -435,10 +437,10 @@ def _video(args: argparse.Namespace) -> int:
 
 
 def _policies(args: argparse.Namespace) -> int:
-    from zoo.pretrained import available, describe_record, missing
-
     from rich.console import Console
     from rich.table import Table
+
+    from zoo.deploy.pretrained import available, describe_record, missing
 
     table = Table("policy", "seed", "steps", "fresh result (held-out episodes)", "its record", "size",
                   box=None, pad_edge=False)
@@ -466,8 +468,8 @@ def _convert(args: argparse.Namespace) -> int:
 
 def _fixed(pairs: list[str], flag: str = "--fix") -> tuple[tuple[str, object], ...]:
     """``--fix NAME=VALUE`` pairs, each value read as YAML (``0.25``, ``medium``, ``true``, ``1e-8``)."""
-    from zoo.config import cli_value
-    from zoo.errors import ZooError
+    from zoo.config.loading import cli_value
+    from zoo.core.errors import ZooError
 
     out = []
     for pair in pairs:
@@ -480,25 +482,25 @@ def _fixed(pairs: list[str], flag: str = "--fix") -> tuple[tuple[str, object], .
 
 def _tune(args: argparse.Namespace) -> int:
     if args.describe:
-        from zoo import spaces
-        from zoo.algos import get_algo
+        from zoo.config.algos import get_algo
+        from zoo.search import spaces
 
-        print("\n".join(spaces.describe(get_algo(args.describe).search_space(), goal=True)))
+        print("\n".join(spaces.describe(spaces.space_for(get_algo(args.describe)), goal=True)))
         return 0
     if args.export:
-        from zoo.tune_report import export
+        from zoo.search.report import export
 
         path = export(args.export, args.storage, args.runs_dir, args.out)
         print(path.read_text(), end="")
         print(path)
         return 0
     if not args.task:
-        from zoo.errors import ZooError
+        from zoo.core.errors import ZooError
 
         raise ZooError("give a TASK to tune, or --export RUN_OR_STUDY, or --describe ALGO")
     import tasks
-    from zoo.tune import TuneSpec, study_dir, summary, tune
-    from zoo.tune_report import report
+    from zoo.search.report import report
+    from zoo.search.tune import TuneSpec, study_dir, summary, tune
 
     algo = args.algo or tasks.get(args.task).default_algo
     spec = TuneSpec(task=args.task, algo=algo.lower(), trials=args.trials, steps=args.steps,
@@ -523,7 +525,7 @@ def _tune(args: argparse.Namespace) -> int:
 
 def _dashboard(args: argparse.Namespace) -> int:
     need("optuna_dashboard", "zoo dashboard")
-    from zoo.dashboard import serve
+    from zoo.search.dashboard import serve
 
     return serve(args.study, args.storage, args.host, args.port)
 
@@ -538,16 +540,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     # SIGINT ignored, as a non-interactive shell does for background jobs: Python then installs no
     # KeyboardInterrupt handler of its own. SIGTERM (kill, timeout, a scheduler) stops the same way,
     # so a study or a run signalled while it is still setting up also exits 130 instead of dying.
-    # Training itself turns both into a stop at the next env step (zoo.callbacks.StopOnSignal).
+    # Training itself turns both into a stop at the next env step (zoo.learners.sb3.callbacks.StopOnSignal).
     signal.signal(signal.SIGINT, signal.default_int_handler)
     signal.signal(signal.SIGTERM, signal.default_int_handler)
     args = build_parser().parse_args(argv)
     args.argv = list(argv) if argv is not None else sys.argv[1:]  # command.txt: what reproduces the run
-    if getattr(args, "config_dir", None) is not None:  # read by zoo.config, here and in any worker it starts
+    if getattr(args, "config_dir", None) is not None:  # read by zoo.config.loading, here and in any worker it starts
         import os
 
         os.environ["ZOO_CONFIG_DIR"] = str(args.config_dir.resolve())
-    from zoo.errors import KNOWN_ERRORS
+    from zoo.core.errors import KNOWN_ERRORS
 
     try:
         return COMMANDS[args.command](args)

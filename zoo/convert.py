@@ -17,10 +17,12 @@ from pathlib import Path
 
 from stable_baselines3.common.vec_env import VecNormalize
 
-from zoo import runs, weights
-from zoo.algos import get_algo
-from zoo.errors import ZooError
-
+import tasks
+from zoo.config.algos import get_algo
+from zoo.core.atomic import atomic_path
+from zoo.core.errors import ZooError
+from zoo.learners.sb3.envs import make_vec_env
+from zoo.runs import layout, weights
 
 # every class an SB3 VecNormalize pickle holds (the statistics, the spaces, NumPy's arrays); anything
 # else (os.system, builtins.eval, a class of a package of the folder's choosing) is refused unread
@@ -64,39 +66,37 @@ def _unpickle_stats(blob: bytes) -> VecNormalize:
 def _stats(run: Path) -> list[Path]:
     converted = []
     for folder in [run, *sorted((run / "checkpoints").glob("step-*"))]:
-        for new, old in runs.LEGACY_STATS.items():
+        for new, old in layout.LEGACY_STATS.items():
             if not (folder / old).is_file():
                 continue
             venv = _unpickle_stats((folder / old).read_bytes())
-            with runs.atomic_path(folder / new) as tmp:
+            with atomic_path(folder / new) as tmp:
                 weights.save_stats(venv, tmp)
             (folder / old).unlink()
             converted.append(folder / new)
     return converted
 
 
-def _old_models(spec: runs.RunSpec) -> list[Path]:
+def _old_models(spec: layout.RunSpec) -> list[Path]:
     """The SBX model files of the run without their msgpack weights."""
     if spec.hyperparams.backend != "sbx":
         return []
-    files = [spec.path / runs.MODEL, spec.path / runs.BEST_MODEL,
+    files = [spec.path / layout.MODEL, spec.path / layout.BEST_MODEL,
              *sorted((spec.path / "checkpoints").glob("step-*/model.zip"))]
     return [f for f in files if f.is_file() and weights.JAX_PARAMS not in zipfile.ZipFile(f).namelist()]
 
 
-def _models(spec: runs.RunSpec, todo: list[Path]) -> list[Path]:
+def _models(spec: layout.RunSpec, todo: list[Path]) -> list[Path]:
     """Old SBX model files loaded the old (pickle) way, SBX's own loader, and given the entry."""
     if not todo:
         return []
-    import tasks
-    from zoo.envs import make_vec_env
-
     cls = get_algo(spec.algo).load_class("sbx")
+    # an env of the run's task: SBX rebuilds a HER replay buffer around one even to read weights
     env = make_vec_env(tasks.get(spec.task), spec.hyperparams, spec.seed, n_envs=1, training=False)
     try:
         for path in todo:
             model = cls.load(str(path), env=env, device="cpu")  # SB3's loader unpickles: the trusted step
-            with runs.atomic_path(path) as tmp:
+            with atomic_path(path) as tmp:
                 weights.save_model(model, tmp)
     finally:
         env.close()
@@ -106,7 +106,7 @@ def _models(spec: runs.RunSpec, todo: list[Path]) -> list[Path]:
 def convert(run: Path, trust: bool = False) -> list[Path]:
     """Convert ``run`` in place; returns the files written (none when it was already converted).
     ``trust``: also old SBX model files, by unpickling them."""
-    spec = runs.load_run(run)
+    spec = layout.load_run(run)
     if get_algo(spec.algo).tabular:  # a .npy table, already data
         return []
     try:

@@ -2,7 +2,7 @@
 ``zoo eval``, for every kind of algorithm.
 
 Each loads the config once, writes the run folder once, and hands the work to the learner of the
-algorithm's kind (``zoo.learners.sb3`` or ``zoo.learners.tabular``, chosen by ``Algo.kind``).
+algorithm's kind (``zoo.learners.sb3.learner`` or ``zoo.learners.tabular.learner``, chosen by ``Algo.kind``).
 """
 
 from __future__ import annotations
@@ -10,17 +10,20 @@ from __future__ import annotations
 import dataclasses
 import shlex
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
 import tasks
-from zoo import config, lock, records, runs, timing
-from zoo.algos import Algo, get_algo
-from zoo.errors import ZooError
+from zoo.config import loading, records
+from zoo.config.algos import Algo, get_algo
+from zoo.config.schema import StopWhen
+from zoo.core import timing
+from zoo.core.errors import ZooError
+from zoo.core.results import EvalResult, TrainResult
 from zoo.learners.base import Learner, OnEval
-from zoo.results import EvalResult, TrainResult
-from zoo.runs import STATUS
-from zoo.schema import StopWhen
+from zoo.runs import layout, lock
+from zoo.runs.layout import STATUS
 
 __all__ = ["STATUS", "TrainResult", "evaluate_run", "learner", "resume", "train", "train_command"]
 
@@ -28,12 +31,12 @@ __all__ = ["STATUS", "TrainResult", "evaluate_run", "learner", "resume", "train"
 def learner(algo: Algo) -> Learner:
     """The learner module of ``algo``'s kind, imported on first use (the SB3 one imports torch)."""
     if algo.tabular:
-        from zoo.learners import tabular
+        from zoo.learners.tabular import learner as tabular
 
         return tabular  # type: ignore[return-value]
-    from zoo.learners import sb3
+    from zoo.learners.sb3 import learner as deep
 
-    return sb3  # type: ignore[return-value]
+    return deep  # type: ignore[return-value]
 
 
 def train_command(task: str, algo: str, seed: int, runs_dir: Path, steps: int | None = None,
@@ -50,21 +53,21 @@ def train_command(task: str, algo: str, seed: int, runs_dir: Path, steps: int | 
     return command
 
 
-def _say_what_to_expect(task: str, algo: str, cfg: config.Config, quiet: bool) -> None:
+def _say_what_to_expect(task: str, algo: str, cfg: loading.Config, quiet: bool) -> None:
     """Whether the config is validated and, where it is, its record's result, before training."""
     if quiet:
         return
     if not cfg.validated:
-        if cfg.source.parent.name == config.UNVALIDATED:
+        if cfg.source.parent.name == loading.UNVALIDATED:
             print(f"note: the {algo} config for {task} is not validated yet (hyperparams/"
-                  f"{config.UNVALIDATED}/{algo}.yml): it has no record of a run on this suite",
+                  f"{loading.UNVALIDATED}/{algo}.yml): it has no record of a run on this suite",
                   file=sys.stderr)
         else:
             print(f"note: the {algo} config for {task} comes from your {cfg.source} "
-                  f"(${config.CONFIG_DIR_ENV}): no validation record applies to it", file=sys.stderr)
+                  f"(${loading.CONFIG_DIR_ENV}): no validation record applies to it", file=sys.stderr)
         return
     record = records.read(task, algo)
-    line = records.expectation(record, runs.resolved(cfg.hyperparams)) if record else None
+    line = records.expectation(record, layout.resolved(cfg.hyperparams)) if record else None
     if line:
         print(f"{line} (hyperparams/records/{task}.{algo}.yml)", file=sys.stderr, flush=True)
 
@@ -72,8 +75,8 @@ def _say_what_to_expect(task: str, algo: str, cfg: config.Config, quiet: bool) -
 def train(task_name: str, algo_name: str | None = None, steps: int | None = None, seed: int = 0,
           runs_dir: Path = Path("runs"), overrides: Sequence[str] = (), quiet: bool = False,
           command: Sequence[str] | None = None, config_file: Path | None = None,
-          resolved: config.Config | None = None, on_eval: OnEval | None = None,
-          init_from: Path | None = None) -> TrainResult:
+          resolved: loading.Config | None = None, on_eval: OnEval | None = None,
+          init_from: Path | None = None, started: float | None = None) -> TrainResult:
     """Train ``task_name`` with its tuned config and write a complete run folder.
 
     Everything that can be wrong with the request is checked before the run folder is created.
@@ -86,16 +89,18 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
         exception it raises (``optuna.TrialPruned``) stops training and propagates.
     :param init_from: a run folder (of the same task and algorithm, with networks of the same shapes)
         whose weights and normalisation statistics the new run starts from.
+    :param started: when the request began on the ``time.monotonic`` clock, for status.yml's
+        start-up (``zoo train`` passes its process's start; default: now).
     """
-    started = timing.run_started()
+    started = time.monotonic() if started is None else started
     task = tasks.get(task_name)
     algo = get_algo(algo_name or task.default_algo)
     algo.check_task(task)
-    cfg = resolved or config.resolve(task.name, algo, list(overrides), file=config_file)
+    cfg = resolved or loading.resolve(task.name, algo, list(overrides), file=config_file)
     hp = cfg.hyperparams
     if steps is not None:
         hp = hp.model_copy(update={"n_timesteps": steps})
-        cfg = config.Config(hp, cfg.source, cfg.validated)
+        cfg = loading.Config(hp, cfg.source, cfg.validated)
     stop = hp.stop_when
     if stop is not None and stop.success_rate is not None and not task.success:
         raise ZooError(f"stop_when: {task.name} has no success signal; stop on mean_return instead")
@@ -105,23 +110,23 @@ def train(task_name: str, algo_name: str | None = None, steps: int | None = None
     init = _init_spec(init_from, task.name, algo.name, hp) if init_from is not None else None
     _say_what_to_expect(task.name, algo.name, cfg, quiet or resolved is not None or config_file is not None)
     with learner(algo).prepare(task, algo, hp, seed, init) as job:
-        spec = runs.RunSpec(runs.new_run_dir(runs_dir, task.name, algo.name, seed), task.name, algo.name,
+        spec = layout.RunSpec(layout.new_run_dir(runs_dir, task.name, algo.name, seed), task.name, algo.name,
                             seed, hp)
         if command is None:
             command = train_command(task.name, algo.name, seed, runs_dir, steps, overrides, config_file)
         with lock.writing(spec.path):
-            runs.write_run(spec, command, job.device, job.backend)
+            layout.write_run(spec, command, job.device, job.backend)
             return _said_if_solved(job.learn(spec, quiet, on_eval, timing.Phases(started)), hp.n_timesteps, quiet)
 
 
-def _init_spec(run: Path, task: str, algo: str, hp: object) -> runs.RunSpec:
+def _init_spec(run: Path, task: str, algo: str, hp: object) -> layout.RunSpec:
     """The run a fine-tuning run starts from, checked against the new run's task, algorithm and
     normalisation before anything is built."""
-    spec = runs.load_run(run)
+    spec = layout.load_run(run)
     if (spec.task, spec.algo) != (task, algo):
         raise ZooError(f"--init-from {run}: a {spec.task} {spec.algo} run; the new run trains {task} {algo}")
-    if not (run / runs.MODEL).is_file():
-        raise ZooError(f"--init-from {run}: no {runs.MODEL} to start from")
+    if not (run / layout.MODEL).is_file():
+        raise ZooError(f"--init-from {run}: no {layout.MODEL} to start from")
     normalized = getattr(spec.hyperparams, "normalize", None)
     if bool(normalized) != bool(getattr(hp, "normalize", None)):
         raise ZooError(f"--init-from {run}: its policy was trained {'with' if normalized else 'without'}"
@@ -142,13 +147,14 @@ def _said_if_solved(result: TrainResult, budget: int, quiet: bool) -> TrainResul
 
 
 def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None,
-           minutes: float | None = None) -> TrainResult:
+           minutes: float | None = None, started: float | None = None) -> TrainResult:
     """Continue an interrupted run to its planned step count from its newest complete checkpoint (or
     from the start, when it stopped before it had anything to lose). ``minutes`` sets a new time limit
     (``stop_when.minutes``, the run's total training wall-clock), written to its ``config.yml``: the
-    one way to continue a run that its time limit finished."""
-    started = timing.run_started()
-    spec = runs.load_run(run)
+    one way to continue a run that its time limit finished. ``started``: when the request began on
+    the ``time.monotonic`` clock, for status.yml's start-up (default: now)."""
+    started = time.monotonic() if started is None else started
+    spec = layout.load_run(run)
     was = spec.hyperparams.stop_when.minutes if spec.hyperparams.stop_when is not None else None
     if minutes is not None:
         spec = _with_time_limit(spec, minutes)
@@ -156,18 +162,18 @@ def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None,
     with lock.writing(run):
         _check_resumable(spec, was)  # again: another writer may have finished it in between
         if minutes is not None:
-            runs.write_config(spec)
+            layout.write_config(spec)
         with learner(get_algo(spec.algo)).resume(spec) as job:
             how = shlex.join(command if command is not None else ["zoo", "train", "--resume", str(run)])
-            runs.append_command(run, f"# resumed at step {job.start}: {how}")
+            layout.append_command(run, f"# resumed at step {job.start}: {how}")
             return _said_if_solved(job.learn(spec, quiet, None, timing.Phases(started)),
                                    spec.hyperparams.n_timesteps, quiet)
 
 
-def _with_time_limit(spec: runs.RunSpec, minutes: float) -> runs.RunSpec:
+def _with_time_limit(spec: layout.RunSpec, minutes: float) -> layout.RunSpec:
     hp = spec.hyperparams
     if get_algo(spec.algo).tabular:
-        from zoo.learners.tabular import not_resumable
+        from zoo.learners.tabular.learner import not_resumable
 
         raise ZooError(not_resumable(spec))
     stop = hp.stop_when.model_copy(update={"minutes": minutes}) if hp.stop_when is not None else \
@@ -175,10 +181,10 @@ def _with_time_limit(spec: runs.RunSpec, minutes: float) -> runs.RunSpec:
     return dataclasses.replace(spec, hyperparams=hp.model_copy(update={"stop_when": stop}))
 
 
-def _check_resumable(spec: runs.RunSpec, was_minutes: float | None = None) -> None:
+def _check_resumable(spec: layout.RunSpec, was_minutes: float | None = None) -> None:
     """Refuse, in one line, a resume that would start over or continue a run that is done. A run its
     time limit finished continues only under a longer limit than the one that stopped it."""
-    status = runs.read_status(spec.path)
+    status = layout.read_status(spec.path)
     now = spec.hyperparams.stop_when.minutes if getattr(spec.hyperparams, "stop_when", None) else None
     limited = str(status.get("timed_out") or "").startswith("time limit")
     if status.get("status") == "finished" and limited and now is not None and was_minutes is not None \
@@ -193,19 +199,19 @@ def _check_resumable(spec: runs.RunSpec, was_minutes: float | None = None) -> No
                 f"nothing to resume. Start a new run with: zoo train {spec.task} --algo {spec.algo}")
         raise ZooError(f"{spec.path} already finished ({how}); {then}")
     if get_algo(spec.algo).tabular:
-        from zoo.learners.tabular import not_resumable
+        from zoo.learners.tabular.learner import not_resumable
 
         raise ZooError(not_resumable(spec))
-    from zoo import checkpoint
+    from zoo.runs import checkpoint
 
     if checkpoint.latest(spec.path) is None and checkpoint.progress(spec.path):
         raise ZooError(checkpoint.no_resume(spec))
 
 
-def evaluate_run(path: Path, episodes: int, which: str = runs.MODEL, seed: int | None = None,
+def evaluate_run(path: Path, episodes: int, which: str = layout.MODEL, seed: int | None = None,
                  deterministic: bool = True) -> EvalResult:
     """Evaluate a run's saved policy on fresh episodes, from its folder alone: its most likely
     actions, or with ``deterministic`` off actions sampled from it (RL Zoo's Atari protocol)."""
-    spec = runs.load_run(path)
-    fresh = seed if seed is not None else spec.seed + runs.FRESH_SEED
+    spec = layout.load_run(path)
+    fresh = seed if seed is not None else spec.seed + layout.FRESH_SEED
     return learner(get_algo(spec.algo)).evaluate(spec, episodes, which, fresh, deterministic)

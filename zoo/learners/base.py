@@ -8,10 +8,10 @@ from contextlib import AbstractContextManager
 from typing import Any, Protocol
 
 from tasks import Task
-from zoo.algos import Algo
-from zoo.results import EvalResult, TrainResult
-from zoo.runs import RunSpec
-from zoo.timing import Phases
+from zoo.config.algos import Algo
+from zoo.core.results import EvalResult, TrainResult
+from zoo.core.timing import Phases
+from zoo.runs.layout import RunSpec
 
 OnEval = Callable[[EvalResult, int], None]  # called with each periodic evaluation and its step
 
@@ -29,7 +29,7 @@ class Job(Protocol):
 
 
 class Learner(Protocol):
-    """What ``zoo.learners.sb3`` and ``zoo.learners.tabular`` provide, as module functions."""
+    """What ``zoo.learners.sb3.learner`` and ``zoo.learners.tabular.learner`` provide, as module functions."""
 
     def prepare(self, task: Task, algo: Algo, hp: Any, seed: int,
                 init: RunSpec | None = None) -> AbstractContextManager[Job]:
