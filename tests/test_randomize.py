@@ -5,11 +5,13 @@ names are one line."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 import tasks
-from tasks.randomize import Factor, Randomization, Randomized, mujoco_model
+from tasks.randomize import PHYSICAL, Factor, Randomization, Randomized, mujoco_model
 from tasks.registry import TaskError
 from tests.conftest import assert_one_line_error, run_zoo
 from zoo.config import loading
@@ -116,3 +118,15 @@ def test_bad_names_are_one_line_with_the_choices(tmp_path) -> None:
                      "--runs-dir", str(tmp_path))
     assert_one_line_error(result, "randomize: pong does not run on MuJoCo, so its physics cannot be randomised")
     assert not any(tmp_path.iterdir())
+
+
+def test_the_config_block_and_the_wrapper_name_the_same_physical_parameters() -> None:
+    """``tasks.randomize.PHYSICAL`` is the one list: the ``randomize:`` block validates exactly those
+    factors and the wrapper takes exactly those (a parameter added to one and not the other fails)."""
+    from zoo.config.schema import FactorConfig, RandomizeConfig
+
+    factor_fields = {name for name, f in RandomizeConfig.model_fields.items() if FactorConfig in getattr(
+        f.annotation, "__args__", (f.annotation,))}
+    wrapper_factors = {f.name for f in dataclasses.fields(Randomization) if "Factor" in str(f.type)}
+    assert factor_fields == set(PHYSICAL) == wrapper_factors
+

@@ -128,11 +128,10 @@ class RandomizeConfig(_Strict):
     obs_delay: Annotated[int, Field(ge=0, le=50)] = 0
 
     def to_randomization(self):
-        from tasks.randomize import Factor, Randomization
+        from tasks.randomize import PHYSICAL, Factor, Randomization
 
         factors = {name: Factor(f.range[0], f.range[1], f.dist, f.match)
-                   for name in ("mass", "friction", "damping", "actuator_gain", "gravity")
-                   if (f := getattr(self, name)) is not None}
+                   for name in PHYSICAL if (f := getattr(self, name)) is not None}
         return Randomization(**factors, obs_noise=self.obs_noise, action_noise=self.action_noise,
                              action_delay=self.action_delay, obs_delay=self.obs_delay)
 
