@@ -20,7 +20,7 @@ from pydantic import BaseModel
 from zoo.config import schema
 from zoo.config.algos import Algo, get_algo
 from zoo.config.schema import Hyperparams, TabularHyperparams
-from zoo.core.errors import ZooError, nearest
+from zoo.core.errors import ZooError
 
 # The source tree's top-level hyperparams/, installed as the package data ``zoo.hyperparams`` (pyproject.toml
 # maps it), so a wheel carries the configs and records: found through importlib.resources either way.
@@ -168,11 +168,9 @@ def merge(block: dict[str, Any], updates: dict[str, Any], source: str = "update"
           model: type[BaseModel] | None = None) -> dict[str, Any]:
     """``block`` with ``updates`` applied; a mapping value updates the mapping under its key
     (``{"policy_kwargs": {"net_arch": [64]}}`` keeps the block's other policy kwargs)."""
-    fields = (model or schema.Hyperparams).model_fields
+    schema.check_known(updates, model or schema.Hyperparams, source)
     merged = {k: (dict(v) if isinstance(v, dict) else v) for k, v in block.items()}
     for key, value in updates.items():
-        if key not in fields:
-            raise ZooError(f"{source}: unknown key {key!r}{nearest(key, fields)}")
         for other in _OTHER_CADENCE.get(key, ()):  # a cadence set one way replaces the other way
             merged.pop(other, None)
         inner = merged.get(key)

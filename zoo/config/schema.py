@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import inspect
 import re
+from collections.abc import Iterable
 from fractions import Fraction
 from typing import Annotated, Any, Literal
 
@@ -329,20 +330,24 @@ def cadence(updates_per_step: float, n_envs: int) -> tuple[int, int]:
     return ratio.denominator, ratio.numerator
 
 
+def check_known(keys: Iterable[Any], model: type[BaseModel], where: str, prefix: str = "") -> None:
+    """Fail on the first key ``model`` has no field for, in one line with the nearest field (before
+    pydantic's longer message). The one unknown-key check of every config reader."""
+    for key in keys:
+        if key not in model.model_fields:
+            name = f"{prefix}{key!s}" if prefix else repr(key)
+            raise ZooError(f"{where}: unknown key {name}{nearest(str(key), model.model_fields)}")
+
+
 def _check_keys(block: dict[str, Any], where: str) -> None:
-    """Fail on the first unknown key with the nearest valid one, before pydantic's longer message."""
+    check_known(block, Hyperparams, where)
     for key, value in block.items():
-        if key not in Hyperparams.model_fields:
-            raise ZooError(f"{where}: unknown key {key!r}{nearest(key, Hyperparams.model_fields)}")
         sub = _NESTED.get(key)
         if sub is not None and isinstance(value, str):
             raise ZooError(f"{where}: {key} must be a YAML mapping such as {{net_arch: [64, 64]}}, "
                            f"not the string {value!r}: configs are data and are never evaluated")
         if sub is not None and isinstance(value, dict):
-            for inner in value:
-                if inner not in sub.model_fields:
-                    raise ZooError(f"{where}: unknown key {key}.{inner!s}"
-                                   f"{nearest(str(inner), sub.model_fields)}")
+            check_known(value, sub, where, prefix=f"{key}.")
 
 
 def _validate_deep(block: dict[str, Any], algo: Algo, where: str) -> Hyperparams:
@@ -438,9 +443,7 @@ def _first_error(exc: ValidationError, where: str) -> ZooError:
 
 
 def _validate_tabular(block: dict[str, Any], where: str) -> TabularHyperparams:
-    for key in block:
-        if key not in TabularHyperparams.model_fields:
-            raise ZooError(f"{where}: unknown key {key!r}{nearest(key, TabularHyperparams.model_fields)}")
+    check_known(block, TabularHyperparams, where)
     try:
         return TabularHyperparams.model_validate(block)
     except ValidationError as exc:
