@@ -33,7 +33,8 @@ def test_no_import_circle_inside_any_package_and_tasks_know_nothing_of_the_appli
     packages = sorted(m for m in graph.modules if m.split(".")[0] in ("zoo", "tasks", "benchmarks")
                       and graph.find_children(m))
     # grimp's own answer: the imports to remove to make each package's children acyclic (none)
-    assert {p: graph.nominate_cycle_breakers(p) for p in packages if graph.nominate_cycle_breakers(p)} == {}
+    breakers = {p: graph.nominate_cycle_breakers(p) for p in packages}
+    assert {p: b for p, b in breakers.items() if b} == {}
     for module in (m for m in graph.modules if m.startswith("tasks")):
         assert not {m for m in graph.find_modules_directly_imported_by(module) if m.startswith("zoo")}, module
 
