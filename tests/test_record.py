@@ -191,3 +191,17 @@ def test_recording_workers_end_with_a_killed_training_run_and_leave_no_files(tmp
     (rollouts / ".snapshot-1000.zip").write_bytes(b"left by a kill")  # as a kill -9 of both would
     layout.clean_temporaries(rollouts.parent)
     assert not list(rollouts.glob(".snapshot-*"))
+
+
+def test_a_recording_worker_takes_the_death_signal_once_and_cleans_up_in_peace() -> None:
+    """The kernel sends the parent-death signal again each time the worker is handed to another of
+    training's dying threads: the first starts the clean-up, and later ones must not cut it short."""
+    from zoo.see import record_worker
+
+    previous = signal.getsignal(signal.SIGTERM)
+    try:
+        with pytest.raises(SystemExit):
+            record_worker._terminate(signal.SIGTERM, None)
+        assert signal.getsignal(signal.SIGTERM) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGTERM, previous)

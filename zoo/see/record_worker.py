@@ -18,6 +18,9 @@ class _Terminated(SystemExit):
 
 
 def _terminate(signum: int, frame: object) -> None:
+    # once: the kernel sends the parent-death signal again each time this process is handed to
+    # another of training's dying threads, and a second one would cut the clean-up below short
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
     raise _Terminated(143)
 
 
