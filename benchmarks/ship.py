@@ -4,7 +4,8 @@ Copies the run's data-only files into ``policies/<task>.<algo>/``, exports the d
 ONNX (``zoo export``'s parity check included), evaluates it on fresh held-out episodes (seeds
 ``zoo.deploy.pretrained.MANIFEST_SEED`` + the run's seed, which no record or ``zoo eval`` uses) and writes
 ``manifest.yml`` with every file's SHA-256 and size. The run must train the record's config (the
-step count and time limits aside, as records compare configs); the folder is replaced whole.
+step count and time limits aside, as records compare configs, but not past the record's step budget);
+the folder is replaced whole. Re-shipping a shipped folder (``policies/<task>.<algo>``) rebuilds it.
 
     python -m benchmarks.ship RUN [--episodes 50]
 """
@@ -24,15 +25,17 @@ from pathlib import Path
 from typing import Any
 
 from zoo.config import records
+from zoo.config.loading import read_yaml
 from zoo.core.atomic import atomic_path
 from zoo.core.errors import KNOWN_ERRORS, ZooError
 from zoo.deploy import pretrained
 from zoo.deploy.export import export
-from zoo.runs import layout
+from zoo.runs import layout, weights
 from zoo.train import evaluate_run
 
 ROOT = Path(__file__).resolve().parent.parent
 POLICIES = ROOT / "policies"
+OVERSHOOT = 1.01  # steps past the record's budget a run may have: its last rollout's or update's rounding
 
 
 def ship(run: Path, episodes: int) -> Path:
@@ -47,6 +50,10 @@ def ship(run: Path, episodes: int) -> Path:
     if records.comparable(record["config"]) != records.comparable({**data, "n_timesteps": record["config"]["n_timesteps"]}):
         raise ZooError(f"{run} trained other settings than its record ({record['config_sha']}); retrain with the "
                        f"shipped config")
+    budget = record.get("budget_steps")
+    if budget and int(status["steps"]) > budget * OVERSHOOT:  # a rollout's rounding is allowed
+        raise ZooError(f"{run} trained {int(status['steps']):,} steps, past its record's budget of {budget:,}; "
+                       f"ship a run of the record's budget (zoo train {spec.task} --steps {budget} ...)")
     target = POLICIES / f"{spec.task}.{spec.algo}"
     # built beside the repository's folders, not inside policies/ (whose every file the wheel takes),
     # then renamed into place: a failed ship leaves the shipped policy as it was
@@ -67,9 +74,12 @@ def _build(run: Path, spec: layout.RunSpec, status: dict[str, Any], record: dict
     for name in pretrained.FILES:
         if (run / name).is_file() and name not in ("policy.onnx", "policy.json"):
             shutil.copyfile(run / name, build / name)
+    # re-shipping a shipped folder keeps what only the training run knew
+    previous = read_yaml(run / pretrained.MANIFEST) if (run / pretrained.MANIFEST).is_file() else {}
     dropped = slim(build / layout.MODEL)
     if dropped:
         print(f"model.zip: dropped {', '.join(dropped)} from its data (pickles zoo never reads)")
+    compact = weights.compact_jax(build / layout.MODEL)
     done = export(build, build / "policy.onnx")
     meta = json.loads((build / "policy.json").read_text())
     meta["run"] = f"policies/{spec.task}.{spec.algo}"  # not the temporary folder it was exported in
@@ -89,11 +99,16 @@ def _build(run: Path, spec: layout.RunSpec, status: dict[str, Any], record: dict
             "episodes": episodes, "seeds": f"{pretrained.MANIFEST_SEED} + seed, one env, episodes in turn",
             "deterministic": True, "mean_return": round(result.mean, 4), "std_return": round(result.std, 4),
             "success_rate": round(result.success_rate, 4) if result.successes else None},
-        "trained_on": {**{k: (status.get("machine") or {}).get(k) for k in ("cpu", "cpus", "others_busy_cpus")},
-                       **_training_time(run, status)},
+        "trained_on": previous.get("trained_on") or {
+            **{k: (status.get("machine") or {}).get(k) for k in ("cpu", "cpus", "others_busy_cpus")},
+            **_training_time(run, status)},
         **({"model_zip": f"data without {', '.join(dropped)} (pickled copies of the msgpack weights); load it "
-                          f"with zoo (api.load), not SBX's own load"} if dropped else {}),
-        "shipped": time.strftime("%Y-%m-%d"),
+                          f"with zoo (api.load), not SBX's own load"} if dropped else
+           {"model_zip": previous["model_zip"]} if "model_zip" in previous else {}),
+        **({"train_states": "networks and critics without optimiser states or target networks: fine-tuning "
+                            "starts Adam afresh with targets equal to the critics"} if compact else {}),
+        "shipped": previous.get("shipped") or time.strftime("%Y-%m-%d"),
+        **({"rebuilt": time.strftime("%Y-%m-%d")} if previous else {}),
         "files": files,
     })
 

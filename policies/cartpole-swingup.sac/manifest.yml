@@ -20,7 +20,10 @@ trained_on:
   seconds: 1577.28
 model_zip: data without policy, actor, qf (pickled copies of the msgpack weights);
   load it with zoo (api.load), not SBX's own load
+train_states: 'networks and critics without optimiser states or target networks: fine-tuning
+  starts Adam afresh with targets equal to the critics'
 shipped: '2026-12-22'
+rebuilt: '2026-12-22'
 files:
   config.yml:
     bytes: 380
@@ -38,11 +41,11 @@ files:
     bytes: 597
     sha256: 17e490ff67d05d42e4220e44368859afe2d846b7f8be7b54865ba8eb00c1616b
   model.zip:
-    bytes: 2687981
-    sha256: 2502553445aab30f93ffd9b65e17088a2bd0859176bedafa33d63636bab07e50
+    bytes: 771598
+    sha256: 5f651d2828f18cc92039cb5507d161a3a92ff584ff62db3e06e408e121f66a64
   policy.onnx:
     bytes: 271998
     sha256: 2ce21af98a59da350abfffaa6b63c74a64e8b1811367968e64d927a19e22636a
   policy.json:
     bytes: 782
-    sha256: 28e2eba37386ddcdec448c5e851b54e2f638fb8bbd76370e5b564854edcc1ac4
+    sha256: d6e178ee08d97f51386babbc5aa464c55c2d9ac3b5e8effcc0a2fa310f2b9ceb

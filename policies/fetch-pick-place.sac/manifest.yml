@@ -20,7 +20,10 @@ trained_on:
   seconds: 5232.58
 model_zip: data without policy, actor, qf (pickled copies of the msgpack weights);
   load it with zoo (api.load), not SBX's own load
+train_states: 'networks and critics without optimiser states or target networks: fine-tuning
+  starts Adam afresh with targets equal to the critics'
 shipped: '2026-12-22'
+rebuilt: '2026-12-22'
 files:
   config.yml:
     bytes: 782
@@ -38,8 +41,8 @@ files:
     bytes: 1265
     sha256: 0608c498e0452f67b819e18dd28085daa7c8e92d349f46474c83f4bf4ea9ab59
   model.zip:
-    bytes: 3045030
-    sha256: d4e196a5a5939eba7f276ec84f333f9073acd869a0a129c47aed6a3e3c2fc008
+    bytes: 859231
+    sha256: 9fac0fd527c3a3b5e25cd043ea54804b98c4d38f48cd56be5060a84b36395543
   vecnormalize.npz:
     bytes: 4996
     sha256: 3b031d9d240ff7538f622254c319b9a248d1230962240afd266daec17471f5f0
@@ -48,4 +51,4 @@ files:
     sha256: e36a767a7d66647d3d54d6ed24ac7e10d36f64c32de1e06b868e6f5bf56ca4a8
   policy.json:
     bytes: 1175
-    sha256: 42880b427abaa2ae9cd308b40304bfd144bd41c132b9074a7c1867599af3bf96
+    sha256: df767abbe45f45201fe5ef7b9c8a41f64d6ee9757622a57631ac527020795ef0

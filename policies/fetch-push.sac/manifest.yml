@@ -22,7 +22,10 @@ trained_on:
   - 275812
 model_zip: data without policy, actor, qf (pickled copies of the msgpack weights);
   load it with zoo (api.load), not SBX's own load
+train_states: 'networks and critics without optimiser states or target networks: fine-tuning
+  starts Adam afresh with targets equal to the critics'
 shipped: '2026-12-22'
+rebuilt: '2026-12-22'
 files:
   config.yml:
     bytes: 778
@@ -40,8 +43,8 @@ files:
     bytes: 840
     sha256: a831d4f84cb452b984a8f66b62767c8d5cb2158548ad95ceb0aa993df59808b2
   model.zip:
-    bytes: 3113954
-    sha256: ffac1fed374cb9f16009f84d76f9c77354585d4a53de9bdd878f16ffeeab5976
+    bytes: 866184
+    sha256: 06baee967237772bd6aa5734ca0c32ddeb4d26c14c1b439182c6e036ce947a85
   vecnormalize.npz:
     bytes: 4996
     sha256: da12493c17f0ad8f3c587677865891531cd31b7128dc832049c51cdbe04318e7
@@ -50,4 +53,4 @@ files:
     sha256: 8d8b398a92a72b52ffb76063dac14d2f6182bc30cb109b540b7aeee4bb3dc2f2
   policy.json:
     bytes: 1137
-    sha256: 783cdd238a2ce0b7a54ce2b73e849c7543821a63f4eddf3ca7934304093b000c
+    sha256: 17717dd9afef03ca20dce4f5c96ee9b74d1f5291ae382c656fe0245d00f05f42

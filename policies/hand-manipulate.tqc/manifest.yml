@@ -22,7 +22,10 @@ trained_on:
   - 706964
 model_zip: data without policy, actor, qf (pickled copies of the msgpack weights);
   load it with zoo (api.load), not SBX's own load
+train_states: 'networks and critics without optimiser states or target networks: fine-tuning
+  starts Adam afresh with targets equal to the critics'
 shipped: '2026-12-22'
+rebuilt: '2026-12-22'
 files:
   config.yml:
     bytes: 813
@@ -40,8 +43,8 @@ files:
     bytes: 2492
     sha256: 4d1045fb8409148e7c926013c10b69a7408b809126552a0c34622bb9d9b6f4f3
   model.zip:
-    bytes: 6500671
-    sha256: de5e8c78b2fd01db4540ad0b92c3b285e6adc64bcb3cfedba6661d6ad8451d31
+    bytes: 1835839
+    sha256: 56b0f38a4adb04a31992d29fbae811bf83ecd33003e81b9e0e7e6b0a9c868a0f
   vecnormalize.npz:
     bytes: 5700
     sha256: 40612fbe0c9b5a30124df54823efb23adb196a1cff87fd0534ea5c262f3369a6
@@ -50,4 +53,4 @@ files:
     sha256: 87c8186dea98ab6e84172862dc58b7214f84a42c465aaecbb683e6dc72e2a392
   policy.json:
     bytes: 1547
-    sha256: 806add8cd2e28e1a7576cd89c13c5dc2da09a560296854679f21681ccc012222
+    sha256: ad7cd86a3ae53e5333ec04100bbc50e0ccb4793fd6d044eba75c9b98093871de

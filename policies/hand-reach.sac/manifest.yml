@@ -20,7 +20,10 @@ trained_on:
   seconds: 3250.559
 model_zip: data without policy, actor, qf (pickled copies of the msgpack weights);
   load it with zoo (api.load), not SBX's own load
+train_states: 'networks and critics without optimiser states or target networks: fine-tuning
+  starts Adam afresh with targets equal to the critics'
 shipped: '2026-12-22'
+rebuilt: '2026-12-22'
 files:
   config.yml:
     bytes: 780
@@ -38,8 +41,8 @@ files:
     bytes: 974
     sha256: 4c3ef1a28c3a2f4e1964d47e43fc11ed48a08b18e9b3362c6e0aa2b6aa5e639b
   model.zip:
-    bytes: 3854516
-    sha256: 55cbdd9c47505ec12b428a7d463cc69dd22948162176188b0304cdc96cdda11c
+    bytes: 1100308
+    sha256: d5478b779b12903f51fbfda1fa2574800e16b5f2a9b904151b12df795035ba2a
   vecnormalize.npz:
     bytes: 5988
     sha256: 03f5d22e1753823a8cd70c493d0cbe859184c4e751bb601f40a3dac8de8bd58e
@@ -48,4 +51,4 @@ files:
     sha256: 05516108bbe0abb3d77a94f8630eb194606caf4176f3e3e3e45efc2b156cfd33
   policy.json:
     bytes: 1540
-    sha256: 7fb75f78595ee85e6c0265e30b40ab64ad75f65119cd21d01657937b5b6d6f4f
+    sha256: d98c37c537bf5da7f1dcce510d033f9f6b2157da25a5da4b2d9e349f0ce1ceeb

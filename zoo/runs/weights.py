@@ -23,10 +23,14 @@ from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.save_util import load_from_zip_file
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
+from zoo.core.atomic import atomic_path
 from zoo.core.errors import ZooError
 from zoo.runs.layout import convert_hint
 
 JAX_PARAMS = "zoo-jax-params.msgpack"  # the SBX train states inside model.zip, as msgpack data
+# what a shipped model leaves out of its train states (``compact_jax``): loading starts fresh optimiser
+# moments and copies the networks into their targets
+SHIPPED_WITHOUT = ("opt_state", "target_params")
 COUNTERS = ("num_timesteps", "_n_updates", "_episode_num")  # restored from data's plain JSON values
 STATS_SETTINGS = ("norm_obs", "norm_reward", "clip_obs", "clip_reward", "gamma", "epsilon", "norm_obs_keys")
 
@@ -97,6 +101,27 @@ def load_weights(model: BaseAlgorithm, path: Path, run: Path | str) -> None:
         setattr(model, name, value)
 
 
+def compact_jax(path: Path) -> bool:
+    """Rewrite the SBX model ``path`` without its optimiser states and target networks (``SHIPPED_WITHOUT``):
+    three quarters of its bytes, which acting never reads and fine-tuning can start afresh (Adam's
+    moments from zero, targets equal to the networks, as at the start of training). False: nothing
+    to compact (a torch model)."""
+    from flax import serialization
+
+    with zipfile.ZipFile(path) as archive:
+        entries = {info.filename: archive.read(info) for info in archive.infolist()}
+    if JAX_PARAMS not in entries:
+        return False
+    states = serialization.msgpack_restore(entries[JAX_PARAMS])
+    states = {name: {k: v for k, v in state.items() if k not in SHIPPED_WITHOUT} if isinstance(state, dict) else state
+              for name, state in states.items()}
+    entries[JAX_PARAMS] = serialization.msgpack_serialize(states)
+    with atomic_path(path) as tmp, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as archive:
+        for name, blob in entries.items():
+            archive.writestr(name, blob)
+    return True
+
+
 def _restore_jax(model: BaseAlgorithm, blob: bytes) -> None:
     import jax
     import jax.numpy as jnp
@@ -107,7 +132,16 @@ def _restore_jax(model: BaseAlgorithm, blob: bytes) -> None:
     if set(saved) != set(states):
         raise ValueError(f"train states {sorted(saved)} do not match the model's {sorted(states)}")
     for name, target in states.items():
-        restored = serialization.from_state_dict(target, saved[name])
+        fields = saved[name]
+        if isinstance(fields, dict):  # a shipped model's train state lacks SHIPPED_WITHOUT (compact_jax)
+            fresh = serialization.to_state_dict(target)
+            missing = set(fresh) - set(fields)
+            if not missing <= set(SHIPPED_WITHOUT):
+                raise ValueError(f"train state {name} lacks {sorted(missing)}")
+            fields = {**fresh, **fields}
+            if "target_params" in missing:
+                fields["target_params"] = fields["params"]
+        restored = serialization.from_state_dict(target, fields)
         restored = jax.tree_util.tree_map(jnp.asarray, restored) if name.split(".")[-1] != "key" else \
             jnp.asarray(restored, dtype=jnp.uint32)
         owner, _, attr = name.rpartition(".")
