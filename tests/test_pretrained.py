@@ -5,6 +5,7 @@ the shipped weights."""
 
 from __future__ import annotations
 
+import csv
 import pickle
 import re
 import shutil
@@ -22,8 +23,9 @@ from zoo.runs import layout
 from zoo.train import evaluate_run
 
 SHIPPED = pretrained.available()
-EPISODES = 20  # per re-evaluation; pixel tasks' episodes are thousands of steps, so fewer
-PIXEL_EPISODES = 5
+EPISODES = 20  # per re-evaluation; fewer where episodes are 1,000 steps or more (pixel tasks: thousands),
+LONG_EPISODES = 5  # so that each policy's check stays within about 5,000 steps; the noise allowed grows to match
+LONG = {"pixels", "locomotion", "cartpole-swingup"}  # families, and the one 1,000-step cart-pole task
 BUDGET_BYTES = 40_000_000
 
 
@@ -46,7 +48,8 @@ def test_policies_ship_within_the_size_budget_with_records_of_their_configs() ->
 @pytest.mark.parametrize("policy", SHIPPED, ids=lambda p: p.name)
 def test_shipped_policy_reaches_its_manifest_on_other_fresh_episodes(policy: pretrained.Policy) -> None:
     pretrained.verify(policy.folder, policy.manifest)
-    episodes = PIXEL_EPISODES if tasks.get(policy.manifest["task"]).frame_stack else EPISODES
+    task = tasks.get(policy.manifest["task"])
+    episodes = LONG_EPISODES if {task.family, task.name} & LONG else EPISODES
     result = evaluate_run(policy.folder, episodes, seed=policy.manifest["seed"] + pretrained.CHECK_SEED)
     fresh, noise = policy.fresh, pretrained.noise(policy.manifest, episodes)
     assert result.mean >= fresh["mean_return"] - noise["mean_return"], (result.line(), fresh, noise)
@@ -138,3 +141,19 @@ def test_fine_tuning_starts_from_the_shipped_weights(tmp_path: Path) -> None:
     run = Path(result.stdout.strip().splitlines()[-1])
     assert_one_line_error(run_zoo("train", "inverted-pendulum", "--init-from", str(run), "--steps", "2048",
                                   "--runs-dir", str(tmp_path), cwd=tmp_path), "a cartpole ppo run")
+
+
+def test_fine_tuning_an_sbx_policy_shipped_without_optimiser_states(tmp_path: Path) -> None:
+    """hand-reach ships its networks and critics without Adam's moments or target networks
+    (zoo.runs.weights.compact_jax): training starts from them, Adam afresh and targets equal to the
+    critics, and the hand still reaches (untrained, it reaches none of its goals)."""
+    manifest = pretrained.find("hand-reach").manifest
+    assert "train_states" in manifest, "hand-reach ships its full train states: the compact model is untested"
+    result = run_zoo("train", "hand-reach", "--init-from-pretrained", "--steps", "2000", "--set", "eval_freq=1000",
+                     "--set", "eval_episodes=10", "--runs-dir", str(tmp_path), "--quiet", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    run = Path(result.stdout.strip().splitlines()[-1])
+    with (run / layout.EVALUATIONS).open() as fh:
+        successes = [float(row["success_rate"]) for row in csv.DictReader(fh)]
+    assert successes[0] >= 0.7, successes  # at 1,000 steps, before any update: the shipped actor itself
+    assert successes[-1] >= 0.5, successes  # after 250 updates from the restored critics
