@@ -116,13 +116,19 @@ def main() -> None:
     parser.add_argument("--variants", nargs="*", default=list(VARIANTS), choices=list(VARIANTS))
     parser.add_argument("--peak-only", action="store_true", help="measure the matmul ceilings only")
     parser.add_argument("--peak-seconds", type=float, default=1.0, help="timing per matmul shape (default 1 s)")
+    parser.add_argument("--peaks", nargs="*", default=list(PEAKS), choices=list(PEAKS),
+                        help="the matmul ceilings to measure (default all; of_peak is the best of those measured)")
     parser.add_argument("--one", nargs=2, metavar=("ENV", "VARIANT"), help=argparse.SUPPRESS)
     parser.add_argument("--peak-one", choices=list(PEAKS), help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.one or args.peak_one:  # a child process: print its JSON
         print(json.dumps(measure(args.one[0], args.one[1], args.steps) if args.one else peak(args.peak_one, args.peak_seconds)))
         return
-    peaks = [row for name, (_, extra) in PEAKS.items() for row in child(["--peak-one", name, "--peak-seconds", str(args.peak_seconds)], extra)]
+    unmeasured = sorted({PEAK_OF[v] for v in args.variants} - set(args.peaks)) if not args.peak_only else []
+    if unmeasured:
+        parser.error(f"--peaks must include {', '.join(unmeasured)}, the ceiling of a variant measured")
+    peaks = [row for name in args.peaks
+             for row in child(["--peak-one", name, "--peak-seconds", str(args.peak_seconds)], PEAKS[name][1])]
     for row in peaks:
         print(row, flush=True)
     write_csv("matmul_peak.csv", peaks)

@@ -42,7 +42,7 @@ def test_time_to_solve_against_rl_zoo_and_plain_sb3(tmp_path: Path) -> None:
 
 def test_update_rate_and_machinery(tmp_path: Path) -> None:
     bench("update_rate", "--steps", "64", "--envs", "half-cheetah", "--variants", "sb3-default", "sbx",
-          "--peak-seconds", "0.05", results=tmp_path)
+          "--peak-seconds", "0.05", "--peaks", "torch-2-threads", "jax", results=tmp_path)
     rates = rows(tmp_path / "update_rate.csv")
     assert [r["variant"] for r in rates] == ["sb3-default", "sbx"]
     assert all(float(r["updates_per_s"]) > 0 for r in rates) and rates[0]["vs_sb3_default"] == "1.0"
