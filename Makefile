@@ -92,10 +92,12 @@ test: install
 	@scripts/system-deps.sh
 	$(BIN)/python -m pytest -n auto --dist worksteal --durations=25 $(ARGS)
 
-# ruff (the rules and their reasons: pyproject.toml) and the import-layer contract; make test runs both too
+# ruff (the rules and their reasons: pyproject.toml) and the import-layer contract, which make test runs
+# too, and mypy on zoo/ and tasks/ (pyproject.toml's [tool.mypy]), which CI runs after the tests
 lint: install
 	$(BIN)/ruff check zoo tasks tests benchmarks scripts examples
 	$(BIN)/python -m pytest -q tests/test_architecture.py
+	$(BIN)/mypy
 
 # the documentation site (MkDocs Material) into site/: the generated pages (CLI reference, policies
 # table, record figures) first, then --strict, which fails on a broken link or anchor

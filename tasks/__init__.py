@@ -12,6 +12,9 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 # isort: off
 from tasks import classic, locomotion, dmc, hands, fetch, atari, grids  # noqa: E402,F401
 # isort: on
+from tasks._gym import TrueReward, fast_offscreen  # noqa: E402
 from tasks.registry import Task, TaskError, all_tasks, get, register  # noqa: E402
 
-__all__ = ["Task", "TaskError", "all_tasks", "get", "register"]
+# TrueReward: the wrapper whose info["reward_true"] every learner's statistics read; fast_offscreen:
+# MuJoCo's offscreen viewer without shadows and reflections, about 10x faster frames (recordings, videos)
+__all__ = ["Task", "TaskError", "TrueReward", "all_tasks", "fast_offscreen", "get", "register"]

@@ -4,7 +4,7 @@ honours a reset seed. Imported only when an Atari task is built: SB3 brings torc
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, cast
 
 import gymnasium as gym
 from stable_baselines3.common import atari_wrappers as sb3
@@ -72,6 +72,6 @@ def preprocess(env: gym.Env, skip: int = 1) -> gym.Env:
     frames, clipped reward."""
     env = NoopReset(env, noop_max=30)
     env = EpisodicLife(MaxAndSkip(env, skip=skip) if skip > 1 else env)
-    if "FIRE" in env.unwrapped.get_action_meanings():
+    if "FIRE" in cast(Any, env.unwrapped).get_action_meanings():  # an ALE env
         env = FireReset(env)
     return ClipReward(Warp(env, width=84, height=84))

@@ -45,7 +45,7 @@ class _IndexedUtils:
 def index_joint_reads(env: gym.Env) -> gym.Env:
     """``env`` with its robot's joint reads indexed, where it is a Gymnasium-Robotics MuJoCo robot
     env (Fetch, Shadow hand); any other env is returned untouched."""
-    base = env.unwrapped
+    base: Any = env.unwrapped
     utils = getattr(base, "_utils", None)
     names = getattr(getattr(base, "_model_names", None), "joint_names", None)
     if isinstance(utils, ModuleType) and utils.__name__ == "gymnasium_robotics.utils.mujoco_utils" and names:

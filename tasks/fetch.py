@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from functools import partial
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -63,7 +64,7 @@ def _build(base: str, render_mode: str | None = None, render_size: tuple[int, in
     return env
 
 
-def lift_goal_kind(env: gym.Env, goal: np.ndarray) -> str:
+def lift_goal_kind(env: Any, goal: np.ndarray) -> str:  # the unwrapped FetchPickAndPlace env
     """Where a FetchPickAndPlace target is: ``on the table`` (half of them) or in the air, in bands
     of 15 cm above it (``air 0-15 cm``, ``air 15-30 cm``, ``air 30-45 cm``; heights are uniform up to 45 cm)."""
     height = float(goal[2]) - float(env.height_offset)

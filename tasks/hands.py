@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from functools import partial
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -40,7 +41,8 @@ def manipulate_gap(env: gym.Env, achieved_goal: np.ndarray, desired_goal: np.nda
     metre of position (where the target has one) plus 1 per radian of rotation. Taken from the env's
     own goal distance (a private method of Gymnasium-Robotics, pinned), the one success thresholds,
     so the shaping and the success test can never disagree about which pose is the target."""
-    d_pos, d_rot = env.unwrapped._goal_distance(np.asarray(achieved_goal), np.asarray(desired_goal))
+    base: Any = env.unwrapped  # a Gymnasium-Robotics hand env
+    d_pos, d_rot = base._goal_distance(np.asarray(achieved_goal), np.asarray(desired_goal))
     return 10.0 * d_pos + d_rot
 
 
@@ -65,7 +67,7 @@ def _reach(render_mode: str | None = None, render_size: Size = None, dense: bool
 _FINGERS = ("index", "middle", "ring", "little")  # HandReach's fingertip order: ff, mf, rf, lf, then the thumb
 
 
-def reach_goal_kind(env: gym.Env, goal: np.ndarray) -> str:
+def reach_goal_kind(env: Any, goal: np.ndarray) -> str:  # the unwrapped HandReach env
     """Which finger a HandReach goal brings to the thumb (its targets move a finger and the thumb to
     a meeting point above the palm), or ``rest pose`` (every fingertip back to the start, 1 in 10)."""
     moved = np.linalg.norm(np.reshape(goal, (5, 3)) - np.reshape(env.initial_goal, (5, 3)), axis=1) > 1e-6

@@ -144,8 +144,9 @@ class Randomized(gym.Wrapper):
         self.obs_shape = (space["observation"] if isinstance(space, gym.spaces.Dict) else space).shape
         act = env.action_space
         self.noisy_actions = bool(spec.action_noise) and isinstance(act, gym.spaces.Box)
-        if self.noisy_actions:
+        if spec.action_noise and isinstance(act, gym.spaces.Box):
             self.action_scale = (spec.action_noise * (act.high - act.low) / 2).astype(np.float64)
+            self.action_low, self.action_high = act.low, act.high
 
     def restore(self) -> None:
         for targets in self.targets.values():
@@ -177,7 +178,7 @@ class Randomized(gym.Wrapper):
                 target.scale(self.values[name])
         obs, info = self.env.reset(seed=seed, options=options)
         space = self.env.action_space
-        self.actions = deque([np.zeros(space.shape, space.dtype)] * self.config.action_delay)
+        self.actions = deque([np.zeros(space.shape or (), space.dtype or np.float64)] * self.config.action_delay)
         self.observations = deque([obs] * self.config.obs_delay, maxlen=self.config.obs_delay + 1)
         info["randomize"] = dict(self.values)
         return self._noisy(self._seen(obs)), info
@@ -188,8 +189,8 @@ class Randomized(gym.Wrapper):
             noise = self.rng.standard_normal(space.shape)
             noise *= self.action_scale
             noise += action
-            np.minimum(noise, space.high, out=noise)  # np.clip costs several times more on small arrays
-            np.maximum(noise, space.low, out=noise)
+            np.minimum(noise, self.action_high, out=noise)  # np.clip costs several times more on small arrays
+            np.maximum(noise, self.action_low, out=noise)
             action = noise.astype(space.dtype, copy=False)
         if self.config.action_delay:
             self.actions.append(action)

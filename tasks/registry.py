@@ -67,6 +67,12 @@ class Task:
     def __post_init__(self) -> None:
         object.__setattr__(self, "options", MappingProxyType(dict(self.options)))
 
+    def tables(self) -> Any:
+        """The grid world's MDP (P and R tables); a TaskError for a simulator task, which has none."""
+        if self.mdp is None:
+            raise TaskError(f"{self.name} is a simulator task: it has no MDP tables for tabular methods")
+        return self.mdp()
+
     def resolve_options(self, options: Mapping[str, Any] | None = None) -> dict[str, Any]:
         """Merge ``options`` over the defaults; an unknown option or wrong type is a TaskError."""
         merged = dict(self.options)

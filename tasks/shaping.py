@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import Any, SupportsFloat
+from typing import Any, SupportsFloat, cast
 
 import gymnasium as gym
 import numpy as np
@@ -27,7 +27,7 @@ def _goal_distance(env: gym.Env, obs: Any) -> float:
 
 def _grid_distance(env: gym.Env, obs: Any) -> float:
     """-(Manhattan distance to the goal cell) of a grid-world state."""
-    mdp = env.unwrapped.mdp
+    mdp = cast(Any, env.unwrapped).mdp  # a TabularEnv
     (r, c), (gr, gc) = mdp.cells[int(obs)], mdp.goal
     return -float(abs(r - gr) + abs(c - gc))
 

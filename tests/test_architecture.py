@@ -39,6 +39,14 @@ def test_no_import_circle_inside_any_package_and_tasks_know_nothing_of_the_appli
         assert not {m for m in graph.find_modules_directly_imported_by(module) if m.startswith("zoo")}, module
 
 
+def test_zoo_uses_only_the_public_task_api() -> None:
+    """zoo imports from ``tasks`` and its public modules, never a ``tasks._private`` one."""
+    graph = _graph()
+    private = {(m, i) for m in graph.modules if m.startswith("zoo")
+               for i in graph.find_modules_directly_imported_by(m) if i.startswith("tasks._")}
+    assert not private, sorted(private)
+
+
 def test_the_top_level_is_a_dozen_names() -> None:
     """A new engineer reads the architecture from the folder tree: a few modules at the top of
     zoo/, the rest in the packages the layers name."""

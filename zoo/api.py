@@ -99,7 +99,7 @@ def load(run: str | Path | None = None, *, pretrained: str | None = None, best: 
     if get_algo(spec.algo).tabular:
         raise ZooError(f"{path} is a tabular {spec.algo} run: it has a table, not a model; use api.evaluate")
     which = layout.BEST_MODEL if best else layout.MODEL
-    env = make_vec_env(tasks.get(spec.task), spec.hyperparams, spec.seed + layout.FRESH_SEED if seed is None else seed,
+    env = make_vec_env(tasks.get(spec.task), spec.deep, spec.seed + layout.FRESH_SEED if seed is None else seed,
                        n_envs=1, training=False, stats=layout.stats_for(spec, which, path))
     try:
         model = load_model(spec, env, which, run=path)

@@ -79,7 +79,7 @@ def _stats(run: Path) -> list[Path]:
 
 def _old_models(spec: layout.RunSpec) -> list[Path]:
     """The SBX model files of the run without their msgpack weights."""
-    if spec.hyperparams.backend != "sbx":
+    if spec.deep.backend != "sbx":
         return []
     files = [spec.path / layout.MODEL, spec.path / layout.BEST_MODEL,
              *sorted((spec.path / "checkpoints").glob("step-*/model.zip"))]
@@ -92,7 +92,7 @@ def _models(spec: layout.RunSpec, todo: list[Path]) -> list[Path]:
         return []
     cls = get_algo(spec.algo).load_class("sbx")
     # an env of the run's task: SBX rebuilds a HER replay buffer around one even to read weights
-    env = make_vec_env(tasks.get(spec.task), spec.hyperparams, spec.seed, n_envs=1, training=False)
+    env = make_vec_env(tasks.get(spec.task), spec.deep, spec.seed, n_envs=1, training=False)
     try:
         for path in todo:
             model = cls.load(str(path), env=env, device="cpu")  # SB3's loader unpickles: the trusted step

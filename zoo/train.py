@@ -185,7 +185,8 @@ def _check_resumable(spec: layout.RunSpec, was_minutes: float | None = None) -> 
     """Refuse, in one line, a resume that would start over or continue a run that is done. A run its
     time limit finished continues only under a longer limit than the one that stopped it."""
     status = layout.read_status(spec.path)
-    now = spec.hyperparams.stop_when.minutes if getattr(spec.hyperparams, "stop_when", None) else None
+    stop = spec.hyperparams.stop_when
+    now = stop.minutes if stop is not None else None
     limited = str(status.get("timed_out") or "").startswith("time limit")
     if status.get("status") == "finished" and limited and now is not None and was_minutes is not None \
             and now > was_minutes:

@@ -90,7 +90,7 @@ def expectation(record: dict[str, Any], config: dict[str, Any]) -> str | None:
     if trained:  # one step count where every seed stopped at the same one
         low, high = trained["min"], trained["max"]
         span = f"{low:,d} of {budget:,d} steps" if low == high else f"{low:,d}-{high:,d} of {budget:,d} steps"
-    limited = sum(steps < budget for steps in trained["per_seed"]) if record.get("time_limit") else 0
+    limited = sum(steps < budget for steps in trained["per_seed"]) if record.get("time_limit") and trained else 0
     at = (f"solved and stopped at {span}" if record.get("stopped_when") else
           f"stopped by a time limit at {span}" if limited == seeds else
           f"at {span} ({limited} of the {seeds} seeds stopped by a time limit)" if limited else

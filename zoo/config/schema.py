@@ -302,7 +302,7 @@ SUITE_KEYS = frozenset({
 })
 MAX_TRAIN_FREQ = 1000  # updates_per_step down to 1/1000 per env step
 CADENCE_TOLERANCE = 0.01  # how far the SB3 cadence may be from updates_per_step, relatively
-_NESTED = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,
+_NESTED: dict[str, type[BaseModel]] = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,
            "normalize": NormalizeKwargs, "shaping": ShapingConfig, "stop_when": StopWhen,
            "randomize": RandomizeConfig}
 
@@ -357,7 +357,7 @@ def _validate_deep(block: dict[str, Any], algo: Algo, where: str) -> Hyperparams
     except ValidationError as exc:
         raise _first_error(exc, where) from None
     if hp.updates_per_step is not None:
-        _check_cadence(hp, algo, where)
+        _check_cadence(hp, hp.updates_per_step, algo, where)
     cls = algo.load_class(hp.backend)  # SBX's PPO has no MultiInputPolicy: the policy check says so
     params = inspect.signature(cls.__init__).parameters
     for key in algo_kwargs(hp):
@@ -381,7 +381,7 @@ def _validate_deep(block: dict[str, Any], algo: Algo, where: str) -> Hyperparams
     return hp
 
 
-def _check_cadence(hp: Hyperparams, algo: Algo, where: str) -> None:
+def _check_cadence(hp: Hyperparams, ups: float, algo: Algo, where: str) -> None:
     if not algo.off_policy:
         raise ZooError(f"{where}: updates_per_step is for off-policy algorithms; {algo.name} updates "
                        f"once per rollout (set n_steps and n_epochs instead)")
@@ -389,9 +389,9 @@ def _check_cadence(hp: Hyperparams, algo: Algo, where: str) -> None:
     if both:
         raise ZooError(f"{where}: set updates_per_step or {' and '.join(both)}, not both "
                        f"(updates_per_step is the same cadence, counted per env step)")
-    train_freq, gradient_steps = cadence(hp.updates_per_step, hp.n_envs)
-    if abs(gradient_steps / (train_freq * hp.n_envs) - hp.updates_per_step) > CADENCE_TOLERANCE * hp.updates_per_step:
-        raise ZooError(f"{where}: updates_per_step {hp.updates_per_step:g} is below "
+    train_freq, gradient_steps = cadence(ups, hp.n_envs)
+    if abs(gradient_steps / (train_freq * hp.n_envs) - ups) > CADENCE_TOLERANCE * ups:
+        raise ZooError(f"{where}: updates_per_step {ups:g} is below "
                        f"1/{MAX_TRAIN_FREQ * hp.n_envs} per env step with n_envs {hp.n_envs}; raise it")
 
 

@@ -82,8 +82,8 @@ def replay_bytes(buffer_size: int, observation: gym.Space, action: gym.Space, op
 def check_buffer(cls: type, kwargs: dict[str, Any], observation: gym.Space, action: gym.Space) -> None:
     """Refuse a replay buffer (``cls``'s default size unless ``kwargs`` give one) larger than the
     memory that is free (SB3 only warns, then fails when the buffer fills)."""
-    size = kwargs.get("buffer_size") or inspect.signature(cls).parameters.get("buffer_size",
-                                                                              inspect.Parameter.empty).default
+    default = inspect.signature(cls).parameters.get("buffer_size")
+    size = kwargs.get("buffer_size") or (default.default if default is not None else inspect.Parameter.empty)
     if not isinstance(size, int | float) or size is inspect.Parameter.empty:
         return
     need, free = replay_bytes(int(size), observation, action, bool(kwargs.get("optimize_memory_usage"))), available()

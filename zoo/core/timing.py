@@ -143,7 +143,7 @@ class MachineShare:
                               zip((time.monotonic(), _machine_busy_s(), _own_busy_s()), self.start, strict=True))
         return round(max(0.0, (machine - own) / wall), 2) if wall > 0 else 0.0
 
-    def summary(self) -> dict[str, float | int | bool | None]:
+    def summary(self) -> dict[str, float | int | bool | str | None]:
         """``core_gflops``: the median core-speed reading, None when the run was too short for one."""
         others, readings = self.others_busy_cpus(), self.core_readings
         core = round(statistics.median_high(readings), 1) if readings else None

@@ -16,7 +16,7 @@ import time
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import torch
@@ -52,6 +52,9 @@ class Exported:
 class Normalizer(nn.Module):
     """VecNormalize's ``normalize_obs`` on one array: (obs - mean) / sqrt(var + eps), clipped."""
 
+    mean: torch.Tensor
+    std: torch.Tensor
+
     def __init__(self, mean: np.ndarray, var: np.ndarray, epsilon: float, clip: float) -> None:
         super().__init__()
         self.register_buffer("mean", torch.as_tensor(mean, dtype=torch.float32))
@@ -66,10 +69,10 @@ def _normalizers(venv: VecNormalize | None, keys: list[str] | None) -> nn.Module
     out = nn.ModuleDict()
     if venv is None or not venv.norm_obs:
         return out
-    if keys is None:
+    if not isinstance(venv.obs_rms, dict):
         out["obs"] = Normalizer(venv.obs_rms.mean, venv.obs_rms.var, venv.epsilon, venv.clip_obs)
     else:
-        for key in venv.norm_obs_keys:
+        for key in venv.norm_obs_keys or []:
             rms = venv.obs_rms[key]
             out[key] = Normalizer(rms.mean, rms.var, venv.epsilon, venv.clip_obs)
     return out
@@ -80,7 +83,8 @@ def _sbx_actor(model: BaseAlgorithm, activation: str) -> nn.Module:
     if type(model.policy.actor).__name__ != "SquashedGaussianActor":
         raise ZooError(f"zoo export handles SBX's SAC and TQC actors; this run's is "
                        f"{type(model.policy.actor).__name__}: train it with backend: sb3 to export it")
-    params = model.policy.actor_state.params["params"]
+    policy: Any = model.policy  # SBX's flax policy
+    params = policy.actor_state.params["params"]
     dense = sorted((k for k in params if k.startswith("Dense_")), key=lambda k: int(k.split("_")[1]))
     layers: list[nn.Module] = [nn.Flatten()]
     for i, name in enumerate(dense[:-1]):  # the last is the log-std head, unused when deterministic
@@ -89,12 +93,16 @@ def _sbx_actor(model: BaseAlgorithm, activation: str) -> nn.Module:
         linear.weight.data = torch.as_tensor(kernel.T.copy(), dtype=torch.float32)
         linear.bias.data = torch.as_tensor(bias, dtype=torch.float32)
         layers.append(linear)
-        layers.append(torch_activation(activation)() if i < len(dense) - 2 else nn.Tanh())
+        layers.append(cast(type[nn.Module], torch_activation(activation))() if i < len(dense) - 2 else nn.Tanh())
     return nn.Sequential(*layers)
 
 
 class Deployed(nn.Module):
     """Raw env observation -> the action the run's policy takes deterministically."""
+
+    low: torch.Tensor
+    high: torch.Tensor
+    policy: Any  # SB3's policy (its _predict), or the torch rebuild of an SBX actor
 
     def __init__(self, model: BaseAlgorithm, venv: VecNormalize | None, env_space: spaces.Space,
                  activation: str) -> None:
@@ -104,12 +112,12 @@ class Deployed(nn.Module):
         self.jax = weights.is_jax(model)
         self.policy = _sbx_actor(model, activation) if self.jax else model.policy
         seen = model.observation_space  # what the policy was built on (channel-first after VecTransposeImage)
-        self.transpose = (not isinstance(seen, spaces.Dict) and len(seen.shape) == 3
+        self.transpose = (not isinstance(seen, spaces.Dict) and len(seen.shape or ()) == 3
                           and seen.shape != env_space.shape)
         space = model.action_space
         self.discrete = isinstance(space, spaces.Discrete)
         self.squash = bool(self.jax or getattr(model.policy, "squash_output", False))
-        if not self.discrete:
+        if isinstance(space, spaces.Box):
             self.register_buffer("low", torch.as_tensor(space.low, dtype=torch.float32))
             self.register_buffer("high", torch.as_tensor(space.high, dtype=torch.float32))
 
@@ -133,12 +141,14 @@ class Deployed(nn.Module):
         return torch.maximum(torch.minimum(action, self.high), self.low)
 
 
-def _observations(model: BaseAlgorithm, env: VecEnv, steps: int) -> tuple[list[Any], np.ndarray]:
+def _observations(model: BaseAlgorithm, env: VecEnv, steps: int) -> tuple[list[Any], np.ndarray, np.ndarray | None]:
     """Raw observations of real rollouts (the policy acting, with its own exploration noise so the
     states are varied) and the deterministic actions SB3's ``predict`` gives for each."""
-    raw, actions, margins = [], [], []
+    raw: list[Any] = []
+    actions: list[np.ndarray] = []
+    margins: list[np.ndarray] = []
     discrete = isinstance(model.action_space, spaces.Discrete)
-    obs = env.reset()
+    obs: Any = env.reset()
     for _ in range(steps):
         original = env.get_original_obs() if isinstance(env, VecNormalize) else obs
         raw.append(original)
@@ -154,15 +164,16 @@ def _margin(model: BaseAlgorithm, obs: Any) -> np.ndarray:
     """How far a discrete policy's best action scores above its runner-up (Q-values, quantile means
     or logits), per observation: where the two tie to float precision, the ONNX runtime's arithmetic
     may pick the other one, and that is no disagreement. Unknown policies: infinite (exact match)."""
+    policy: Any = model.policy  # DQN's, QR-DQN's or an actor-critic's: the heads are looked up
     try:
         with torch.no_grad():
-            tensor, _ = model.policy.obs_to_tensor(obs)
-            if hasattr(model.policy, "q_net"):
-                scores = model.policy.q_net(tensor)
-            elif hasattr(model.policy, "quantile_net"):
-                scores = model.policy.quantile_net(tensor).mean(dim=1)
+            tensor, _ = policy.obs_to_tensor(obs)
+            if hasattr(policy, "q_net"):
+                scores = policy.q_net(tensor)
+            elif hasattr(policy, "quantile_net"):
+                scores = policy.quantile_net(tensor).mean(dim=1)
             else:
-                scores = model.policy.get_distribution(tensor).distribution.logits
+                scores = policy.get_distribution(tensor).distribution.logits
             top = torch.topk(scores, 2, dim=-1).values
             return (top[..., 0] - top[..., 1]).cpu().numpy().reshape(-1)
     except Exception:  # SBX (JAX) or a policy without these heads
@@ -186,13 +197,13 @@ def export(run: Path, out: Path | None = None, best: bool = False, steps: int = 
         raise ZooError(f"--out {out}: an ONNX file must end in .onnx")
     if not out.parent.is_dir():
         raise ZooError(f"--out {out}: folder {out.parent} does not exist")
-    task = tasks.get(spec.task)
+    task, hp = tasks.get(spec.task), spec.deep
     torch.distributions.Distribution.set_default_validate_args(False)
-    env = make_vec_env(task, spec.hyperparams, spec.seed + layout.FRESH_SEED, n_envs=1, training=False,
+    env = make_vec_env(task, hp, spec.seed + layout.FRESH_SEED, n_envs=1, training=False,
                        stats=layout.stats_for(spec, which))
     try:
         model = load_model(spec, env, which, device="cpu")
-        activation = spec.hyperparams.policy_kwargs.activation_fn or ("relu" if weights.is_jax(model) else "")
+        activation = hp.policy_kwargs.activation_fn or ("relu" if weights.is_jax(model) else "")
         venv = env if isinstance(env, VecNormalize) else None
         module = Deployed(model, venv, env.observation_space, activation).train(False)  # inference mode
         raw, expected, margins = _observations(model, env, steps)
@@ -226,6 +237,7 @@ def _check_parity(got: np.ndarray, expected: np.ndarray, space: spaces.Space, ou
             raise ZooError(f"{out}: the ONNX policy chose another action than the run's on {wrong} of "
                            f"{len(expected)} observations; not written")
         return 0.0
+    assert isinstance(space, spaces.Box)  # the suite's algorithms act in Discrete or Box spaces
     scale = np.maximum(space.high - space.low, 1e-8)
     diff = float(np.max(np.abs(got - expected.reshape(got.shape)) / scale))
     if diff > TOLERANCE:
@@ -236,19 +248,20 @@ def _check_parity(got: np.ndarray, expected: np.ndarray, space: spaces.Space, ou
 
 def _meta(spec: layout.RunSpec, which: str, model: BaseAlgorithm, feeds: dict[str, np.ndarray],
           names: list[str], max_diff: float, n: int) -> dict[str, Any]:
-    space = model.action_space
+    space, hp = model.action_space, spec.deep
     action: dict[str, Any] = ({"type": "discrete", "n": int(space.n), "dtype": "int64"}
                               if isinstance(space, spaces.Discrete) else
                               {"type": "box", "shape": list(space.shape), "dtype": "float32",
-                               "low": space.low.tolist(), "high": space.high.tolist()})
-    return {"task": spec.task, "env_kwargs": dict(spec.hyperparams.env_kwargs),
-            "frame_stack": tasks.get(spec.task).frame_stack, "algo": spec.algo, "backend": spec.hyperparams.backend,
+                               "low": space.low.tolist(), "high": space.high.tolist()}
+                              if isinstance(space, spaces.Box) else {"type": type(space).__name__})
+    return {"task": spec.task, "env_kwargs": dict(hp.env_kwargs),
+            "frame_stack": tasks.get(spec.task).frame_stack, "algo": spec.algo, "backend": hp.backend,
             "run": str(spec.path), "model": which, "step": int(model.num_timesteps),
             "inputs": [{"name": n, "shape": ["batch", *feeds[n].shape[1:]], "dtype": str(feeds[n].dtype)}
                        for n in names],
             "output": {"name": "action", **action},
             "folded_in": [part for part in (
-                "observation normalisation and clipping" if spec.hyperparams.normalize else None,
+                "observation normalisation and clipping" if hp.normalize else None,
                 "image transpose and scaling" if feeds[names[0]].dtype == np.uint8 else None,
                 "deterministic policy", "the greedy action" if isinstance(space, spaces.Discrete) else
                 "action squashing, rescaling or clipping to the bounds") if part],

@@ -157,7 +157,7 @@ def resolve_run(run: Path | None, pretrained: str | None) -> Path:
     """The run folder a command works on: ``run``, or the working copy of the ``--pretrained`` policy."""
     if (run is None) == (pretrained is None):
         raise ZooError("give a run folder or --pretrained TASK[/ALGO] (see zoo policies), not both")
-    return run if run is not None else working_copy(find(pretrained))
+    return run if run is not None else working_copy(find(str(pretrained)))
 
 
 def noise(manifest: dict[str, Any], episodes: int) -> dict[str, float]:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -147,10 +148,11 @@ def _trained_text(trained: RandomizeConfig) -> str:
 def robustness(spec: layout.RunSpec, varies: list[Vary], points: int, episodes: int,
                onnx: Path | None = None) -> Sweep:
     """Sweep one run, as ``check_comparable`` gave it back."""
-    run, hp = spec.path, spec.hyperparams
+    run, hp = spec.path, spec.deep
     task = tasks.get(spec.task)
     trained = hp.randomize
-    policy, stats = None, None
+    policy: Any = None  # an OnnxPolicy, or the run's model once loaded
+    stats = None
     if onnx is not None:
         from zoo.deploy.runtime import OnnxPolicy
 
@@ -168,7 +170,7 @@ def robustness(spec: layout.RunSpec, varies: list[Vary], points: int, episodes: 
         try:
             if policy is None:
                 policy = load_model(spec, env)
-            return evaluate(policy, env, episodes)  # type: ignore[arg-type]
+            return evaluate(policy, env, episodes)  # an OnnxPolicy has predict() as SB3 models do
         finally:
             env.close()
 
@@ -185,7 +187,8 @@ def robustness(spec: layout.RunSpec, varies: list[Vary], points: int, episodes: 
         own = getattr(trained, vary.name) if trained is not None else None
         match = vary.match or (own.match if own is not None else "*")
         for factor in np.linspace(vary.low, vary.high, points).round(4):  # 1.0000000000000002 is not 1
-            result = play(RandomizeConfig(**{vary.name: FactorConfig(range=(float(factor),) * 2, match=match)}))
+            result = play(RandomizeConfig.model_validate({vary.name: FactorConfig(range=(float(factor),) * 2,
+                                                                                  match=match)}))
             rows.append(row(vary.name, factor, match, result))
             print(f"{vary.name} x{factor:.3g}: {result.line()}", flush=True)
     out = run / CSV

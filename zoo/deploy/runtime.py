@@ -45,7 +45,7 @@ def evaluate_onnx(run: Path, path: Path, episodes: int, seed: int | None = None)
         raise ZooError(f"--onnx {path} does not exist; make it with: zoo export {run}")
     spec = layout.load_run(run)
     policy = OnnxPolicy(path)
-    raw = spec.hyperparams.model_copy(update={"normalize": False})
+    raw = spec.deep.model_copy(update={"normalize": False})
     fresh = seed if seed is not None else spec.seed + layout.FRESH_SEED
     env = make_vec_env(tasks.get(spec.task), raw, fresh, n_envs=1, training=False)
     try:

@@ -14,7 +14,7 @@ import random
 import re
 import shutil
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import torch
@@ -46,8 +46,8 @@ def save_buffer(buffer: Any, path: Path) -> None:
     """The filled part of a replay buffer as plain arrays (``.npz``, no pickle): a buffer of 1M
     transitions holding 2k costs kilobytes, not the full preallocated size."""
     filled = buffer.buffer_size if buffer.full else buffer.pos
-    arrays = {name: (a[:filled] if a.shape[:1] == (buffer.buffer_size,) else a)
-              for name, a in _arrays(buffer).items()}
+    arrays: dict[str, Any] = {name: (a[:filled] if a.shape[:1] == (buffer.buffer_size,) else a)
+                              for name, a in _arrays(buffer).items()}
     meta = np.array(json.dumps({"pos": int(buffer.pos), "full": bool(buffer.full), "filled": int(filled)}))
     with path.open("wb") as fh:
         np.savez(fh, __meta__=meta, **arrays)
@@ -67,7 +67,7 @@ def load_buffer(buffer: Any, path: Path) -> None:
 
 def rng_state() -> dict[str, Any]:
     """Python, NumPy and torch RNG states as JSON data (no pickle)."""
-    kind, keys, pos, has_gauss, cached = np.random.get_state()
+    kind, keys, pos, has_gauss, cached = cast(tuple[str, np.ndarray, int, int, float], np.random.get_state())
     return {"python": [random.getstate()[0], list(random.getstate()[1]), random.getstate()[2]],
             "numpy": [kind, keys.tolist(), int(pos), int(has_gauss), float(cached)],
             "torch": torch.get_rng_state().tolist()}
@@ -144,7 +144,7 @@ def save_model(model: BaseAlgorithm, run: Path, name: str = layout.MODEL) -> Non
         stats = stack.enter_context(atomic_path(layout.stats_file(run, name))) if venv is not None else None
         tmp = stack.enter_context(atomic_path(run / name))
         weights.save_model(model, tmp)
-        if stats is not None:
+        if stats is not None and venv is not None:
             weights.save_stats(venv, stats, step=model.num_timesteps)
     # the ExitStack renames the model first, then its statistics
 

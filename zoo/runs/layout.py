@@ -109,6 +109,13 @@ class RunSpec:
     seed: int
     hyperparams: Hyperparams | TabularHyperparams
 
+    @property
+    def deep(self) -> Hyperparams:
+        """The settings of a deep-RL run (commands check for a tabular one first, with their own message)."""
+        if not isinstance(self.hyperparams, Hyperparams):
+            raise ZooError(f"{self.path} is a tabular run ({self.algo}): it has no model, network or env settings")
+        return self.hyperparams
+
 
 def new_run_dir(runs_dir: Path, task: str, algo: str, seed: int) -> Path:
     """Create a fresh, uniquely named run folder."""
@@ -138,7 +145,7 @@ def stats_for(spec: RunSpec, which: str = MODEL, run: Path | None = None) -> Pat
     """The statistics ``which`` acts with, or None for a run that does not normalise; a missing
     file is a ZooError, and a pickle from before safe loading names the command that converts it
     (for ``run``, where ``spec.path`` is one of its checkpoints)."""
-    if not spec.hyperparams.normalize:
+    if isinstance(spec.hyperparams, TabularHyperparams) or not spec.hyperparams.normalize:
         return None
     path = stats_file(spec.path, which)
     if path.is_file():

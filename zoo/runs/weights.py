@@ -151,7 +151,7 @@ def _restore_jax(model: BaseAlgorithm, blob: bytes) -> None:
 def save_stats(venv: VecNormalize, path: Path, step: int | None = None) -> None:
     """VecNormalize's running statistics and settings as ``.npz`` arrays plus JSON, no pickle;
     ``step``: that of the model saved with them (``check_pair``)."""
-    arrays: dict[str, np.ndarray] = {}
+    arrays: dict[str, Any] = {}  # Any: numpy's stubs would match a dict of arrays to savez's allow_pickle
     obs = venv.obs_rms if isinstance(venv.obs_rms, dict) else {"": venv.obs_rms}
     for key, rms in obs.items():
         for field in ("mean", "var", "count"):
@@ -185,7 +185,7 @@ def load_stats(path: Path, venv: VecEnv, run: Path | str) -> VecNormalize:
         return r
 
     keys = settings["obs_keys"]
-    out.obs_rms = {k: rms(f"obs/{k}") for k in keys} if keys is not None else rms("obs/")
+    out.obs_rms = {k: rms(f"obs/{k}") for k in keys} if keys is not None else rms("obs/")  # type: ignore[assignment]  # SB3 types it as the dict case alone
     out.ret_rms = rms("ret")
     return out
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import contextlib
 import warnings
 from pathlib import Path
+from typing import Any
 
 import optuna
 from optuna.trial import TrialState
@@ -64,7 +65,7 @@ def write_plots(study: optuna.Study, folder: Path) -> list[Path]:
                 ax = plot()
             except (ValueError, RuntimeError, ZeroDivisionError):
                 continue  # e.g. importances when every complete trial has the same value
-        fig = (ax.flat[0] if hasattr(ax, "flat") else ax).figure
+        fig: Any = (ax.flat[0] if hasattr(ax, "flat") else ax).figure  # a matplotlib Figure
         fig.set_size_inches(10, 6)
         written.append(figures.save_png(fig, folder / f"{key}.png", bbox_inches="tight"))
     return written

@@ -9,7 +9,7 @@ Optuna itself records, and a test samples every space and validates each result 
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from typing import Any, cast
 
 import optuna
 from optuna.distributions import BaseDistribution, CategoricalDistribution
@@ -194,7 +194,7 @@ def check_fixed(fixed: dict[str, Any], space: Callable[..., Overrides], goal: bo
         if isinstance(dist, CategoricalDistribution):
             ok = value in dist.choices
         else:
-            ok = isinstance(value, int | float) and not isinstance(value, bool) and dist.low <= value <= dist.high
+            ok = isinstance(value, int | float) and not isinstance(value, bool) and cast(Any, dist).low <= value <= cast(Any, dist).high
         if not ok:
             raise ZooError(f"{flag} {name}={value!r}: outside what the search samples ({dist}); "
                            f"zoo tune --describe {algo} lists the ranges")

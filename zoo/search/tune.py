@@ -24,6 +24,7 @@ from optuna.trial import TrialState
 import tasks
 from zoo.config import loading
 from zoo.config.algos import get_algo
+from zoo.config.schema import Hyperparams
 from zoo.core.errors import Diverged, ZooError
 from zoo.core.results import EvalResult
 from zoo.runs import layout
@@ -115,7 +116,8 @@ def objective(spec: TuneSpec, runs_dir: Path, heartbeats: bool = False,
     block = block or loading.block(spec.task, spec.algo)
     space = spaces.space_for(block.algo)
     goal = tasks.get(spec.task).goal_conditioned
-    n_envs = block.resolve().hyperparams.n_envs
+    resolved = block.resolve().hyperparams
+    n_envs = resolved.n_envs if isinstance(resolved, Hyperparams) else 1  # a tabular search has no envs
 
     def run(trial: optuna.Trial) -> float | tuple[float, float]:
         if _surplus(trial, spec.trials, heartbeats):
@@ -227,8 +229,8 @@ def open_study(spec: TuneSpec, runs_dir: Path, name: str, storage_url: str | Non
     if resume and name not in names:
         raise ZooError(f"no study {name!r} to resume in {masked(storage_url) if storage_url else folder}; "
                        f"existing studies: {', '.join(names) or 'none'}")
-    directions = ["maximize", "minimize"] if spec.multi_objective else ["maximize"]
-    sampler = optuna.samplers.TPESampler(n_startup_trials=5, multivariate=True, seed=seed)
+    directions: list[Literal["maximize", "minimize"]] = ["maximize", "minimize"] if spec.multi_objective else ["maximize"]
+    sampler: optuna.samplers.BaseSampler = optuna.samplers.TPESampler(n_startup_trials=5, multivariate=True, seed=seed)
     if spec.fixed:
         with warnings.catch_warnings():  # experimental since Optuna 2.4, and unchanged since
             warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)

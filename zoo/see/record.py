@@ -15,17 +15,17 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
 import tasks
-from tasks._gym import fast_offscreen
+from tasks import fast_offscreen
 from zoo.core.atomic import atomic_path
 from zoo.core.errors import ZooError
-from zoo.learners.sb3.envs import make_vec_env
+from zoo.learners.sb3.envs import first_env, make_vec_env
 from zoo.learners.sb3.evaluate import load_for_rollout
 from zoo.runs import layout
 from zoo.see.scene import log_poses, log_static, mujoco_handles
@@ -37,7 +37,7 @@ JPEG_QUALITY = 80
 
 def blueprint(has_scene: bool, pixels: bool) -> rrb.Blueprint:
     """Camera and 3D scene (or the agent's frames) on the left, reward and action plots right."""
-    left = [rrb.Spatial2DView(origin="camera", name="camera")]
+    left: list[rrb.View] = [rrb.Spatial2DView(origin="camera", name="camera")]
     if has_scene:
         left.append(rrb.Spatial3DView(origin="scene", name="3D scene"))
     if pixels:
@@ -83,7 +83,7 @@ def record_episodes(model, task_name: str, hp, path: Path, episodes: int, seed: 
     task = tasks.get(task_name)
     env = make_vec_env(task, hp, seed, n_envs=1, training=False, randomize=True, render_mode="rgb_array",
                        stats=stats if hp.normalize else None, render_size=size)
-    inner = env.unwrapped.envs[0] if hasattr(env, "unwrapped") else env.envs[0]
+    inner = first_env(env)
     handles = mujoco_handles(inner)
     pixels = bool(task.frame_stack)
     rec = rr.RecordingStream(APP_ID, recording_id=f"{task_name}-{time.time_ns()}")
@@ -95,7 +95,7 @@ def record_episodes(model, task_name: str, hp, path: Path, episodes: int, seed: 
         rec.log("task", rr.TextDocument(f"{task_name} ({task.env_id}), {episodes} episode(s)"), static=True)
         if handles is not None:
             log_static(rec, handles[0])
-        obs = env.reset()
+        obs: Any = env.reset()
         first_frame = True
         for episode in range(episodes):
             done, ep_return = False, 0.0
@@ -129,7 +129,7 @@ def record_episodes(model, task_name: str, hp, path: Path, episodes: int, seed: 
                     rec.log(f"randomize/{key}", rr.Scalars(float(value)))
                 for key, value in info.items():
                     if key.startswith("reward_") and key != "reward_true" and np.isscalar(value):
-                        rec.log(f"reward/{key.removeprefix('reward_')}", rr.Scalars(float(value)))
+                        rec.log(f"reward/{key.removeprefix('reward_')}", rr.Scalars(float(cast(float, value))))
                 ep_return += true
                 if done:
                     returns.append(float(info["episode"]["r"]))

@@ -38,8 +38,9 @@ def _name(model: Any, body: int) -> str:
     return "".join(c if c.isalnum() or c in "_-" else "_" for c in name)
 
 
-def _xyzw(wxyz: np.ndarray) -> list[float]:
-    return [float(wxyz[1]), float(wxyz[2]), float(wxyz[3]), float(wxyz[0])]
+def _xyzw(wxyz: np.ndarray) -> rr.Quaternion:
+    """MuJoCo's w-first quaternion as Rerun's (x, y, z, w)."""
+    return rr.Quaternion(xyzw=[float(wxyz[1]), float(wxyz[2]), float(wxyz[3]), float(wxyz[0])])
 
 
 _DEFAULT_RGBA = (0.5, 0.5, 0.5, 1.0)

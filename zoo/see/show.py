@@ -48,11 +48,11 @@ def _grid(ax, task: str, Q: np.ndarray) -> None:
     import tasks
     from zoo.learners.tabular.methods import greedy
 
-    mdp = tasks.get(task).mdp()
+    mdp = tasks.get(task).tables()
     rows, cols = mdp.shape
     values = np.full((rows, cols), np.nan)
     pi = greedy(Q)
-    first = {}
+    first: dict[tuple[int, int], int] = {}
     for s, cell in enumerate(mdp.cells):  # the start's view: no bonus cell visited yet
         first.setdefault(cell, s)
     for (r, c), s in first.items():

@@ -12,17 +12,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import imageio
 import numpy as np
 from tqdm import tqdm
 
 import tasks
-from tasks._gym import fast_offscreen
+from tasks import fast_offscreen
 from tasks.extras import need
 from zoo.core.atomic import atomic_path
 from zoo.core.errors import ZooError
-from zoo.learners.sb3.envs import make_vec_env
+from zoo.learners.sb3.envs import first_env, make_vec_env
 from zoo.learners.sb3.evaluate import load_for_rollout
 from zoo.runs import layout
 
@@ -60,15 +61,15 @@ def video(run: Path, out: Path | None, episodes: int, size: tuple[int, int] = DE
     stats = layout.stats_for(spec)
     model = load_for_rollout(spec, run / layout.MODEL, stats)
     fresh = seed if seed is not None else spec.seed + layout.FRESH_SEED
-    env = make_vec_env(task, spec.hyperparams, fresh, n_envs=1, training=False, render_mode="rgb_array",
-                       stats=stats if spec.hyperparams.normalize else None, render_size=size)
-    inner = env.envs[0]
+    env = make_vec_env(task, spec.deep, fresh, n_envs=1, training=False, render_mode="rgb_array",
+                       stats=stats if spec.deep.normalize else None, render_size=size)
+    inner = first_env(env)
     fps = int(round(inner.metadata.get("render_fps") or 30)) // max(1, _frame_skip(inner))
     returns: list[float] = []
     successes: list[float] = []
     frames = 0
     try:
-        obs = env.reset()
+        obs: Any = env.reset()
         with atomic_path(out) as tmp:
             writer = _writer(tmp, out.suffix.lower(), max(fps, 1))
             with writer, tqdm(total=episodes, unit="episode", disable=quiet, desc=f"{spec.task}") as bar:
@@ -98,7 +99,8 @@ class _Gif:
     gallery clips of a few episodes: a GIF holds every frame uncompressed in memory meanwhile)."""
 
     def __init__(self, path: Path, fps: int) -> None:
-        self.path, self.fps, self.frames = path, fps, []
+        self.path, self.fps = path, fps
+        self.frames: list[np.ndarray] = []
 
     def append_data(self, frame: np.ndarray) -> None:
         self.frames.append(frame)

@@ -11,10 +11,12 @@ import time
 from collections import defaultdict, deque
 from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import Any, cast
 
 import numpy as np
 import torch
 from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.logger import KVWriter
 from stable_baselines3.common.vec_env import VecEnv, sync_envs_normalization
 from tqdm import tqdm
 
@@ -92,7 +94,7 @@ class TrainingEpisodes(BaseCallback):
         for sums, done, info in zip(self.sums, self.locals["dones"], self.locals["infos"]):
             for key, value in info.items():
                 if key.startswith("reward_") and np.isscalar(value):
-                    sums[key.removeprefix("reward_")] += float(value)
+                    sums[key.removeprefix("reward_")] += float(cast(float, value))
             if not done:
                 continue
             for term, total in sums.items():
@@ -134,7 +136,7 @@ class Evaluation(BaseCallback):
         self.every = every
         self.episodes = episodes
         self.progress = progress
-        self.rows: list[dict[str, float]] = []
+        self.rows: list[dict[str, Any]] = []  # evaluations.csv: numbers, "" where a column has none
         self.best: tuple[float, float] | None = None
         self.latest: EvalResult | None = None
         self.last_eval = 0
@@ -242,7 +244,8 @@ class Checkpoint(BaseCallback):
 
 
 class TensorBoardClock(BaseCallback):
-    """Times SB3's TensorBoard writes (its logger's dumps) into ``phases`` as ``tensorboard``."""
+    """Times SB3's TensorBoard writes (its logger's dumps) into ``phases`` as ``tensorboard``: the
+    model's logger gets the writer wrapped (``_TimedWriter``), nothing is patched."""
 
     def __init__(self, phases: Phases) -> None:
         super().__init__()
@@ -251,18 +254,26 @@ class TensorBoardClock(BaseCallback):
     def _on_training_start(self) -> None:
         from stable_baselines3.common.logger import TensorBoardOutputFormat
 
-        for fmt in self.model.logger.output_formats:
-            if isinstance(fmt, TensorBoardOutputFormat) and not hasattr(fmt, "_zoo_timed"):
-                write, fmt._zoo_timed = fmt.write, True
-
-                def timed(*args, _write=write, **kwargs) -> None:
-                    with self.phases("tensorboard"):
-                        _write(*args, **kwargs)
-
-                fmt.write = timed
+        formats = self.model.logger.output_formats
+        formats[:] = [_TimedWriter(fmt, self.phases) if isinstance(fmt, TensorBoardOutputFormat) else fmt
+                      for fmt in formats]
 
     def _on_step(self) -> bool:
         return True
+
+
+class _TimedWriter(KVWriter):
+    """A logger output format whose writes count into ``phases`` as ``tensorboard``."""
+
+    def __init__(self, inner: KVWriter, phases: Phases) -> None:
+        self.inner, self.phases = inner, phases
+
+    def write(self, key_values: dict[str, Any], key_excluded: dict[str, tuple[str, ...]], step: int = 0) -> None:
+        with self.phases("tensorboard"):
+            self.inner.write(key_values, key_excluded, step)
+
+    def close(self) -> None:
+        self.inner.close()
 
 
 class StopOnSignal(BaseCallback):
@@ -277,7 +288,7 @@ class StopOnSignal(BaseCallback):
     def __init__(self) -> None:
         super().__init__()
         self.requested = False
-        self.previous: dict[int, object] = {}
+        self.previous: dict[int, Any] = {}  # signal handlers, as signal.signal returned them
 
     def __enter__(self) -> StopOnSignal:
         self.previous = {sig: signal.signal(sig, self._ask) for sig in self.SIGNALS}

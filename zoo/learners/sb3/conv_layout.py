@@ -30,6 +30,6 @@ def channels_last(model: Any) -> int:
         return 0  # measured on the CPU only; CUDA's choice depends on dtype and cuDNN
     convs = [m for m in model.policy.modules() if isinstance(m, torch.nn.Conv2d)]
     for conv in convs:
-        conv.to(memory_format=torch.channels_last)
+        conv.to(memory_format=torch.channels_last)  # type: ignore[call-overload]  # nn.Module.to takes it; its stubs omit it
         conv.register_forward_pre_hook(_to_channels_last)
     return len(convs)

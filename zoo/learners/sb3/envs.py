@@ -16,8 +16,7 @@ from stable_baselines3.common.vec_env import (
     VecNormalize,
 )
 
-from tasks import Task
-from tasks._gym import TrueReward
+from tasks import Task, TrueReward
 from tasks.randomize import Randomized
 from tasks.shaping import Shaped
 from zoo.config.schema import Hyperparams, NormalizeKwargs
@@ -97,3 +96,12 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
                             clip_reward=norm.clip_reward, gamma=gamma)
     return venv
 
+
+
+def first_env(venv: VecEnv) -> gym.Env:
+    """The first env of a vectorised env built in this process (``vec_env: dummy``), under any wrapper:
+    what a recording or a video renders and reads the simulator of."""
+    base = venv.unwrapped
+    if not isinstance(base, DummyVecEnv):
+        raise TypeError(f"{type(base).__name__} keeps its envs in other processes")
+    return base.envs[0]

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import warnings
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.evaluation import evaluate_policy
@@ -33,8 +33,9 @@ def evaluate(model: BaseAlgorithm, env: VecEnv, episodes: int, deterministic: bo
             if "goal_kind" in info:
                 kinds.append(info["goal_kind"])
 
-    returns, lengths = evaluate_policy(model, env, n_eval_episodes=episodes, deterministic=deterministic,
-                                       return_episode_rewards=True, callback=on_step, warn=False)
+    returns, lengths = cast(tuple[list[float], list[int]],  # what return_episode_rewards gives
+                            evaluate_policy(model, env, n_eval_episodes=episodes, deterministic=deterministic,
+                                            return_episode_rewards=True, callback=on_step, warn=False))
     return EvalResult(tuple(map(float, returns)), tuple(map(int, lengths)), tuple(successes),
                       tuple(kinds) if len(kinds) == len(successes) else ())
 
@@ -51,7 +52,7 @@ def load_model(spec: layout.RunSpec, env: VecEnv, which: str = layout.MODEL, dev
     with warnings.catch_warnings():  # PPO's mini-batch advice concerns training envs, not this one
         warnings.simplefilter("ignore", UserWarning)
         # no seed: SB3 would reseed ``env`` with it, replacing the fresh episodes the caller chose
-        model = build_model(algo, spec.hyperparams, env, None, device)
+        model = build_model(algo, spec.deep, env, None, device)
     put_weights(model, spec, which, run)
     return model
 
@@ -72,7 +73,7 @@ def put_weights(model: BaseAlgorithm, spec: layout.RunSpec, which: str = layout.
 def load_for_rollout(spec: layout.RunSpec, which: Path, stats: Path | None) -> BaseAlgorithm:
     """The model file ``which`` of the run (its ``model.zip`` or a snapshot), built against a throw-away
     evaluation env of the task with the statistics ``stats``, for code that steps envs of its own."""
-    probe = make_vec_env(tasks.get(spec.task), spec.hyperparams, spec.seed, n_envs=1, training=False,
+    probe = make_vec_env(tasks.get(spec.task), spec.deep, spec.seed, n_envs=1, training=False,
                          stats=stats)
     try:
         return load_model(spec, env=probe, which=str(which.relative_to(spec.path)))

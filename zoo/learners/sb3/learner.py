@@ -198,7 +198,7 @@ def prepare(task: Task, algo: Algo, hp: Hyperparams, seed: int, init: layout.Run
 def resume(spec: layout.RunSpec) -> Iterator[Job]:
     """From the run's newest complete checkpoint; from the start only when the run has nothing to lose
     (it stopped before its first checkpoint and its first evaluation), else refused in one line."""
-    task, algo, hp = tasks.get(spec.task), get_algo(spec.algo), spec.hyperparams
+    task, algo, hp = tasks.get(spec.task), get_algo(spec.algo), spec.deep
     layout.clean_temporaries(spec.path)
     ckpt = checkpoint.latest(spec.path)
     if ckpt is None and checkpoint.progress(spec.path):
@@ -207,18 +207,18 @@ def resume(spec: layout.RunSpec) -> Iterator[Job]:
     stats = layout.stats_for(saved, run=spec.path) if saved is not None else None
     step = checkpoint.step_of(ckpt) if ckpt is not None else 0
     with _envs(task, algo, hp, spec.seed, step, stats) as (env, eval_env, device):
-        if ckpt is None:
+        if saved is None:
             yield Job(algo, hp, build_model(algo, hp, env, spec.seed, device), eval_env, device)
             return
         model = load_model(saved, env=env, device=device, run=spec.path)
-        yield Job(algo, hp, model, eval_env, device, checkpoint.restore(ckpt, model))
+        yield Job(algo, hp, model, eval_env, device, checkpoint.restore(saved.path, model))
 
 
 def load(spec: layout.RunSpec, which: str = layout.MODEL, env: VecEnv | None = None) -> BaseAlgorithm:
     """The run's model; without ``env``, around an evaluation env built from its folder."""
     if env is not None:
         return load_model(spec, env=env, which=which)
-    env = make_vec_env(tasks.get(spec.task), spec.hyperparams, seed=spec.seed, n_envs=1, training=False,
+    env = make_vec_env(tasks.get(spec.task), spec.deep, seed=spec.seed, n_envs=1, training=False,
                        stats=layout.stats_for(spec, which))
     try:
         return load_model(spec, env=env, which=which)
@@ -231,7 +231,7 @@ def evaluate(spec: layout.RunSpec, episodes: int, which: str, seed: int, determi
     that belong to ``which``) and evaluate its saved model on fresh episodes, taking the policy's
     most likely action or, without ``deterministic``, sampling it."""
     stats = layout.stats_for(spec, which)
-    env = make_vec_env(tasks.get(spec.task), spec.hyperparams, seed=seed, n_envs=1, training=False,
+    env = make_vec_env(tasks.get(spec.task), spec.deep, seed=seed, n_envs=1, training=False,
                        stats=stats)
     try:
         # HER models need the env at load time (the buffer is rebuilt around it)

@@ -69,7 +69,7 @@ def resolve_kwargs(hp: Hyperparams, env: VecEnv) -> dict[str, Any]:
     if policy_kwargs:
         kwargs["policy_kwargs"] = policy_kwargs
     if hp.noise_type is not None:
-        n = env.action_space.shape[-1]
+        n = (env.action_space.shape or (1,))[-1]
         noise = NormalActionNoise if hp.noise_type == "normal" else OrnsteinUhlenbeckActionNoise
         kwargs["action_noise"] = noise(mean=np.zeros(n), sigma=hp.noise_std * np.ones(n))
     return kwargs

@@ -63,6 +63,7 @@ def eager(model: Any) -> None:
         if not name.endswith("optimizer"):
             continue
         opt = recursive_getattr(model, name)  # the dotted names SB3's own save resolves the same way
-        cls = None if opt.defaults.get("differentiable") else eager_class(type(opt))
+        kind: type = type(opt)
+        cls = None if opt.defaults.get("differentiable") else eager_class(kind)
         if cls is not None:  # a differentiable optimiser's wrapper keeps grads on: left as torch made it
             opt.__class__ = cls

@@ -12,8 +12,7 @@ from collections.abc import Iterator
 import numpy as np
 
 import tasks
-from tasks import Task
-from tasks._gym import TrueReward
+from tasks import Task, TrueReward
 from tasks.shaping import Shaped, shaped_rewards
 from zoo.config.algos import Algo, get_algo
 from zoo.config.schema import TabularHyperparams
@@ -47,7 +46,7 @@ def evaluate_table(task: Task, Q: np.ndarray, episodes: int, seed: int, algo: Al
     (``optimal_policy``; on the chain, "stay" and "go" are worth the same at gamma 1). A learner's
     table is evaluated with the plain greedy argmax, without the model."""
     env = task.make()
-    pi = optimal_policy(task.mdp(), Q) if algo.solver else greedy(Q)
+    pi = optimal_policy(task.tables(), Q) if algo.solver else greedy(Q)
     returns, lengths = zip(*(rollout_return(env, pi, seed=seed + k) for k in range(episodes)))
     return EvalResult(tuple(returns), tuple(lengths), ())
 
@@ -62,7 +61,7 @@ class Job:
 
     def learn(self, spec: layout.RunSpec, quiet: bool, on_eval: OnEval | None, phases: Phases) -> TrainResult:
         task, algo, hp, run, seed = self.task, self.algo, self.hp, spec.path, spec.seed
-        mdp = task.mdp()
+        mdp = task.tables()
         gamma = hp.gamma if hp.gamma is not None else mdp.gamma
         rows: list[dict] = []
         alarm = HackingAlarm(run, hp.shaping.alarm_window) if hp.shaping else None
@@ -117,11 +116,12 @@ class Job:
             try:
                 Q = getattr(methods, algo.cls)(env, learner, seed=seed, hook=hook)
             except _Solved as stop:
-                Q = stop.Q
+                Q, when = stop.Q, hp.stop_when
+                assert when is not None  # only stop_when raises _Solved
                 if stop.timed_out:
-                    timed_out = hp.stop_when.describe_limit(int(rows[-1]["timesteps"]))
+                    timed_out = when.describe_limit(int(rows[-1]["timesteps"]))
                 else:
-                    solved = hp.stop_when.describe()
+                    solved = when.describe()
         phases.loop_ended()
         with phases("model_saves"), atomic_path(run / Q_TABLE) as tmp, tmp.open("wb") as fh:
             np.save(fh, Q, allow_pickle=False)

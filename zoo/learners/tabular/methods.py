@@ -154,7 +154,9 @@ class Learner:
 
 def _start(env: gym.Env, seed: int) -> tuple[np.random.Generator, np.ndarray]:
     """A learner's random generator and its all-zero Q table for ``env``."""
-    return np.random.default_rng(seed), np.zeros((env.observation_space.n, env.action_space.n))
+    obs, act = env.observation_space, env.action_space
+    assert isinstance(obs, gym.spaces.Discrete) and isinstance(act, gym.spaces.Discrete)  # a TabularEnv's
+    return np.random.default_rng(seed), np.zeros((int(obs.n), int(act.n)))
 
 
 def _episodes(env: gym.Env, Q: np.ndarray, cfg: Learner, rng: np.random.Generator, seed: int):
