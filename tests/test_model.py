@@ -48,3 +48,18 @@ def test_sb3s_own_argument_checks_become_one_line() -> None:
     with pytest.raises(ZooError, match="PPO rejected the config"):
         build_model(get_algo("ppo"), hp, env, seed=0, device="cpu")
     env.close()
+
+
+def test_torch_settings_hold_for_the_run_and_are_put_back() -> None:
+    """torch's threads and distribution checks are process-wide: a run sets its own and gives the
+    caller's back, even when it fails."""
+    import torch
+    from torch.distributions import Distribution
+
+    from zoo.learners.sb3.settings import torch_settings
+
+    threads, checks = torch.get_num_threads(), Distribution._validate_args
+    with pytest.raises(RuntimeError), torch_settings(threads=1):
+        assert torch.get_num_threads() == 1 and Distribution._validate_args is False
+        raise RuntimeError("the run failed")
+    assert (torch.get_num_threads(), Distribution._validate_args) == (threads, checks)

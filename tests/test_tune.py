@@ -326,3 +326,23 @@ def test_an_enqueued_trial_cut_short_is_queued_again_by_the_next_run(tmp_path: P
     study.tell(trial, 1.0)
     stale.enqueue(study, [values])  # completed: tried
     assert not study.get_trials(states=(TrialState.WAITING,))
+
+
+def test_a_studys_optuna_logging_is_put_back_after_it() -> None:
+    """Optuna's verbosity and the filter that drops a stop's failure lines are process-wide: a study
+    sets them for its run only."""
+    import logging
+
+    from zoo.search.tune import QuietStop, _quiet_optuna
+
+    logger = logging.getLogger("optuna.study._optimize")
+    before = optuna.logging.get_verbosity()
+    optuna.logging.set_verbosity(optuna.logging.INFO)
+    try:
+        with _quiet_optuna():
+            assert optuna.logging.get_verbosity() == optuna.logging.WARNING
+            assert any(isinstance(f, QuietStop) for f in logger.filters)
+        assert optuna.logging.get_verbosity() == optuna.logging.INFO
+        assert not any(isinstance(f, QuietStop) for f in logger.filters)
+    finally:
+        optuna.logging.set_verbosity(before)

@@ -33,6 +33,7 @@ from zoo.core.errors import ZooError
 from zoo.deploy.runtime import OnnxPolicy
 from zoo.learners.sb3.envs import make_vec_env
 from zoo.learners.sb3.evaluate import load_model
+from zoo.learners.sb3.settings import torch_settings
 from zoo.runs import layout, weights
 
 OPSET = 17
@@ -188,6 +189,11 @@ def _feeds(raw: list[Any], keys: list[str] | None) -> dict[str, np.ndarray]:
 
 
 def export(run: Path, out: Path | None = None, best: bool = False, steps: int = PARITY_STEPS) -> Exported:
+    with torch_settings():  # the policy is run and traced as in training: without distribution checks
+        return _export(run, out, best, steps)
+
+
+def _export(run: Path, out: Path | None, best: bool, steps: int) -> Exported:
     spec = layout.load_run(run)
     if get_algo(spec.algo).tabular:
         raise ZooError(f"{run} is a tabular run: its policy is q_table.npy (argmax of a row), nothing to export")
@@ -198,7 +204,6 @@ def export(run: Path, out: Path | None = None, best: bool = False, steps: int = 
     if not out.parent.is_dir():
         raise ZooError(f"--out {out}: folder {out.parent} does not exist")
     task, hp = tasks.get(spec.task), spec.deep
-    torch.distributions.Distribution.set_default_validate_args(False)
     env = make_vec_env(task, hp, spec.seed + layout.FRESH_SEED, n_envs=1, training=False,
                        stats=layout.stats_for(spec, which))
     try:

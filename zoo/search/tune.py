@@ -8,10 +8,12 @@ shared by every worker on the same storage, so a rerun resumes and a larger N ex
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import math
 import time
 import warnings
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -55,7 +57,19 @@ class QuietStop(logging.Filter):
         return not (self.stopped and record.getMessage().endswith("failed with value None."))
 
 
-QUIET_STOP = QuietStop()
+@contextlib.contextmanager
+def _quiet_optuna() -> Iterator[None]:
+    """For one study's run: Optuna's INFO lines off, and the failures a stop caused dropped
+    (``QuietStop``). Both are process-wide in Optuna, so both are put back afterwards."""
+    verbosity, quiet = optuna.logging.get_verbosity(), QuietStop()
+    logger = logging.getLogger("optuna.study._optimize")  # the logger that reports trials
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    logger.addFilter(quiet)
+    try:
+        yield
+    finally:
+        logger.removeFilter(quiet)
+        optuna.logging.set_verbosity(verbosity)
 
 
 def _surplus(trial: optuna.Trial, target: int, heartbeats: bool) -> bool:
@@ -304,21 +318,19 @@ def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
     run_trial = objective(spec, runs_dir, heartbeats, block)  # and a block that does not validate
     if spec.metric == "success" and not tasks.get(spec.task).success:
         raise ZooError(f"{spec.task} has no success signal; use --metric return")
-    optuna.logging.set_verbosity(optuna.logging.WARNING)
-    QUIET_STOP.stopped = False
-    logging.getLogger("optuna.study._optimize").addFilter(QUIET_STOP)  # the logger that reports trials
-    study = open_study(spec, runs_dir, name or f"{spec.task}-{spec.algo}", storage_url, resume,
-                       heartbeat, seed)
-    if not heartbeats:  # a database fails a dead worker's trials by its heartbeats (zoo.search.storage)
-        for number in stale.reclaim(study):
-            print(f"trial {number} failed: its worker on this host died; its parameters are queued again",
-                  flush=True)
-    # once per study, and again when cut short: a rerun of the same command finds them tried
-    stale.enqueue(study, [dict(values) for values in spec.enqueued])
-    if spec.baseline:
-        baseline(study, spec, block, runs_dir)
-    remaining = spec.trials - done_count(study)
-    if remaining > 0:
-        study.optimize(run_trial, timeout=timeout, gc_after_trial=True, catch=(Surplus,),
-                       callbacks=[MaxTrialsCallback(spec.trials, states=DONE), print_trial])
+    with _quiet_optuna():
+        study = open_study(spec, runs_dir, name or f"{spec.task}-{spec.algo}", storage_url, resume,
+                           heartbeat, seed)
+        if not heartbeats:  # a database fails a dead worker's trials by its heartbeats (zoo.search.storage)
+            for number in stale.reclaim(study):
+                print(f"trial {number} failed: its worker on this host died; its parameters are queued again",
+                      flush=True)
+        # once per study, and again when cut short: a rerun of the same command finds them tried
+        stale.enqueue(study, [dict(values) for values in spec.enqueued])
+        if spec.baseline:
+            baseline(study, spec, block, runs_dir)
+        remaining = spec.trials - done_count(study)
+        if remaining > 0:
+            study.optimize(run_trial, timeout=timeout, gc_after_trial=True, catch=(Surplus,),
+                           callbacks=[MaxTrialsCallback(spec.trials, states=DONE), print_trial])
     return study

@@ -35,6 +35,7 @@ from zoo.learners.sb3.envs import make_vec_env
 from zoo.learners.sb3.evaluate import evaluate as evaluate_model
 from zoo.learners.sb3.evaluate import load_model, put_weights
 from zoo.learners.sb3.model import build_model, check_compatible
+from zoo.learners.sb3.settings import torch_settings
 from zoo.runs import checkpoint, layout
 
 MAX_EVAL_ENVS = 10
@@ -159,26 +160,21 @@ class Job:
 def _envs(task: Task, algo: Algo, hp: Hyperparams, seed: int, step: int = 0,
           stats: Path | None = None) -> Iterator[tuple[VecEnv, VecEnv, str]]:
     """The training and evaluation envs of a run of ``seed`` from ``step`` on, closed afterwards;
-    torch's threads set and the device resolved. The training seed moves on with the step, so a
+    torch's threads and checks set for the run (``torch_settings``) and the device resolved. The training seed moves on with the step, so a
     resumed run does not replay its first episodes; evaluations always see the same ones."""
-    torch.set_num_threads(hp.torch_threads or default_threads(algo, hp))
-    # torch checks every distribution's parameters on every construction, a debugging aid that
-    # cost 15-25 % of PPO's cartpole training here; a NaN policy is still caught (DivergenceGuard,
-    # NON_FINITE)
-    torch.distributions.Distribution.set_default_validate_args(False)
-    device = resolve_device(hp.device)
-    env = make_vec_env(task, hp, seed + step, stats=stats, training=True)
-    try:
-        eval_env = make_vec_env(task, hp, seed + layout.EVAL_SEED, n_envs=eval_envs(hp), training=False)
-    except BaseException:
-        env.close()
-        raise
-    try:
-        yield env, eval_env, device
-    finally:
-        env.close()
-        eval_env.close()
-
+    with torch_settings(hp.torch_threads or default_threads(algo, hp)):
+        device = resolve_device(hp.device)
+        env = make_vec_env(task, hp, seed + step, stats=stats, training=True)
+        try:
+            eval_env = make_vec_env(task, hp, seed + layout.EVAL_SEED, n_envs=eval_envs(hp), training=False)
+        except BaseException:
+            env.close()
+            raise
+        try:
+            yield env, eval_env, device
+        finally:
+            env.close()
+            eval_env.close()
 
 @contextlib.contextmanager
 def prepare(task: Task, algo: Algo, hp: Hyperparams, seed: int, init: layout.RunSpec | None = None) -> Iterator[Job]:
