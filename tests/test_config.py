@@ -142,7 +142,7 @@ def test_updates_per_step_means_the_same_for_any_n_envs(ratio: float, n_envs: in
 def test_an_arbitrary_ratio_gets_the_shortest_cadence_within_one_percent() -> None:
     """A searched float is updates spread as evenly as SB3 allows, not the exact fraction with a
     train_freq in the hundreds (hand-reach's trial 5 ran 415 updates every 373 vectorised steps)."""
-    from zoo.config.schema import cadence
+    from zoo.config.cadence import cadence
 
     assert cadence(0.2781501317417715, 4) == (9, 10)  # 0.2778 per env step, 0.13 % from the draw
     assert cadence(0.334, 1) == (3, 1) and cadence(0.9, 2) == (5, 9)
@@ -190,7 +190,7 @@ def test_a_her_recipe_resolves_for_a_bigger_machine_and_a_gpu() -> None:
 
 
 def test_stop_when_counts_evaluations_in_a_row_as_the_csv_holds_them() -> None:
-    from zoo.config.schema import StopWhen
+    from zoo.config.sections import StopWhen
 
     stop = StopWhen(success_rate=0.9, evaluations=2)
     rows = [{"success_rate": "0.95"}, {"success_rate": "0.85"}, {"success_rate": "0.9"}]  # read back

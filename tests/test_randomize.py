@@ -123,7 +123,7 @@ def test_bad_names_are_one_line_with_the_choices(tmp_path) -> None:
 def test_the_config_block_and_the_wrapper_name_the_same_physical_parameters() -> None:
     """``tasks.randomize.PHYSICAL`` is the one list: the ``randomize:`` block validates exactly those
     factors and the wrapper takes exactly those (a parameter added to one and not the other fails)."""
-    from zoo.config.schema import FactorConfig, RandomizeConfig
+    from zoo.config.sections import FactorConfig, RandomizeConfig
 
     factor_fields = {name for name, f in RandomizeConfig.model_fields.items() if FactorConfig in getattr(
         f.annotation, "__args__", (f.annotation,))}

@@ -17,7 +17,7 @@ from pathlib import Path
 import tasks
 from zoo.config import loading, records
 from zoo.config.algos import Algo, get_algo
-from zoo.config.schema import StopWhen
+from zoo.config.sections import StopWhen
 from zoo.core import timing
 from zoo.core.errors import ZooError
 from zoo.core.results import EvalResult, TrainResult

@@ -9,7 +9,7 @@ import statistics
 from pathlib import Path
 from typing import Any
 
-from zoo.config import schema
+from zoo.config.cadence import cadence
 from zoo.config.loading import HYPERPARAMS_DIR, read_yaml
 from zoo.core import timing
 
@@ -29,7 +29,7 @@ def comparable(data: dict[str, Any]) -> dict[str, Any]:
     data = dict(data)
     ratio = data.pop("updates_per_step", None)
     if ratio is not None:
-        data["train_freq"], data["gradient_steps"] = schema.cadence(ratio, data.get("n_envs", 1))
+        data["train_freq"], data["gradient_steps"] = cadence(ratio, data.get("n_envs", 1))
     stop = {k: v for k, v in (data.pop("stop_when", None) or {}).items() if k not in ("minutes", "steps")}
     if stop.get("mean_return") is not None or stop.get("success_rate") is not None:
         data["stop_when"] = stop  # a threshold, without which `evaluations` means nothing

@@ -1,7 +1,9 @@
 """The config schema: typed, validated blocks (pydantic, chosen for typed fields, ``extra="forbid"``
 and readable errors), one model per kind of algorithm, and the checks that need the algorithm.
 
-Names resolve through the lookup tables in ``zoo.config.algos``; nothing is evaluated. Reading and
+A deep-RL block is the suite's settings (``SuiteSettings``) and the algorithm's keys (``Hyperparams``);
+its nested sections are ``zoo.config.sections``, its update cadence ``zoo.config.cadence``. Names
+resolve through the lookup tables in ``zoo.config.algos``; nothing is evaluated. Reading and
 locating ``hyperparams/`` files is ``zoo.config.loading``'s job.
 """
 
@@ -9,19 +11,29 @@ from __future__ import annotations
 
 import inspect
 import re
+import typing
 from collections.abc import Iterable
-from fractions import Fraction
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import BaseModel, Field, ValidationError, field_validator
 
-from zoo.config.algos import ACTIVATIONS, NOISE_TYPES, REPLAY_BUFFERS, Algo
+from zoo.config import cadence as cadences
+from zoo.config.algos import NOISE_TYPES, REPLAY_BUFFERS, Algo
+from zoo.config.sections import (
+    ExplorationConfig,
+    HerKwargs,
+    NonNegInt,
+    NormalizeKwargs,
+    PolicyKwargs,
+    PositiveInt,
+    RandomizeConfig,
+    ShapingConfig,
+    StopWhen,
+    Strict,
+    UnitFloat,
+)
 from zoo.core.errors import ZooError, nearest
 
-PositiveInt = Annotated[int, Field(gt=0)]
-NonNegInt = Annotated[int, Field(ge=0)]
-UnitFloat = Annotated[float, Field(ge=0.0, le=1.0)]
-PositiveFloat = Annotated[float, Field(gt=0.0)]
 _LINEAR = re.compile(r"^lin_([0-9.]+(?:[eE][-+]?[0-9]+)?)$")
 _AUTO = re.compile(r"^auto(_[0-9.]+(?:[eE][-+]?[0-9]+)?)?$")
 
@@ -42,169 +54,9 @@ def _schedule(value: Any) -> float | str:
     raise ValueError(f"expected a number or 'lin_<number>', got {value!r}")
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+class SuiteSettings(Strict):
+    """The keys of a deep-RL block that the suite reads (``Hyperparams`` adds the algorithm's)."""
 
-
-class PolicyKwargs(_Strict):
-    """The ``policy_kwargs`` an SB3 policy accepts, with names instead of classes."""
-
-    net_arch: list[PositiveInt] | dict[Literal["pi", "vf", "qf"], list[PositiveInt]] | None = None
-    activation_fn: Literal[ACTIVATIONS] | None = None  # type: ignore[valid-type]
-    log_std_init: float | None = None
-    ortho_init: bool | None = None
-    squash_output: bool | None = None
-    full_std: bool | None = None
-    use_expln: bool | None = None
-    n_critics: PositiveInt | None = None
-    n_quantiles: PositiveInt | None = None
-    share_features_extractor: bool | None = None
-    normalize_images: bool | None = None
-    layer_norm: bool | None = None  # SBX SAC/TQC: LayerNorm in the critics (as DroQ and mrl use)
-    dropout_rate: Annotated[float, Field(ge=0, lt=1)] | None = None  # SBX SAC/TQC critics (DroQ)
-
-
-class HerKwargs(_Strict):
-    """``replay_buffer_kwargs`` of SB3's ``HerReplayBuffer``."""
-
-    n_sampled_goal: PositiveInt = 4
-    goal_selection_strategy: Literal["future", "final", "episode"] = "future"
-    copy_info_dict: bool | None = None
-
-
-class NormalizeKwargs(_Strict):
-    """Options of SB3's ``VecNormalize``."""
-
-    norm_obs: bool = True
-    norm_reward: bool = True
-    clip_obs: Annotated[float, Field(gt=0)] = 10.0
-    clip_reward: Annotated[float, Field(gt=0)] = 10.0
-
-
-class ShapingConfig(_Strict):
-    """``shaping:`` of a config: see ``tasks.shaping``. Evaluation always uses the true reward."""
-
-    weights: dict[str, float] = {}
-    bonuses: dict[str, float] = {}
-    success_bonus: float = 0.0
-    action_penalty: Annotated[float, Field(ge=0)] = 0.0
-    time_penalty: Annotated[float, Field(ge=0)] = 0.0
-    potential: Literal["goal-distance", "grid-distance"] | None = None
-    alarm_window: Annotated[int, Field(ge=3)] = 5  # evaluations the reward-hacking alarm looks back
-
-    def to_shaping(self):
-        from tasks.shaping import Shaping
-
-        return Shaping(weights=self.weights, bonuses=self.bonuses, success_bonus=self.success_bonus,
-                       action_penalty=self.action_penalty, time_penalty=self.time_penalty,
-                       potential=self.potential)
-
-
-class FactorConfig(_Strict):
-    """One physical parameter of ``randomize:``: a factor around the model's own value."""
-
-    range: tuple[Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)]]
-    dist: Literal["uniform", "log-uniform"] = "uniform"
-    match: str = "*"
-
-    @model_validator(mode="after")
-    def _ordered(self) -> FactorConfig:
-        if self.range[0] > self.range[1]:
-            raise ValueError(f"range {list(self.range)}: give [low, high] with low <= high")
-        return self
-
-
-class RandomizeConfig(_Strict):
-    """``randomize:`` of a config (training envs and recordings; evaluations stay nominal): see
-    ``tasks.randomize``."""
-
-    mass: FactorConfig | None = None
-    friction: FactorConfig | None = None
-    damping: FactorConfig | None = None
-    actuator_gain: FactorConfig | None = None
-    gravity: FactorConfig | None = None
-    obs_noise: Annotated[float, Field(ge=0)] = 0.0
-    action_noise: Annotated[float, Field(ge=0)] = 0.0
-    action_delay: Annotated[int, Field(ge=0, le=50)] = 0
-    obs_delay: Annotated[int, Field(ge=0, le=50)] = 0
-
-    def to_randomization(self):
-        from tasks.randomize import PHYSICAL, Factor, Randomization
-
-        factors = {name: Factor(f.range[0], f.range[1], f.dist, f.match)
-                   for name in PHYSICAL if (f := getattr(self, name)) is not None}
-        return Randomization(**factors, obs_noise=self.obs_noise, action_noise=self.action_noise,
-                             action_delay=self.action_delay, obs_delay=self.obs_delay)
-
-
-class StopWhen(_Strict):
-    """``stop_when:``: end training once ``evaluations`` periodic evaluations in a row reach the
-    threshold, on the same fresh deterministic episodes that ``evaluations.csv`` records (the
-    threshold is named by its column there: ``mean_return`` or ``success_rate``), once the run
-    has trained for ``minutes`` of wall-clock, or at ``steps`` env steps, whichever comes first.
-    ``steps`` ends a run early while its schedules (``lin_`` learning rates and clip ranges,
-    exploration) still run over ``n_timesteps``: 2M steps of a 10M config are the first 2M of
-    that config's run, as a published curve read at 2M is. At either limit the run evaluates once
-    more, so its last row is what it reached within the limit."""
-
-    mean_return: float | None = None
-    success_rate: UnitFloat | None = None
-    evaluations: PositiveInt = 3
-    minutes: PositiveFloat | None = None
-    steps: PositiveInt | None = None
-
-    @model_validator(mode="after")
-    def _one_threshold(self) -> StopWhen:
-        if (self.mean_return is None and self.success_rate is None and self.minutes is None
-                and self.steps is None):
-            raise ValueError("give a threshold: mean_return or success_rate (and optionally evaluations), "
-                             "or a limit: minutes or steps")
-        if self.mean_return is not None and self.success_rate is not None:
-            raise ValueError("give one threshold, mean_return or success_rate, not both (to replace the "
-                             "config's, set the other to null: --set stop_when.mean_return=null)")
-        return self
-
-    @property
-    def column(self) -> str:
-        return "mean_return" if self.mean_return is not None else "success_rate"
-
-    @property
-    def threshold(self) -> float | None:
-        return self.mean_return if self.mean_return is not None else self.success_rate
-
-    def reached(self, rows: list[dict[str, Any]]) -> bool:
-        """Whether the latest ``evaluations`` rows of ``evaluations.csv`` all reach the threshold."""
-        if self.threshold is None:
-            return False
-        recent = rows[-self.evaluations:]
-        return len(recent) == self.evaluations and all(
-            r.get(self.column) not in ("", None) and float(r[self.column]) >= self.threshold for r in recent)
-
-    def out_of_time(self, trained_s: float) -> bool:
-        return self.minutes is not None and trained_s >= 60.0 * self.minutes
-
-    def out_of_steps(self, steps: int) -> bool:
-        return self.steps is not None and steps >= self.steps
-
-    def describe(self) -> str:
-        return f"{self.column} >= {self.threshold:g} in {self.evaluations} evaluations in a row"
-
-    def describe_limit(self, steps: int | None = None) -> str:
-        """The limit that ended a run that has trained ``steps``: the step limit where it reached
-        it, else the time limit."""
-        if steps is not None and self.out_of_steps(steps):
-            return f"step limit: {self.steps:,d} env steps (stop_when.steps)"
-        return f"time limit: {self.minutes:g} min of wall-clock (stop_when.minutes)"
-
-
-class Hyperparams(_Strict):
-    """One task's block in ``hyperparams/<algo>.yml``.
-
-    The first group is read by the suite; every other key is passed to the algorithm's constructor
-    and must be one of its parameters.
-    """
-
-    # --- read by the suite -------------------------------------------------------------------
     n_timesteps: PositiveInt
     policy: str
     n_envs: PositiveInt = 1
@@ -229,7 +81,13 @@ class Hyperparams(_Strict):
     shaping: ShapingConfig | None = None
     randomize: RandomizeConfig | None = None  # domain randomisation of the training envs (MuJoCo tasks)
     stop_when: StopWhen | None = None  # end training early once the evaluations say it is solved
-    # --- passed to the algorithm -------------------------------------------------------------
+
+
+class Hyperparams(SuiteSettings):
+    """One task's block in ``hyperparams/<algo>.yml``: the suite's settings (``SuiteSettings``), and
+    keys passed to the algorithm's constructor, each of which must be one of its parameters.
+    """
+
     learning_rate: float | str | None = None
     n_steps: PositiveInt | None = None
     batch_size: PositiveInt | None = None
@@ -294,40 +152,25 @@ class Hyperparams(_Strict):
         return {k: v for k, v in data.items() if k in SUITE_KEYS or k in self.model_fields_set}
 
 
-SUITE_KEYS = frozenset({
-    "n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "noise_type",
-    "noise_std", "vec_env", "eval_freq", "eval_episodes", "checkpoint_freq", "checkpoint_minutes", "record_every",
-    "torch_threads", "device", "backend", "updates_per_step", "shaping", "stop_when",
-    "randomize",
-})
-MAX_TRAIN_FREQ = 1000  # updates_per_step down to 1/1000 per env step
-CADENCE_TOLERANCE = 0.01  # how far the SB3 cadence may be from updates_per_step, relatively
-_NESTED: dict[str, type[BaseModel]] = {"policy_kwargs": PolicyKwargs, "replay_buffer_kwargs": HerKwargs,
-           "normalize": NormalizeKwargs, "shaping": ShapingConfig, "stop_when": StopWhen,
-           "randomize": RandomizeConfig}
+SUITE_KEYS = frozenset(SuiteSettings.model_fields)
+
+
+def _sections(model: type[BaseModel]) -> dict[str, type[BaseModel]]:
+    """The fields of ``model`` whose value may be a mapping of a section model, by field name."""
+    found = {}
+    for name, field in model.model_fields.items():
+        for kind in typing.get_args(field.annotation) or (field.annotation,):
+            if isinstance(kind, type) and issubclass(kind, BaseModel):
+                found[name] = kind
+    return found
+
+
+_NESTED = _sections(Hyperparams)
 
 
 def algo_kwargs(hp: Hyperparams) -> dict[str, Any]:
     """The keys of a block that go to the algorithm's constructor, as set in the file."""
     return {k: getattr(hp, k) for k in hp.model_fields_set if k not in SUITE_KEYS}
-
-
-def cadence(updates_per_step: float, n_envs: int) -> tuple[int, int]:
-    """SB3's ``(train_freq, gradient_steps)`` for ``updates_per_step`` with ``n_envs`` envs.
-
-    SB3 counts ``train_freq`` in steps of the vectorised env (``n_envs`` env steps each) and runs
-    ``gradient_steps`` updates each time, so their ratio is ``updates_per_step * n_envs``. Of the
-    pairs within ``CADENCE_TOLERANCE`` of that ratio, the one with the shortest ``train_freq``: an
-    arbitrary float (an Optuna draw of 0.278 with 4 envs) is then 10 updates every 9 vectorised
-    steps, not the exact 415 every 373, a burst of hundreds of updates after 1,492 env steps on
-    the same weights, which is another schedule than the ratio says."""
-    target = updates_per_step * n_envs
-    for train_freq in range(1, MAX_TRAIN_FREQ + 1):
-        gradient_steps = round(target * train_freq)
-        if gradient_steps and abs(gradient_steps / train_freq - target) <= CADENCE_TOLERANCE * target:
-            return train_freq, gradient_steps
-    ratio = Fraction(target).limit_denominator(MAX_TRAIN_FREQ)  # too low: _check_cadence refuses it
-    return ratio.denominator, ratio.numerator
 
 
 def check_known(keys: Iterable[Any], model: type[BaseModel], where: str, prefix: str = "") -> None:
@@ -389,21 +232,12 @@ def _check_cadence(hp: Hyperparams, ups: float, algo: Algo, where: str) -> None:
     if both:
         raise ZooError(f"{where}: set updates_per_step or {' and '.join(both)}, not both "
                        f"(updates_per_step is the same cadence, counted per env step)")
-    train_freq, gradient_steps = cadence(ups, hp.n_envs)
-    if abs(gradient_steps / (train_freq * hp.n_envs) - ups) > CADENCE_TOLERANCE * ups:
+    if not cadences.attainable(ups, hp.n_envs):
         raise ZooError(f"{where}: updates_per_step {ups:g} is below "
-                       f"1/{MAX_TRAIN_FREQ * hp.n_envs} per env step with n_envs {hp.n_envs}; raise it")
+                       f"1/{cadences.MAX_TRAIN_FREQ * hp.n_envs} per env step with n_envs {hp.n_envs}; raise it")
 
 
-class ExplorationConfig(_Strict):
-    kind: Literal["epsilon", "decay", "softmax"] = "decay"
-    epsilon: Annotated[float, Field(ge=0, le=1)] = 1.0
-    epsilon_final: Annotated[float, Field(ge=0, le=1)] = 0.0
-    decay_fraction: Annotated[float, Field(gt=0, le=1)] = 0.7
-    temperature: Annotated[float, Field(gt=0)] = 1.0
-
-
-class TabularHyperparams(_Strict):
+class TabularHyperparams(Strict):
     """One grid world's block in ``hyperparams/<tabular algo>.yml``."""
 
     n_timesteps: Annotated[int, Field(gt=0)] = 1

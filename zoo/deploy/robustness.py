@@ -19,7 +19,7 @@ import numpy as np
 import tasks
 from tasks.randomize import PHYSICAL
 from zoo.config.algos import get_algo
-from zoo.config.schema import FactorConfig, RandomizeConfig
+from zoo.config.sections import FactorConfig, RandomizeConfig
 from zoo.core import figures
 from zoo.core.atomic import atomic_path
 from zoo.core.errors import ZooError, nearest

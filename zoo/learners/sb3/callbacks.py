@@ -20,7 +20,7 @@ from stable_baselines3.common.logger import KVWriter
 from stable_baselines3.common.vec_env import VecEnv, sync_envs_normalization
 from tqdm import tqdm
 
-from zoo.config.schema import StopWhen
+from zoo.config.sections import StopWhen
 from zoo.core.errors import Diverged
 from zoo.core.results import EvalResult
 from zoo.core.timing import Phases

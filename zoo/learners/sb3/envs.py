@@ -19,7 +19,8 @@ from stable_baselines3.common.vec_env import (
 from tasks import Task, TrueReward
 from tasks.randomize import Randomized
 from tasks.shaping import Shaped
-from zoo.config.schema import Hyperparams, NormalizeKwargs
+from zoo.config.schema import Hyperparams
+from zoo.config.sections import NormalizeKwargs
 from zoo.core import bounds
 from zoo.runs import weights
 

@@ -16,7 +16,8 @@ from stable_baselines3.common.vec_env import VecEnv
 
 from tasks import Task
 from zoo.config.algos import Algo, activation, replay_buffer
-from zoo.config.schema import Hyperparams, algo_kwargs, cadence
+from zoo.config.cadence import cadence
+from zoo.config.schema import Hyperparams, algo_kwargs
 from zoo.core import bounds
 from zoo.core.errors import ZooError
 from zoo.learners.sb3.conv_layout import channels_last
