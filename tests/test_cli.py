@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 
+import tasks
 from tests.conftest import run_zoo
 
 
@@ -67,7 +68,7 @@ def test_tasks_table_lists_every_task(tmp_path: Path) -> None:
     assert json.loads(cached.read_text())["pong"][0] == "Box(84, 84, 4)"
     header, *rows = result.stdout.splitlines()
     assert header.split()[:3] == ["task", "family", "source"]
-    assert len(rows) == 27
+    assert [r.split()[0] for r in rows] == [t.name for t in tasks.all_tasks()]  # every task, in order
     hand = next(r for r in rows if r.startswith("hand-manipulate "))
     assert "HandManipulateBlockRotateZ-v1" in hand and "yes" in hand and "tqc" in hand
     assert "Box(84, 84, 4)" in next(r for r in rows if r.startswith("pong "))

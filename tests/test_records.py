@@ -137,7 +137,7 @@ def test_bench_learn_makes_a_record_from_finished_runs(tmp_path: Path) -> None:
     record = yaml.safe_load((tmp_path / "records" / "chain.q-learning.yml").read_text())
     assert record["seeds"] == [3, 5] and record["trained"].startswith("from finished runs")
     assert record["fresh_evaluation"]["return"]["per_seed"] == [7.0, 7.0]  # the chain's optimum
-    assert record["wall_s"]["min"] >= 0 and record["config_sha"] == config_hash("chain", "q-learning")[1]
+    assert record["wall_s"]["min"] > 0 and record["config_sha"] == config_hash("chain", "q-learning")[1]
     others = record["machine_share"]["others_busy_cpus"]  # each run measured the machine's other load
     assert len(others) == 2 and all(isinstance(b, float) and b >= 0 for b in others)
     assert record["machine_share"]["cpu"] == [timing.cpu_model()] * 2  # which CPU each seed trained on

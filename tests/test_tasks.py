@@ -27,8 +27,8 @@ EXPECTED = {
 }
 
 
-def test_registry_holds_the_27_tasks() -> None:
-    assert set(ALL) == EXPECTED and len(ALL) == 27
+def test_registry_holds_every_task_once() -> None:
+    assert set(ALL) == EXPECTED and len(ALL) == len(set(ALL))
 
 
 def _finite(obs) -> bool:
