@@ -1,8 +1,8 @@
 """Gymnasium-Robotics' Fetch and Shadow-hand envs read the robot's joint state on every step through
 ``mujoco_utils.robot_get_obs``, which looks each joint up by name (15 joints on Fetch, 24 on the hand)
-and copies its entries one by one: 10% of a whole Fetch training run's time on one core here. The
-addresses never change for a model, so :func:`index_joint_reads` finds them once for one env and
-reads the same entries with one indexed copy, giving the same arrays bit for bit. Only that env's
+and copies its entries one by one: a tenth of a Fetch training run's time (``benchmarks/joint_reads.py``
+measures it). The addresses never change for a model, so :func:`index_joint_reads` finds them once for
+one env and reads the same entries with one indexed copy, giving the same arrays bit for bit. Only that env's
 own reference to the helper module is replaced; the library itself is left as it is."""
 
 from __future__ import annotations

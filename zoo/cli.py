@@ -563,8 +563,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def console() -> NoReturn:
     """The ``zoo`` program: ``main``, then exit without the interpreter's final garbage collection
-    passes over every object torch, SB3 and JAX created (1-2 s of every command here, measured by
-    ``benchmarks/default_job.py``); exit handlers, flushes and module teardown still run."""
+    passes over every object torch, SB3 and JAX created (seconds of every command; ``benchmarks/default_job.py``
+    measures them); exit handlers, flushes and module teardown still run."""
     code = main()
     import gc
 

@@ -40,7 +40,7 @@ DEEP, TABULAR = "deep", "tabular"
 
 def _jax_cache() -> None:
     """Keep XLA's compiled programs across runs (``$XDG_CACHE_HOME/robot-zoo/jax``): compiling
-    SAC's update takes about 5 s on this CPU, more than a short run gains from JAX. A user's own
+    SAC's update takes seconds on a CPU, more than a short run gains from JAX. A user's own
     JAX_* settings win."""
     os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(cache_dir("jax")))
     os.environ.setdefault("JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS", "0")

@@ -65,7 +65,7 @@ def _own_busy_s() -> float:
     return own
 
 
-# the core-speed probe: a float32 matmul of this size on one thread (about 25 ms a call here), at
+# the core-speed probe: a float32 matmul of this size on one thread (tens of milliseconds a call), at
 # most once per PROBE_EVERY_S of a run, so runs of a few minutes never pay for it
 PROBE_SIZE = 1024
 PROBE_EVERY_S = 300.0

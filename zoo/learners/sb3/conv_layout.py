@@ -8,8 +8,8 @@ forward pre-hook that lays its input out the same way. The values are the same n
 flatten after the last conv reads the features in NCHW order whatever the memory layout, saved
 weights load into a stock SB3 model, and only the order of floating-point sums can differ.
 
-Measured on this machine (README, throughput section; ``benchmarks/conv_layout.py``): PPO's update
-of Atari's NatureCNN on 256 frames 1.5-1.7x faster, Pong's PPO end to end about 1.2x.
+``benchmarks/conv_layout.py`` measures what it saves (PPO's update of Atari's NatureCNN, and Pong's
+PPO end to end); its numbers, with their CPUs, are on the benchmark pages.
 """
 
 from __future__ import annotations

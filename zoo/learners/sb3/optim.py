@@ -2,8 +2,8 @@
 
 torch wraps every optimiser for ``torch.compile``: ``step`` in graph breaks, and ``add_param_group``
 (which the constructor calls), ``zero_grad``, ``state_dict`` and ``load_state_dict`` in
-``torch._disable_dynamo``. Both wrappers import ``torch._dynamo`` on first use, 1.0-1.3 s of every
-SB3 process on this machine, for a compiler no run of the suite uses. ``eager(model)`` removes them
+``torch._disable_dynamo``. Both wrappers import ``torch._dynamo`` on first use, about a second of
+every SB3 process (``benchmarks/startup.py``), for a compiler no run of the suite uses. ``eager(model)`` removes them
 from an SB3 model's optimisers, keeping the arithmetic bit for bit and the state-dict format (saved
 models load in plain SB3, and the config SB3 pickles still names the stock class):
 

@@ -15,7 +15,7 @@ from torch.distributions import Distribution
 def torch_settings(threads: int | None = None) -> Iterator[None]:
     """``threads``: torch's intra-op threads (None: left as they are). Distribution argument checks
     off: torch validates every distribution's parameters on every construction, a debugging aid that
-    cost 15-25 % of PPO's cartpole training here; a NaN policy is still caught (DivergenceGuard,
+    costs a sixth or more of PPO's cartpole training; a NaN policy is still caught (DivergenceGuard,
     NON_FINITE)."""
     before_threads = torch.get_num_threads()
     before_checks = Distribution._validate_args  # the default set_default_validate_args sets; torch has no getter
