@@ -4,6 +4,7 @@ episodes under ``zoo eval --onnx``, and runs where neither torch, SB3 nor JAX ca
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
@@ -15,20 +16,21 @@ from gymnasium import spaces
 
 from tests.conftest import assert_one_line_error, run_zoo
 from zoo.core.errors import ZooError
+from zoo.deploy import pretrained
 from zoo.deploy.export import _check_parity
 
 ROOT = Path(__file__).resolve().parents[1]
 
-# (task, extra args): PPO on Discrete with normalisation, PPO on Box, DQN, SBX SAC + HER (dict
-# observations), SB3 TQC + HER, and the Atari CNN on frame-stacked uint8 pixels
+# (task, extra args), trained here: PPO on Discrete with normalisation, SB3 TQC + HER, and the Atari
+# CNN on frame-stacked uint8 pixels
 RUNS = {
     "ppo-discrete": ["cartpole", "--steps", "1024", "--set", "normalize=true"],
-    "ppo-box": ["inverted-pendulum", "--algo", "ppo", "--steps", "1024"],
-    "dqn": ["cartpole", "--algo", "dqn", "--steps", "1000"],
-    "sbx-sac-her": ["fetch-reach", "--steps", "1200", "--set", "backend=sbx"],
     "tqc-her": ["fetch-reach", "--algo", "tqc", "--steps", "1200", "--set", "backend=sb3"],
     "atari-cnn": ["pong", "--steps", "256", "--set", "n_envs=2"],
 }
+# and shipped policies, copied as run folders: PPO on Box with normalisation, DQN, SBX SAC + HER
+# (dict observations, the compact train states)
+SHIPPED = {"ppo-box": "inverted-pendulum.ppo", "dqn": "cartpole.dqn", "sbx-sac-her": "hand-reach.sac"}
 
 
 @pytest.fixture(scope="module")
@@ -39,10 +41,15 @@ def trained(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
                                                                 "--quiet"), RUNS.items())))
     for result in results.values():
         assert result.returncode == 0, result.stderr
-    return {name: Path(result.stdout.strip().splitlines()[-1]) for name, result in results.items()}
+    runs = {name: Path(result.stdout.strip().splitlines()[-1]) for name, result in results.items()}
+    for name, policy in SHIPPED.items():
+        runs[name] = Path(shutil.copytree(pretrained.POLICIES_DIR / policy, d / name))
+        for exported in ("policy.onnx", "policy.json"):  # made again by the test
+            (runs[name] / exported).unlink()
+    return {name: runs[name] for name in [*RUNS, *SHIPPED]}
 
 
-@pytest.mark.parametrize("name", list(RUNS))
+@pytest.mark.parametrize("name", [*RUNS, *SHIPPED])
 def test_export_matches_the_run_and_plays_its_episodes(trained: dict[str, Path], name: str) -> None:
     run = trained[name]
     result = run_zoo("export", str(run), "--steps", "250")
@@ -81,7 +88,7 @@ def test_the_runner_steps_the_real_env_with_onnxruntime_alone(trained: dict[str,
                              "--seed", "7"], capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert result.returncode == 0, result.stderr
     zoo = run_zoo("eval", str(run), "--episodes", "3", "--seed", "7", "--onnx", str(run / "policy.onnx"))
-    assert result.stdout.strip() == zoo.stdout.strip().splitlines()[-1]
+    assert result.stdout.strip() == next(line for line in zoo.stdout.splitlines() if line.startswith("return"))
 
 
 def test_parity_check_refuses_a_policy_that_acts_otherwise() -> None:
