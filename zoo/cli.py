@@ -540,7 +540,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     # SIGINT ignored, as a non-interactive shell does for background jobs: Python then installs no
     # KeyboardInterrupt handler of its own. SIGTERM (kill, timeout, a scheduler) stops the same way,
     # so a study or a run signalled while it is still setting up also exits 130 instead of dying.
-    # Training itself turns both into a stop at the next env step (zoo.learners.sb3.callbacks.StopOnSignal).
+    # Training itself turns both into a stop at the next env step (zoo.learners.sb3.signals.StopOnSignal).
     signal.signal(signal.SIGINT, signal.default_int_handler)
     signal.signal(signal.SIGTERM, signal.default_int_handler)
     args = build_parser().parse_args(argv)

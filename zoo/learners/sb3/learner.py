@@ -21,21 +21,15 @@ from zoo.core.results import EvalResult, TrainResult
 from zoo.core.timing import Phases
 from zoo.learners.alarm import HackingAlarm
 from zoo.learners.base import OnEval
-from zoo.learners.sb3.callbacks import (
-    Checkpoint,
-    DivergenceGuard,
-    Evaluation,
-    Progress,
-    ShapedReturns,
-    StopOnSignal,
-    TensorBoardClock,
-    TrainingEpisodes,
-)
+from zoo.learners.sb3.callbacks import DivergenceGuard, Progress, ShapedReturns, TensorBoardClock, TrainingEpisodes
 from zoo.learners.sb3.envs import make_vec_env
 from zoo.learners.sb3.evaluate import evaluate as evaluate_model
 from zoo.learners.sb3.evaluate import load_model, put_weights
 from zoo.learners.sb3.model import build_model, check_compatible
+from zoo.learners.sb3.saving import Checkpoint
+from zoo.learners.sb3.scorekeeping import Evaluation
 from zoo.learners.sb3.settings import torch_settings
+from zoo.learners.sb3.signals import StopOnSignal
 from zoo.runs import checkpoint, layout
 
 MAX_EVAL_ENVS = 10
