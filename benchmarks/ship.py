@@ -76,10 +76,9 @@ def _build(run: Path, spec: layout.RunSpec, status: dict[str, Any], record: dict
             shutil.copyfile(run / name, build / name)
     # re-shipping a shipped folder keeps what only the training run knew
     previous = read_yaml(run / pretrained.MANIFEST) if (run / pretrained.MANIFEST).is_file() else {}
-    dropped = slim(build / layout.MODEL)
+    dropped, compact = slim(build / layout.MODEL)
     if dropped:
         print(f"model.zip: dropped {', '.join(dropped)} from its data (pickles zoo never reads)")
-    compact = weights.compact_jax(build / layout.MODEL)
     done = export(build, build / "policy.onnx")
     meta = json.loads((build / "policy.json").read_text())
     meta["run"] = f"policies/{spec.task}.{spec.algo}"  # not the temporary folder it was exported in
@@ -129,11 +128,14 @@ def _training_time(run: Path, status: dict[str, Any]) -> dict[str, Any]:
 BIG_PICKLE = 64 * 1024
 
 
-def slim(model: Path) -> list[str]:
-    """Rewrite ``model`` compressed, without the large cloudpickled entries of its ``data`` (SBX pickles
-    its whole policy object, weights and optimiser states included, a copy of the msgpack entry zoo
-    loads): a fine-tunable full model at a quarter of the size, and fewer pickles in what ships. SB3
-    (torch) models keep every entry: theirs are small, and SB3's own ``load`` still opens them."""
+def slim(model: Path) -> tuple[list[str], bool]:
+    """Rewrite ``model`` once, compressed: without the large cloudpickled entries of its ``data`` (SBX
+    pickles its whole policy object, weights and optimiser states included, a copy of the msgpack
+    entry zoo loads) and, for SBX, without optimiser states and target networks
+    (``zoo.runs.weights.compact_jax``): a fine-tunable full model at a tenth of the size, and fewer
+    pickles in what ships. SB3 (torch) models keep every entry: theirs are small, and SB3's own
+    ``load`` still opens them. The entries dropped from ``data``, and whether the train states were
+    compacted."""
     with zipfile.ZipFile(model) as archive:
         entries = {info.filename: archive.read(info) for info in archive.infolist()}
     data = json.loads(entries["data"])
@@ -142,10 +144,11 @@ def slim(model: Path) -> list[str]:
     for key in dropped:
         del data[key]
     entries["data"] = json.dumps(data, indent=4).encode()
+    compact = weights.compact_jax(entries)
     with atomic_path(model) as tmp, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as archive:
         for name, blob in entries.items():
             archive.writestr(name, blob)
-    return dropped
+    return dropped, compact
 
 
 def main(argv: list[str] | None = None) -> int:

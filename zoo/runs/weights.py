@@ -23,7 +23,6 @@ from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.save_util import load_from_zip_file
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
-from zoo.core.atomic import atomic_path
 from zoo.core.errors import ZooError
 from zoo.runs.layout import convert_hint
 
@@ -101,24 +100,19 @@ def load_weights(model: BaseAlgorithm, path: Path, run: Path | str) -> None:
         setattr(model, name, value)
 
 
-def compact_jax(path: Path) -> bool:
-    """Rewrite the SBX model ``path`` without its optimiser states and target networks (``SHIPPED_WITHOUT``):
-    three quarters of its bytes, which acting never reads and fine-tuning can start afresh (Adam's
-    moments from zero, targets equal to the networks, as at the start of training). False: nothing
-    to compact (a torch model)."""
+def compact_jax(entries: dict[str, bytes]) -> bool:
+    """Take the optimiser states and target networks (``SHIPPED_WITHOUT``) out of the SBX model whose
+    zip ``entries`` (name: bytes) these are, in place: three quarters of its bytes, which acting
+    never reads and fine-tuning can start afresh (Adam's moments from zero, targets equal to the
+    networks, as at the start of training). False: nothing to compact (a torch model)."""
     from flax import serialization
 
-    with zipfile.ZipFile(path) as archive:
-        entries = {info.filename: archive.read(info) for info in archive.infolist()}
     if JAX_PARAMS not in entries:
         return False
     states = serialization.msgpack_restore(entries[JAX_PARAMS])
     states = {name: {k: v for k, v in state.items() if k not in SHIPPED_WITHOUT} if isinstance(state, dict) else state
               for name, state in states.items()}
     entries[JAX_PARAMS] = serialization.msgpack_serialize(states)
-    with atomic_path(path) as tmp, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as archive:
-        for name, blob in entries.items():
-            archive.writestr(name, blob)
     return True
 
 
