@@ -1,9 +1,10 @@
 task: walker
 algo: sac
-command: make bench-learn TASK=walker ALGO=sac SEEDS=2 STEPS=300000
+command: make bench-learn TASK=walker ALGO=sac SEEDS=3 STEPS=300000
 seeds:
 - 0
 - 1
+- 2
 budget_steps: 300000
 full_budget: false
 steps_trained:
@@ -14,41 +15,54 @@ steps_trained:
   per_seed:
   - 300000
   - 300000
+  - 300000
 wall_s:
-  mean: 2313.1
-  std: 36.5
+  mean: 3437.1
+  std: 1589.8554
   min: 2276.6
-  max: 2349.6
+  max: 5685.1
   per_seed:
   - 2349.6
   - 2276.6
+  - 5685.1
 machine_share:
   others_busy_cpus:
   - 0.98
   - 0.68
-  seeds: seeds 0, 1 sharing it with other jobs
+  - 1.35
+  seeds: seeds 0, 1, 2 sharing it with other jobs
+  core_gflops:
+  - null
+  - null
+  - 59.1
+  cpu:
+  - null
+  - null
+  - AMD EPYC (family 25, model 1; avx2)
 trained: from finished runs (20261214-233744-s0); wall-clock from each run's start
   to its end; then seed 1 from finished runs (20261214-235138-s1); wall-clock from
-  each run's start to its end
+  each run's start to its end; then seed 2 from finished runs (20261222-143349-s2);
+  wall-clock from each run's start to its end
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: 2739.5901
-    std: 161.0586
-    min: 2578.5315
+    mean: 2550.434
+    std: 298.0827
+    min: 2172.1219
     max: 2900.6487
     per_seed:
     - 2900.6487
     - 2578.5315
+    - 2172.1219
 machine:
   cpus: 2
-  platform: Linux-6.18.44-fc-v1782-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v5701-x86_64-with-glibc2.36
   python: 3.11.7
   gpu: none used
   packages:
-    robot-zoo: 0.1.0
+    robot-zoo: 0.2.0
     stable-baselines3: 2.9.2
     sb3-contrib: 2.9.2
     torch: 2.13.0+cpu
@@ -61,7 +75,7 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-15'
+date: '2026-12-22'
 config_sha: 32a03c4f46791365
 config:
   n_timesteps: 1000000
