@@ -62,8 +62,9 @@ def test_export_matches_the_run_and_plays_its_episodes(trained: dict[str, Path],
         assert [i["name"] for i in meta["inputs"]] == ["achieved_goal", "desired_goal", "observation"]
     if name == "atari-cnn":
         assert meta["inputs"][0]["dtype"] == "uint8" and meta["inputs"][0]["shape"][1:] == [84, 84, 4]
-    own = run_zoo("eval", str(run), "--episodes", "2")
-    onnx = run_zoo("eval", str(run), "--episodes", "2", "--onnx", str(run / "policy.onnx"))
+    episodes = "1" if name == "atari-cnn" else "2"  # an untrained Pong player's game is ~800 steps
+    own = run_zoo("eval", str(run), "--episodes", episodes)
+    onnx = run_zoo("eval", str(run), "--episodes", episodes, "--onnx", str(run / "policy.onnx"))
     assert own.returncode == 0 and onnx.returncode == 0, own.stderr + onnx.stderr
     assert onnx.stdout.splitlines()[-1] == own.stdout.splitlines()[-1]  # the same fresh episodes
 
