@@ -10,18 +10,15 @@ from pathlib import Path
 
 import pytest
 
-from tests import preloaded
-
 ROOT = Path(__file__).resolve().parent.parent
 ZOO = [sys.executable, "-m", "zoo.cli"]
 
 
 def run_zoo(*args: str, cwd: Path | None = None, timeout: float = 600,
             env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
-    """The CLI in a process of its own, as a user runs it (forked from a preloaded server where
-    that is the same process: tests/preloaded.py)."""
     env = {**os.environ, "PYTHONUNBUFFERED": "1", **(env or {})}
-    return preloaded.run(ZOO, args, cwd or ROOT, env, timeout, ROOT)
+    return subprocess.run([*ZOO, *args], cwd=cwd or ROOT, capture_output=True, text=True,
+                          timeout=timeout, env=env)
 
 
 def assert_one_line_error(result, expected: str) -> None:

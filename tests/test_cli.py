@@ -72,20 +72,3 @@ def test_tasks_table_lists_every_task(tmp_path: Path) -> None:
     hand = next(r for r in rows if r.startswith("hand-manipulate "))
     assert "HandManipulateBlockRotateZ-v1" in hand and "yes" in hand and "tqc" in hand
     assert "Box(84, 84, 4)" in next(r for r in rows if r.startswith("pong "))
-
-
-def test_a_forked_call_is_the_same_process_a_fresh_interpreter_gives(tmp_path: Path) -> None:
-    """tests/preloaded.py: the exit code, stdout and stderr of a call forked from the preloaded
-    server are a fresh interpreter's, for a success and for a one-line error."""
-    import os
-    import subprocess
-
-    from tests import preloaded
-    from tests.conftest import ROOT, ZOO
-
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    for args in (("policies",), ("eval", str(tmp_path / "no-such-run"))):
-        forked = preloaded.run(ZOO, args, ROOT, env, 300, ROOT)
-        fresh = subprocess.run([*ZOO, *args], cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
-        assert (forked.returncode, forked.stdout, forked.stderr) == (fresh.returncode, fresh.stdout, fresh.stderr)
-    assert preloaded._STARTED, "the server was not used"
