@@ -95,7 +95,6 @@ class Evaluation(BaseCallback):
         self.shaped, self.alarm = shaped, alarm
         self.history: list[tuple[int, EvalResult]] = []
         self.eval_env = eval_env
-        self.run = run
         self.every = every
         self.episodes = episodes
         self.progress = progress
