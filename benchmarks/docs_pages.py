@@ -4,7 +4,7 @@ then ``mkdocs build --strict``.
 - ``docs/reference/cli.md``: every ``zoo`` subcommand's usage and flags, from ``zoo.cli.build_parser``;
 - the policies table of ``docs/policies.md`` (between its ``<!-- policies-table -->`` markers): each
   shipped policy's fresh result and its files with their sizes, from the manifests;
-- the gallery of ``docs/policies.md`` and README.md: the GIFs in ``docs/gallery/`` (``--film`` makes them anew);
+- the gallery of ``docs/policies.md`` and README.md: the WebP clips in ``docs/gallery/`` (``--film`` makes them anew);
 - ``docs/records/``: the record figures the pages show, copied from ``hyperparams/records/`` (not
   committed: MkDocs reads only ``docs/``).
 
@@ -85,14 +85,18 @@ GALLERY_MARK = ("<!-- gallery -->", "<!-- /gallery -->")
 
 def gallery(prefix: str = "gallery/", most: int = len(GALLERY), attrs: str = '{ width="240" }',
             empty: str = "No clips yet: `python -m benchmarks.docs_pages --film`.") -> str:
-    clips = [GALLERY_DIR / f"{task}.gif" for task in GALLERY if (GALLERY_DIR / f"{task}.gif").is_file()][:most]
+    clips = [GALLERY_DIR / f"{task}.webp" for task in GALLERY if (GALLERY_DIR / f"{task}.webp").is_file()][:most]
     if not clips:
         return empty
     return "\n".join(f"![{clip.stem}]({prefix}{clip.name}){attrs}" for clip in clips)
 
 
+CLIP_SECONDS = 10.0  # a gallery clip: one fresh episode, cut here where it runs longer (humanoid, pong)
+
+
 def film(which: tuple[str, ...] | list[str] = GALLERY) -> None:
-    """One fresh episode of each gallery task's shipped policy (of ``which``), as a small looping GIF."""
+    """One fresh episode of each gallery task's shipped policy (of ``which``), as a small looping WebP clip
+    of at most ``CLIP_SECONDS``."""
     from zoo.see.video import video
 
     GALLERY_DIR.mkdir(exist_ok=True)
@@ -102,8 +106,11 @@ def film(which: tuple[str, ...] | list[str] = GALLERY) -> None:
         except Exception:  # not shipped yet
             continue
         run = pretrained.working_copy(policy)
-        done = video(run, GALLERY_DIR / f"{task}.gif", episodes=1, size=(240, 180), quiet=True)
-        print(f"{done.path.relative_to(ROOT)}: {done.frames} frames, return {done.returns[0]:.1f}")
+        done = video(run, GALLERY_DIR / f"{task}.webp", episodes=1, size=(240, 180), quiet=True,
+                     seconds=CLIP_SECONDS)
+        how = f"return {done.returns[0]:.1f}" if done.returns else f"the first {CLIP_SECONDS:g} s of an episode"
+        print(f"{done.path.relative_to(ROOT)}: {done.frames} frames at {done.fps:g} fps, {how}, "
+              f"{done.path.stat().st_size / 1e3:.0f} kB")
 
 
 def with_table(text: str, table: str, mark: tuple[str, str] = MARK) -> str:
@@ -132,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks.docs_pages", description=__doc__.splitlines()[0])
     parser.add_argument("--write", action="store_true", help="write the pages and copy the figures")
     parser.add_argument("--film", nargs="*", metavar="TASK", choices=GALLERY,
-                        help="first film the gallery's GIFs (docs/gallery/): these tasks', or all")
+                        help="first film the gallery's clips (docs/gallery/): these tasks', or all")
     args = parser.parse_args(argv)
     if args.film is not None:
         film(args.film or GALLERY)

@@ -130,6 +130,20 @@ def test_video_of_a_shipped_policy_decodes_to_its_frames(tmp_path: Path) -> None
     assert len(decoded) == frames and decoded[0].shape == (120, 160, 3)
 
 
+def test_a_clip_of_a_fast_task_keeps_real_time_and_ends_after_its_seconds(tmp_path: Path) -> None:
+    """cartpole draws 50 frames a second: a clip keeps every second one (at most 25 a second), and
+    --seconds 1 ends it after 50 steps, inside the first episode (a solved one lasts 500)."""
+    imageio = pytest.importorskip("imageio.v3", reason="the video extra is part of make install")
+    out = tmp_path / "cartpole.webp"
+    result = run_zoo("video", "--pretrained", "cartpole", "--seconds", "1", "--out", str(out), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "25 frames at 25 fps" in result.stdout and "0 whole episode(s)" in result.stdout
+    assert len(list(imageio.imiter(out))) == 25
+    assert_one_line_error(run_zoo("video", "--pretrained", "cartpole", "--out", str(tmp_path / "c.avi"),
+                                  cwd=tmp_path), ".webp or .gif")
+    assert not (tmp_path / "c.avi").exists()
+
+
 def test_fine_tuning_starts_from_the_shipped_weights(tmp_path: Path) -> None:
     """2,048 steps from scratch are far from solving cartpole; from the shipped weights the run is
     solved at its first evaluation."""

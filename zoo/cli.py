@@ -198,15 +198,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="with several runs, where their comparison goes "
                                             "(default ./robustness-compare.png)")
 
-    p = sub.add_parser("video", help="film a run's (or a shipped policy's) fresh episodes to an MP4 (or a GIF)")
+    p = sub.add_parser("video", help="film a run's (or a shipped policy's) fresh episodes to an MP4 "
+                                     "(or a WebP or GIF clip)")
     p.add_argument("run", type=Path, nargs="?", help="run folder printed by `zoo train`")
     _pretrained(p)
-    p.add_argument("--out", type=Path, help="the .mp4 file (default <run>/video.mp4), or a .gif for a short "
-                                              "looping clip")
+    p.add_argument("--out", type=Path, help="the .mp4 file (default <run>/video.mp4), or a .webp (or .gif) for a "
+                                              "short looping clip")
     p.add_argument("--episodes", type=positive_int, default=3, help="episodes (default 3)")
     p.add_argument("--size", type=_size, default=(480, 360), metavar="WxH",
                    help="frame size of MuJoCo tasks (default 480x360; Atari films its 160x210 screen)")
     p.add_argument("--seed", type=non_negative_int, help="first episode's seed (default: zoo eval's, run seed + 20000)")
+    p.add_argument("--seconds", type=positive_float, metavar="S",
+                   help="end the film after S seconds of play, inside an episode if need be (a clip to share)")
 
     p = sub.add_parser("policies", help="list the trained policies shipped with the suite, with their numbers")
 
@@ -428,10 +431,11 @@ def _robustness(args: argparse.Namespace) -> int:
 def _video(args: argparse.Namespace) -> int:
     from zoo.see.video import video
 
-    film = video(_run(args), args.out, args.episodes, args.size, args.seed)
-    returns = ", ".join(f"{r:.1f}" for r in film.returns)
+    film = video(_run(args), args.out, args.episodes, args.size, args.seed, seconds=args.seconds)
+    returns = ", ".join(f"{r:.1f}" for r in film.returns) or "none (the clip ended inside the first episode)"
     success = f", success {sum(film.successes) / len(film.successes):.2f}" if film.successes else ""
-    print(f"filmed {len(film.returns)} episode(s), {film.frames} frames at {film.fps} fps, true returns {returns}{success}")
+    print(f"filmed {len(film.returns)} whole episode(s), {film.frames} frames at {film.fps:g} fps, "
+          f"true returns {returns}{success}")
     print(film.path)
     return 0
 
