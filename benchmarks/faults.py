@@ -14,7 +14,6 @@ Results: ``benchmarks/results/faults.csv`` and the table on ``docs/benchmarks/fa
 from __future__ import annotations
 
 import argparse
-import csv
 import os
 import re
 import signal
@@ -189,8 +188,9 @@ def run_point(point: Point, folder: Path) -> dict:
         again = _zoo(runs_dir, "train", "--resume", str(run), "--quiet", arm=point.resume_arm)
         killed_twice = again.returncode == -signal.SIGKILL
     resumed = _zoo(runs_dir, "train", "--resume", str(run), "--quiet")
-    rows = [int(r["timesteps"]) for r in csv.DictReader((run / "evaluations.csv").open())] \
-        if (run / "evaluations.csv").is_file() else []
+    from zoo.runs import layout
+
+    rows = [int(r["timesteps"]) for r in layout.evaluations(run)]
     expected = list(range(EVERY, STEPS + 1, EVERY))
     status = (run / "status.yml").read_text() if (run / "status.yml").is_file() else ""
     starts = [int(s) for s in re.findall(r"# resumed at step (\d+)", (run / "command.txt").read_text())]

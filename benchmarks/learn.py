@@ -79,7 +79,7 @@ def run_wall_s(run: Path) -> float:
     carry across a resume: its last evaluation's ``wall_s``, the time a run without the break
     would have taken (the work redone after the last checkpoint is not counted twice, the time
     between the processes not at all)."""
-    if resumed(run) and (rows := evaluation_rows(run)) and rows[-1].get("wall_s"):
+    if resumed(run) and (rows := layout.evaluations(run)) and rows[-1].get("wall_s"):
         return float(rows[-1]["wall_s"])
     meta = loading.read_yaml(run / "meta.yml") if (run / "meta.yml").is_file() else {}
     if isinstance(meta, dict) and "started" in meta:
@@ -87,15 +87,6 @@ def run_wall_s(run: Path) -> float:
     else:  # tabular runs made before they wrote meta.yml: their config file is written at the start
         started = (run / layout.CONFIG).stat().st_mtime
     return (run / STATUS).stat().st_mtime - started
-
-
-def evaluation_rows(run: Path) -> list[dict]:
-    """The run's periodic evaluations (``evaluations.csv``), one mapping per row."""
-    path = run / layout.EVALUATIONS
-    if not path.is_file():
-        return []
-    with path.open() as fh:
-        return list(csv.DictReader(fh))
 
 
 def sharing(seeds: list[int], others: list[float | None]) -> str:
@@ -224,7 +215,7 @@ def main() -> None:
             successes.append(fresh.success_rate)
         if args.stochastic:  # the same fresh episodes, actions sampled
             sampled.append(evaluate_run(run, args.episodes, seed=EVAL_SEED + seed, deterministic=False).mean)
-        curves += [{"seed": seed, **row} for row in evaluation_rows(run)]
+        curves += [{"seed": seed, **row} for row in layout.evaluations(run)]
         print(f"seed {seed}: {fresh.line()} ({walls[-1]:.0f} s)"
               + (f"; actions sampled: return {sampled[-1]:.2f}" if args.stochastic else ""), flush=True)
     trained = (("from finished runs (" + ", ".join(f.name for f in folders) + "); wall-clock from each run's "

@@ -13,7 +13,6 @@ the folder is replaced whole. Re-shipping a shipped folder (``policies/<task>.<a
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import re
 import shutil
@@ -115,10 +114,7 @@ def _build(run: Path, spec: layout.RunSpec, status: dict[str, Any], record: dict
 def _training_time(run: Path, status: dict[str, Any]) -> dict[str, Any]:
     """The run's training wall-clock over all its processes (``evaluations.csv``'s ``wall_s``, which a
     resume carries on; ``status.yml`` has the last process's only) and the steps it resumed at."""
-    rows: list[dict[str, str]] = []
-    if (run / layout.EVALUATIONS).is_file():
-        with (run / layout.EVALUATIONS).open() as fh:
-            rows = list(csv.DictReader(fh))
+    rows = layout.evaluations(run)
     resumed = [int(s) for s in re.findall(r"# resumed at step (\d+)", (run / layout.COMMAND).read_text())] \
         if (run / layout.COMMAND).is_file() else []
     seconds = float(rows[-1]["wall_s"]) if rows and rows[-1].get("wall_s") else (status.get("seconds") or {}).get("total")

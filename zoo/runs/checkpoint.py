@@ -109,8 +109,7 @@ def latest(run: Path) -> Path | None:
 def progress(run: Path) -> str:
     """What a run would lose if it started over ('' for nothing): evaluation rows, a saved model."""
     lost = []
-    evaluations = run / layout.EVALUATIONS
-    if evaluations.is_file() and (rows := len(evaluations.read_text().strip().splitlines()) - 1) > 0:
+    if rows := len(layout.evaluations(run)):
         lost.append(f"{rows} evaluation row{'s' if rows > 1 else ''}")
     if (run / layout.MODEL).is_file():
         lost.append(layout.MODEL)

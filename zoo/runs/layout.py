@@ -74,6 +74,16 @@ def write_yaml(path: Path, data: Any) -> None:
     write_text(path, yaml.safe_dump(data, sort_keys=False))
 
 
+def evaluations(run: Path) -> list[dict[str, str]]:
+    """The rows of ``run``'s ``evaluations.csv`` as written (strings; the columns of
+    ``zoo.learners.sb3.scorekeeping.EVAL_COLUMNS``, the tabular learner's fewer), [] where it has none."""
+    path = run / EVALUATIONS
+    if not path.is_file():
+        return []
+    with path.open(newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
 def write_csv(path: Path, rows: Sequence[dict[str, Any]], columns: Iterable[str] | None = None) -> None:
     """Rows as CSV with a header (``columns``, else the first row's keys), atomically."""
     buf = io.StringIO()

@@ -4,7 +4,6 @@ as a heat map with the greedy policy as arrows."""
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import numpy as np
@@ -21,8 +20,7 @@ def _curve(ax, run: Path) -> None:
     path = run / layout.EVALUATIONS
     if not path.is_file():
         raise ZooError(f"{run} has no {layout.EVALUATIONS} yet; nothing to show")
-    with path.open() as fh:
-        rows = list(csv.DictReader(fh))
+    rows = layout.evaluations(run)
     if not rows:
         raise ZooError(f"{path} has no evaluations yet; nothing to show")
     steps = np.array([float(r["timesteps"]) for r in rows])

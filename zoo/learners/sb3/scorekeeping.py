@@ -4,7 +4,6 @@ alarm and ``stop_when``, and says each result (``Evaluation``)."""
 
 from __future__ import annotations
 
-import csv
 import math
 import sys
 import time
@@ -44,15 +43,10 @@ class EvaluationLog:
 
     def cut_to(self, step: int) -> int:
         """Keep the rows up to ``step`` (a checkpoint resumed), rewrite the file; how many went."""
-        if self.path.is_file():
-            with self.path.open() as fh:
-                rows = list(csv.DictReader(fh))
-            self.rows = [r for r in rows if int(r["timesteps"]) <= step]
-            dropped = len(rows) - len(self.rows)
-        else:
-            dropped = 0
+        rows = layout.evaluations(self.path.parent)
+        self.rows = [r for r in rows if int(r["timesteps"]) <= step]
         self.write()
-        return dropped
+        return len(rows) - len(self.rows)
 
     def write(self) -> None:
         layout.write_csv(self.path, self.rows, EVAL_COLUMNS)
