@@ -113,7 +113,7 @@ def test_command_line_values_read_as_users_mean_them(raw: str, value: object) ->
 
 
 def test_tune_fix_takes_an_exponent_as_the_number() -> None:
-    from zoo.cli import _fixed
+    from zoo.cli.commands import _fixed
     from zoo.search import spaces
 
     fixed = dict(_fixed(["ent_coef=1e-8", "net_arch=small"]))

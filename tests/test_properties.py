@@ -19,6 +19,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from zoo import cli
+from zoo.cli import arguments, commands
 from zoo.config import loading, schema
 from zoo.config.algos import get_algo
 from zoo.core.errors import KNOWN_ERRORS
@@ -126,7 +127,8 @@ def test_any_train_command_line_is_accepted_or_refused_in_one_line(task: str, pa
 def test_argument_types_return_a_value_or_refuse_it(text: str) -> None:
     import argparse
 
-    for parse in (cli.positive_int, cli.non_negative_int, cli.positive_float, cli.port, cli._size):
+    for parse in (arguments.positive_int, arguments.non_negative_int, arguments.positive_float, arguments.port,
+                  arguments.size):
         try:
             value = parse(text)
         except argparse.ArgumentTypeError as exc:
@@ -135,4 +137,4 @@ def test_argument_types_return_a_value_or_refuse_it(text: str) -> None:
             assert value is not None
     if text.strip() and not text.strip().startswith(("-", "#")):
         with contextlib.suppress(*KNOWN_ERRORS):
-            cli._minutes(text)
+            commands._minutes(text)

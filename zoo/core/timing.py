@@ -4,9 +4,9 @@ they used next to none of it) and how fast one of its cores multiplied matrices 
 (machines of one kind have differed by 2x from one day to the next, so a wall-clock is read beside
 the speed of the machine that made it).
 
-``zoo.cli`` imports this module first, so a command-line run's start-up counts from just after the
-interpreter started (imports, env and model construction); a second run in the same process (a
-tuning trial) counts its start-up from its own ``train`` call.
+A command-line run's start-up counts from its process's creation (``process_started``: the
+interpreter, imports, env and model construction), whatever imported this module when; a second run
+in the same process (a tuning trial) counts its start-up from its own ``train`` call.
 """
 
 from __future__ import annotations
