@@ -55,6 +55,7 @@ nav:
       - Trained policies: policies.md
       - Seeing a policy: seeing.md
       - Searches (Optuna): searches.md
+      - Campaigns (Ray): campaigns.md
       - Deploying (ONNX): deploying.md
       - Run folders and safety: run-folders.md
       - The course notes: course.md

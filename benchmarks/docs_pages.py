@@ -34,19 +34,24 @@ FIGURES = DOCS / "records"
 MARK = ("<!-- policies-table -->", "<!-- /policies-table -->")
 
 
-def _subparsers(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:
+def _subparsers(parser: argparse.ArgumentParser, prefix: str = "") -> dict[str, argparse.ArgumentParser]:
+    """Every subcommand by its name, nested ones after theirs as ``campaign run``."""
+    found: dict[str, argparse.ArgumentParser] = {}
     for action in parser._actions:  # argparse keeps its subcommands only here
         if isinstance(action, argparse._SubParsersAction):
-            return dict(action.choices)
-    return {}
+            for name, sub in action.choices.items():
+                found[prefix + name] = sub
+                found |= _subparsers(sub, f"{prefix}{name} ")
+    return found
 
 
 def cli_page() -> str:
     parser = build_parser()
     helps = {}
-    for action in parser._actions:
-        if isinstance(action, argparse._SubParsersAction):
-            helps = {a.dest: a.help for a in action._choices_actions}
+    for name, sub in {"": parser, **_subparsers(parser)}.items():
+        for action in sub._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                helps |= {f"{name} {a.dest}".strip(): a.help for a in action._choices_actions}
     lines = ["# CLI reference", "",
              "Generated from `zoo`'s argument parser (`python -m benchmarks.docs_pages --write`); "
              "`zoo COMMAND --help` prints the same.", ""]

@@ -19,6 +19,7 @@ EXTRAS = {
     "onnx": "onnx", "onnxruntime": "onnx",
     "psycopg": "postgres",
     "optuna_dashboard": "dashboard",
+    "ray": "campaign",
 }
 
 

@@ -13,8 +13,8 @@ from tests.conftest import ROOT
 
 # zoo's packages from the top down (docs/architecture.md says why each sits where it does): a
 # module imports only from its own layer's package or from those below it, never from one above,
-# not even inside a function; search, see and deploy are siblings that do not import each other
-LAYERS = ["cli", "api", Layer("search", "see", "deploy"), Layer("train", "convert"), "learners", "runs", "config",
+# not even inside a function; search, see, deploy and campaign are siblings that do not import each other
+LAYERS = ["cli", "api", Layer("search", "see", "deploy", "campaign"), Layer("train", "convert"), "learners", "runs", "config",
           "core"]
 
 

@@ -87,12 +87,14 @@ def test_every_zoo_flag_and_make_target_the_docs_use_exists() -> None:
                 continue
             if _placeholder(words[1]):
                 continue
-            sub = subs.get(words[1])
+            sub, rest = subs.get(words[1]), words[2:]
+            if rest and f"{words[1]} {rest[0]}" in subs:  # a nested subcommand: zoo campaign run
+                sub, rest = subs[f"{words[1]} {rest[0]}"], rest[1:]
             if sub is None:
                 wrong.append((page, command, words[1]))
                 continue
             known = _flags(sub) | {"--help", "-h"}
-            wrong += [(page, command, w.split("=")[0]) for w in words[2:]
+            wrong += [(page, command, w.split("=")[0]) for w in rest
                       if w.startswith("--") and w.split("=")[0] not in known]
         else:
             names = [w for w in words[1:] if not w.startswith("-") and "=" not in w and not _placeholder(w)]

@@ -241,4 +241,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--storage", help="database URL instead of a study folder's journal")
     p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
     p.add_argument("--port", type=port, default=8080, help="HTTP port (default 8080)")
+
+    p = sub.add_parser("campaign", help="many runs (tasks x algorithms x seeds) from one YAML file, as Ray tasks "
+                                        "on this machine or a cluster; resumable")
+    action = p.add_subparsers(dest="action", required=True, parser_class=_Parser)
+    c = action.add_parser("run", help="run every cell not done yet (a restart resumes interrupted ones)")
+    c.add_argument("file", type=Path, help="the campaign file (runs_dir, runs: [{task, algo, seeds, steps, set}])")
+    c.add_argument("--address", help="a running Ray cluster (ray start --head; `auto` finds the local one); "
+                                     "default: start one on this machine for the campaign")
+    c.add_argument("--quiet", action="store_true", help="no line per finished cell")
+    c = action.add_parser("status", help="a table of the cells: done, running, interrupted, failed, pending")
+    c.add_argument("file", type=Path, help="the campaign file")
     return parser

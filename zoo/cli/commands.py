@@ -299,7 +299,17 @@ def _dashboard(args: argparse.Namespace) -> int:
     return serve(args.study, args.storage, args.host, args.port)
 
 
+def _campaign(args: argparse.Namespace) -> int:
+    from zoo.campaign import engine, plan
+
+    campaign = plan.read(args.file)
+    if args.action == "status":
+        return engine.status(campaign)
+    need("ray", "zoo campaign run")
+    return engine.run(campaign, args.address, args.quiet)
+
+
 COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "record": _record, "replay": _replay, "show": _show,
             "export": _export, "robustness": _robustness, "video": _video, "policies": _policies, "convert": _convert,
-            "tune": _tune, "dashboard": _dashboard}
+            "tune": _tune, "dashboard": _dashboard, "campaign": _campaign}
 

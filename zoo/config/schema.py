@@ -198,7 +198,7 @@ def _validate_deep(block: dict[str, Any], algo: Algo, where: str) -> Hyperparams
     try:
         hp = Hyperparams.model_validate(block)
     except ValidationError as exc:
-        raise _first_error(exc, where) from None
+        raise first_error(exc, where) from None
     if hp.updates_per_step is not None:
         _check_cadence(hp, hp.updates_per_step, algo, where)
     cls = algo.load_class(hp.backend)  # SBX's PPO has no MultiInputPolicy: the policy check says so
@@ -270,7 +270,7 @@ def validate(block: Any, algo: Algo, where: str) -> Hyperparams | TabularHyperpa
     return _validate_deep(block, algo, where)
 
 
-def _first_error(exc: ValidationError, where: str) -> ZooError:
+def first_error(exc: ValidationError, where: str) -> ZooError:
     err = exc.errors()[0]
     loc = ".".join(str(p) for p in err["loc"] if not isinstance(p, int) or len(err["loc"]) == 1)
     return ZooError(f"{where}: {loc}: {err['msg']} (got {err.get('input')!r})")
@@ -281,4 +281,4 @@ def _validate_tabular(block: dict[str, Any], where: str) -> TabularHyperparams:
     try:
         return TabularHyperparams.model_validate(block)
     except ValidationError as exc:
-        raise _first_error(exc, where) from None
+        raise first_error(exc, where) from None

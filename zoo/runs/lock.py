@@ -40,3 +40,17 @@ def writing(run: Path) -> Iterator[None]:
     finally:
         (run / OWNER).unlink(missing_ok=True)
         lock.release()
+
+
+def held(run: Path) -> bool:
+    """Whether a process holds the run's lock now (it is training); asks the OS without waiting, and
+    lets go at once."""
+    if not (run / LOCK).is_file():
+        return False
+    lock = FileLock(run / LOCK)
+    try:
+        lock.acquire(timeout=0)
+    except Timeout:
+        return True
+    lock.release()
+    return False

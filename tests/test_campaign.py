@@ -1,0 +1,137 @@
+"""zoo campaign: the file checked whole before anything runs; cells run as Ray tasks on the embedded
+local cluster, skipped when done; and on a real two-node Ray cluster (``ray start``) that loses a
+node mid-run, the lost cell resumes from its checkpoint on the other node instead of from zero."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import psutil
+import pytest
+
+from tests.conftest import assert_one_line_error, run_zoo
+from zoo.campaign import cells, plan
+from zoo.core.errors import ZooError
+from zoo.runs import layout
+
+
+def _file(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "campaign.yml"
+    path.write_text(text)
+    return path
+
+
+def test_a_campaign_file_is_checked_whole_before_anything_runs(tmp_path: Path) -> None:
+    good = plan.read(_file(tmp_path, "runs_dir: out\nruns:\n  - {task: cartpole, algo: ppo, seeds: [0, 2]}\n"
+                                     "  - {task: fetch-push, seeds: 2, set: {n_timesteps: 3000, learning_rate: 0.001}}\n"))
+    assert [c.label for c in good.cells][:2] == ["cartpole/ppo/s0", "cartpole/ppo/s2"]
+    push = good.cells[2:]
+    assert [c.seed for c in push] == [0, 1] and push[0].algo == "sac"  # fetch-push's default algorithm
+    assert push[0].overrides == ("n_timesteps=3000", "learning_rate=0.001") and push[0].name != "s0"
+    assert good.runs_dir == (tmp_path / "out").resolve()
+    bad = {"runs_dir: out\nruns:\n  - {task: cartpole, seed: 1}\n": "unknown key 'seed' (did you mean: seeds",
+           "runs_dir: out\nrun:\n  - {task: cartpole}\n": "unknown key 'run' (did you mean: runs",
+           "runs_dir: out\nruns:\n  - {task: cartpol}\n": "runs[0] (cartpol)",
+           "runs_dir: out\nruns:\n  - {task: cartpole, set: {learning_rat: 0.1}}\n": "learning_rat",
+           "runs_dir: out\nruns:\n  - {task: cartpole, algo: sac}\n": "runs[0] (cartpole)",
+           "runs_dir: out\nruns:\n  - {task: cartpole, seeds: [1, 1]}\n": "distinct seeds",
+           "runs_dir: out\nruns:\n  - {task: cartpole}\n  - {task: cartpole, seeds: [0]}\n": "already in the campaign",
+           "runs_dir: out\nruns: []\n": "runs",
+           "- a list\n": "expected a mapping"}
+    for text, expected in bad.items():
+        with pytest.raises(ZooError) as refused:
+            plan.read(_file(tmp_path, text))
+        assert expected in str(refused.value) and "\n" not in str(refused.value), str(refused.value)
+    assert_one_line_error(run_zoo("campaign", "run", str(tmp_path / "campaign.yml"), cwd=tmp_path), "expected a mapping")
+    assert not (tmp_path / "out").exists()
+
+
+def _ray(*args: str) -> subprocess.CompletedProcess:
+    ray = Path(sys.executable).parent / "ray"
+    return subprocess.run([str(ray), *args], capture_output=True, text=True, timeout=120)
+
+
+def _trains(cell_root: Path) -> list[psutil.Process]:
+    return [p for p in psutil.process_iter(["cmdline"])
+            if p.info["cmdline"] and "train" in p.info["cmdline"] and any(str(cell_root) in a for a in p.info["cmdline"])]
+
+
+def test_a_campaign_runs_on_the_local_cluster_and_a_restart_skips_what_is_done(tmp_path: Path) -> None:
+    pytest.importorskip("ray", reason="the campaign extra is part of make install")
+    path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: chain, algo: q-learning, seeds: 2}\n"
+                           "  - {task: cartpole, algo: ppo, steps: 2048, set: {eval_freq: 1024}}\n")
+    result = run_zoo("campaign", "run", str(path), cwd=tmp_path, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert "3 cells, 0 done, 3 to run" in result.stdout and "3 of 3 cells done" in result.stdout
+    campaign = plan.read(path)
+    for cell in campaign.cells:
+        standing = cells.standing(cell, campaign.runs_dir)
+        assert standing.state == "done" and standing.steps > 0, standing
+    status = run_zoo("campaign", "status", str(path), cwd=tmp_path)
+    assert status.returncode == 0 and "3 done" in status.stdout, status.stdout
+    again = run_zoo("campaign", "run", str(path), cwd=tmp_path)
+    assert again.returncode == 0 and "3 done, 0 to run" in again.stdout, again.stdout
+
+
+def test_a_campaign_survives_losing_a_node_of_a_two_node_cluster(tmp_path: Path) -> None:
+    """A head and a second node (``ray start``, one CPU each) on this machine; the second node is
+    killed (its raylet, SIGKILL) once its cell has a checkpoint. Ray runs the cell again on the head,
+    which resumes it from that checkpoint: both runs finish with every evaluation, the lost one
+    resumed at a step above zero."""
+    pytest.importorskip("ray", reason="the campaign extra is part of make install")
+    port, manager = 26379 + os.getpid() % 1000, 27000 + os.getpid() % 1000
+    temp = Path(tempfile.mkdtemp(prefix="zr", dir="/tmp"))  # short: Ray's socket paths live under it
+    small = ["--object-store-memory", str(80 * 2**20), "--disable-usage-stats"]
+    head = _ray("start", "--head", "--port", str(port), "--num-cpus", "1", "--include-dashboard=false",
+                "--temp-dir", str(temp), *small)
+    assert head.returncode == 0, head.stderr
+    try:
+        node = _ray("start", "--address", f"127.0.0.1:{port}", "--num-cpus", "1", "--node-manager-port",
+                    str(manager), *small)
+        assert node.returncode == 0, node.stderr
+        path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: cartpole, algo: ppo, seeds: 2, steps: 10240, "
+                               "set: {eval_freq: 1024, eval_episodes: 2, checkpoint_freq: 2048, stop_when: null}}\n")
+        campaign = plan.read(path)
+        driver = subprocess.Popen([sys.executable, "-m", "zoo.cli", "campaign", "run", str(path), "--address",
+                                   f"127.0.0.1:{port}"], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                  text=True)
+        (raylet,) = [p for p in psutil.process_iter(["name", "cmdline"])
+                     if "raylet" in (p.info["name"] or "") and f"--node_manager_port={manager}" in " ".join(
+                         p.info["cmdline"] or [])]
+        lost = None
+        deadline = time.monotonic() + 240
+        while lost is None and time.monotonic() < deadline and driver.poll() is None:
+            for cell in campaign.cells:
+                run = cells.run_folder(cell, campaign.runs_dir)
+                on_node = [t for t in _trains(cell.root(campaign.runs_dir))
+                           if raylet.pid in {a.pid for a in t.parents()}]
+                if run is not None and on_node and list((run / "checkpoints").glob("step-*/state.json")):
+                    lost = cell
+            time.sleep(0.5)
+        assert lost is not None, "the second node's cell never reached a checkpoint"
+        raylet.send_signal(signal.SIGKILL)
+        out, err = driver.communicate(timeout=400)
+        assert driver.returncode == 0, err + out
+        for cell in campaign.cells:
+            run = cells.run_folder(cell, campaign.runs_dir)
+            assert cells.standing(cell, campaign.runs_dir).state == "done"
+            steps = [int(r["timesteps"]) for r in layout.evaluations(run)]
+            assert steps == list(range(1024, 10240 + 1, 1024)), (cell.label, steps)
+        run = cells.run_folder(lost, campaign.runs_dir)
+        resumed = [int(s) for s in re.findall(r"# resumed at step (\d+)", (run / layout.COMMAND).read_text())]
+        assert resumed and min(resumed) > 0, (run / layout.COMMAND).read_text()
+    finally:  # this cluster's processes only (a campaign of another test may be running)
+        for proc in psutil.process_iter(["cmdline"]):
+            if any(str(temp) in arg for arg in proc.info["cmdline"] or []):
+                with contextlib.suppress(psutil.Error):
+                    proc.kill()
+        shutil.rmtree(temp, ignore_errors=True)

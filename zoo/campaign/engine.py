@@ -1,0 +1,135 @@
+"""``zoo campaign run`` and ``status``: a campaign's cells as Ray tasks, and where they stand.
+
+Ray (the distributed engine of Ray Tune and RLlib; it runs on one machine, Slurm, Kubernetes and
+cloud clusters with one API) places each cell on a node with the CPUs (and GPUs) it asks for and,
+when a node or a worker process dies, runs it again elsewhere (``retries``); the cell then resumes
+from its newest checkpoint, read from the shared ``runs_dir`` (``zoo.campaign.worker``). With no
+``--address`` the campaign starts a Ray cluster of its own on this machine, one cell per core, and
+stops it at the end. A restarted campaign skips the cells that are done and resumes the others.
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from zoo.campaign import cells
+from zoo.campaign.plan import Campaign
+from zoo.config.loading import read_yaml
+from zoo.runs import layout
+
+LOCAL_OBJECT_STORE = 128 * 2**20  # cells pass a few paths and a dict: Ray's default would reserve 30 % of memory
+
+
+def _driver_file(campaign: Campaign) -> Path:
+    return campaign.runs_dir / f".driver-{campaign.path.stem}.yml"
+
+
+def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> int:
+    """Run every cell not done yet; 0 when all are done, 1 when any failed, 130 when interrupted."""
+    import ray
+
+    campaign.runs_dir.mkdir(parents=True, exist_ok=True)
+    before = [cells.standing(cell, campaign.runs_dir) for cell in campaign.cells]
+    todo = [s.cell for s in before if s.state != "done"]
+    busy = [s.cell.label for s in before if s.state == "running"]
+    if busy:
+        from zoo.core.errors import ZooError
+
+        raise ZooError(f"{', '.join(busy)} {'is' if len(busy) == 1 else 'are'} training now (another campaign "
+                       f"or zoo train holds the run folder): stop it, or wait for it, then run the campaign again")
+    say = (lambda line: None) if quiet else (lambda line: print(line, flush=True))
+    say(f"{campaign.path.name}: {len(campaign.cells)} cells, {len(campaign.cells) - len(todo)} done, "
+        f"{len(todo)} to run")
+    if not todo:
+        return 0
+    local = address is None
+    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    # "local": a new cluster of the campaign's own, never one found running (ray_current_cluster)
+    context = ray.init(address=address or "local", num_cpus=cpus if local else None, log_to_driver=False,
+                       configure_logging=False, object_store_memory=LOCAL_OBJECT_STORE if local else None)
+    dashboard = getattr(context, "dashboard_url", None) or None
+    layout.write_yaml(_driver_file(campaign), {
+        "host": socket.gethostname(), "pid": os.getpid(), "started": time.strftime("%Y-%m-%d %H:%M:%S"),
+        "ray": address or "local (started by the campaign)",
+        "dashboard": f"http://{dashboard}" if dashboard and "://" not in dashboard else dashboard})
+    from zoo.campaign.worker import run_cell
+
+    task = ray.remote(num_cpus=campaign.cpus_per_run, num_gpus=campaign.gpus_per_run,
+                      max_retries=campaign.retries, retry_exceptions=False)(run_cell)
+    pending = {task.options(name=cell.label).remote(cell, campaign.runs_dir, campaign.cpus_per_run): cell
+               for cell in todo}
+    failed = 0
+    try:
+        while pending:
+            finished, _ = ray.wait(list(pending), num_returns=1)
+            for ref in finished:
+                cell = pending.pop(ref)
+                try:
+                    outcome: dict[str, Any] = ray.get(ref)
+                except ray.exceptions.RayError as exc:  # its retries spent: node after node lost
+                    outcome = {"state": "failed", "note": str(exc).strip().splitlines()[0]}
+                    (cell.root(campaign.runs_dir) / cells.FAILED).write_text(f"{outcome['note']}\n")
+                failed += outcome["state"] == "failed"
+                say(f"{cell.label}: {outcome['state']}"
+                    f"{' (' + str(outcome['note']) + ')' if outcome.get('note') else ''}"
+                    f"{', ' + str(outcome['run']) if outcome.get('run') not in (None, 'None') else ''}")
+    except KeyboardInterrupt:
+        print("interrupted: stopping the running cells at their next step, with a checkpoint "
+              "(run the campaign again to resume them)", file=sys.stderr, flush=True)
+        for ref in pending:
+            ray.cancel(ref)
+        ray.wait(list(pending), num_returns=len(pending), timeout=120)
+        return 130
+    finally:
+        ray.shutdown()
+        _driver_file(campaign).unlink(missing_ok=True)
+    say(f"{campaign.path.name}: {len(campaign.cells) - failed} of {len(campaign.cells)} cells done"
+        + (f", {failed} failed (zoo campaign status {campaign.path})" if failed else ""))
+    return 1 if failed else 0
+
+
+def driver(campaign: Campaign) -> dict[str, Any] | None:
+    """The campaign's running driver (its host, pid, Ray address, dashboard), or None."""
+    path = _driver_file(campaign)
+    if not path.is_file():
+        return None
+    info = read_yaml(path)
+    if not isinstance(info, dict):
+        return None
+    if info.get("host") == socket.gethostname():
+        try:
+            os.kill(int(info.get("pid", 0)), 0)
+        except (OSError, ValueError):
+            return None
+    return info
+
+
+def status(campaign: Campaign) -> int:
+    """A table of the cells (rich): state, steps, the latest evaluation, ETA; the driver where one runs."""
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title=f"{campaign.path.name}: {campaign.runs_dir}", title_justify="left")
+    for column in ("cell", "state", "steps", "latest", "ETA", "run (in the cell's folder) or note"):
+        table.add_column(column, justify="right" if column in ("steps", "ETA") else "left")
+    counts: dict[str, int] = {}
+    for cell in campaign.cells:
+        s = cells.standing(cell, campaign.runs_dir)
+        counts[s.state] = counts.get(s.state, 0) + 1
+        steps = f"{s.steps:,d}" + (f" / {s.planned:,d}" if s.planned else "") if s.run else ""
+        eta = "" if s.eta_s is None or s.state == "done" else f"{s.eta_s / 60:.0f} min"
+        where = s.note if s.state == "failed" else s.run.name if s.run else ""
+        table.add_row(cell.label, s.state, steps, s.latest, eta, where)
+    console = Console(width=max(Console().width, 120))
+    console.print(table)
+    print(", ".join(f"{n} {state}" for state, n in sorted(counts.items())))
+    info = driver(campaign)
+    if info:
+        print(f"running: driver pid {info.get('pid')} on {info.get('host')}, Ray {info.get('ray')}"
+              + (f", dashboard {info['dashboard']}" if info.get("dashboard") else ""))
+    return 0

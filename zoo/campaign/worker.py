@@ -1,0 +1,126 @@
+"""One cell of a campaign, run where Ray placed it: the cell's ``zoo train`` as a child process,
+pinned to cores of its own, resumed from its newest checkpoint when an earlier attempt got that far.
+
+The child dies with the worker (``zoo.core.lifetime.die_with``: a worker Ray kills, or one whose
+node goes, takes its training with it, which stops at its next step with a checkpoint where it still
+can), and a Ray cancel (the campaign's Ctrl-C) reaches it as SIGINT, the same stop. Nothing here
+trusts the worker's memory: what the cell has done is read from its folder each attempt.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+from filelock import FileLock, Timeout
+
+from zoo.campaign import cells
+from zoo.campaign.plan import Cell
+from zoo.core.lifetime import die_with
+from zoo.runs import lock
+
+LOG = "train.log"  # every attempt's output, appended, in the cell's folder
+CORES_DIR = Path(tempfile.gettempdir()) / "zoo-campaign-cores"  # per machine: one lock file per core
+WAIT_FOR_LOCK_S = 300  # a killed attempt's training may still be saving its checkpoint
+
+
+@contextlib.contextmanager
+def cores(count: int) -> Iterator[set[int]]:
+    """``count`` cores of this machine that no other cell on it holds (file locks, released by the
+    OS if this process dies), waiting for them if need be; all of them where there are fewer."""
+    allowed = sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else []
+    if len(allowed) <= count:
+        yield set(allowed)
+        return
+    CORES_DIR.mkdir(exist_ok=True)
+    while True:
+        held: list[tuple[int, FileLock]] = []
+        for core in allowed:
+            core_lock = FileLock(CORES_DIR / f"core-{core}.lock")
+            try:
+                core_lock.acquire(timeout=0)
+            except Timeout:
+                continue
+            held.append((core, core_lock))
+            if len(held) == count:
+                break
+        if len(held) == count:
+            try:
+                yield {core for core, _ in held}
+            finally:
+                for _, core_lock in held:
+                    core_lock.release()
+            return
+        for _, core_lock in held:
+            core_lock.release()
+        time.sleep(1.0)
+
+
+def _arguments(cell: Cell, runs_dir: Path) -> list[str]:
+    """``zoo train`` for a new cell, ``--resume`` for one with a checkpoint; a run folder that died
+    before its first checkpoint is moved to ``abandoned/`` (kept, not resumed) and the cell starts anew."""
+    run = cells.run_folder(cell, runs_dir)
+    if run is None:
+        return cell.train_args(runs_dir)
+    deadline = time.monotonic() + WAIT_FOR_LOCK_S
+    while lock.held(run) and time.monotonic() < deadline:
+        time.sleep(2.0)
+    from zoo.runs import checkpoint  # imports torch: only here, in the worker
+
+    if checkpoint.latest(run) is not None:
+        return ["train", "--resume", str(run), "--quiet"]
+    aside = cell.root(runs_dir) / cells.ABANDONED
+    aside.mkdir(exist_ok=True)
+    shutil.move(str(run), str(aside / run.name))
+    return cell.train_args(runs_dir)
+
+
+def run_cell(cell: Cell, runs_dir: Path, cpus: int) -> dict[str, object]:
+    """Run ``cell`` to its end (or its next stop); what became of it, as ``cells.standing`` reads it."""
+    root = cell.root(runs_dir)
+    root.mkdir(parents=True, exist_ok=True)
+    (root / cells.FAILED).unlink(missing_ok=True)
+    before = cells.standing(cell, runs_dir)
+    if before.state == "done":
+        return {"state": "done", "run": str(before.run), "note": "already done"}
+    args = _arguments(cell, runs_dir)
+    env = {**os.environ, "OMP_NUM_THREADS": str(cpus), "MKL_NUM_THREADS": str(cpus),
+           "XLA_FLAGS": os.environ.get("XLA_FLAGS", "--xla_cpu_multi_thread_eigen=false "
+                                                   "intra_op_parallelism_threads=1") if cpus == 1 else
+           os.environ.get("XLA_FLAGS", "")}
+    parent = os.getpid()
+    with cores(cpus) as pinned, (root / LOG).open("a") as log:
+        log.write(f"# {time.strftime('%Y-%m-%d %H:%M:%S')} on {os.uname().nodename}, cores "
+                  f"{sorted(pinned) or 'all'}: zoo {' '.join(args)}\n")
+        log.flush()
+
+        def start() -> None:
+            die_with(parent)
+            if pinned and hasattr(os, "sched_setaffinity"):
+                os.sched_setaffinity(0, pinned)
+
+        proc = subprocess.Popen([sys.executable, "-m", "zoo.cli", *args], stdout=log, stderr=subprocess.PIPE,
+                                text=True, env=env, preexec_fn=start)
+        try:
+            _, err = proc.communicate()
+        except KeyboardInterrupt:  # ray.cancel: stop the training as Ctrl-C would, with a checkpoint
+            proc.send_signal(signal.SIGINT)
+            _, err = proc.communicate()
+            log.write(err)
+            raise
+        log.write(err)
+    after = cells.standing(cell, runs_dir)
+    if proc.returncode not in (0, 130):
+        errors = [line for line in err.splitlines() if "error" in line] or err.strip().splitlines()[-1:]
+        note = errors[-1] if errors else f"exit status {proc.returncode}"
+        (root / cells.FAILED).write_text(f"{note}\n")
+        return {"state": "failed", "run": str(after.run), "note": note}
+    return {"state": after.state, "run": str(after.run), "note": after.latest}
