@@ -55,9 +55,21 @@ def test_a_campaign_file_is_checked_whole_before_anything_runs(tmp_path: Path) -
     assert not (tmp_path / "out").exists()
 
 
-def _ray(*args: str) -> subprocess.CompletedProcess:
+def _ray(temp: Path, *args: str) -> subprocess.CompletedProcess:
+    """``ray start ...``, its processes marked (in their environment, which Ray's daemons inherit) for
+    the clean-up; niceness 0 as docs/campaigns.md says."""
     ray = Path(sys.executable).parent / "ray"
-    return subprocess.run([str(ray), *args], capture_output=True, text=True, timeout=120)
+    return subprocess.run([str(ray), *args], capture_output=True, text=True, timeout=120,
+                          env={**os.environ, "RAY_worker_niceness": "0", "ZOO_TEST_RAY": str(temp)})
+
+
+def _stop(temp: Path) -> None:
+    """This cluster's processes only (a campaign of another test may be running)."""
+    for proc in psutil.process_iter():
+        with contextlib.suppress(psutil.Error):
+            if proc.environ().get("ZOO_TEST_RAY") == str(temp):
+                proc.kill()
+    shutil.rmtree(temp, ignore_errors=True)
 
 
 def _trains(cell_root: Path) -> list[psutil.Process]:
@@ -65,21 +77,22 @@ def _trains(cell_root: Path) -> list[psutil.Process]:
             if p.info["cmdline"] and "train" in p.info["cmdline"] and any(str(cell_root) in a for a in p.info["cmdline"])]
 
 
-def test_a_campaign_runs_on_the_local_cluster_and_a_restart_skips_what_is_done(tmp_path: Path) -> None:
+def test_a_campaign_runs_on_its_own_local_cluster_and_a_restart_skips_what_is_done(tmp_path: Path) -> None:
+    """No --address: the campaign starts a Ray cluster of its own (tabular cells keep it cheap; the
+    two-node test below trains SB3 cells)."""
     pytest.importorskip("ray", reason="the campaign extra is part of make install")
-    path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: chain, algo: q-learning, seeds: 2}\n"
-                           "  - {task: cartpole, algo: ppo, steps: 2048, set: {eval_freq: 1024}}\n")
+    path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: chain, algo: q-learning, seeds: 2}\n")
     result = run_zoo("campaign", "run", str(path), cwd=tmp_path, timeout=300)
     assert result.returncode == 0, result.stderr
-    assert "3 cells, 0 done, 3 to run" in result.stdout and "3 of 3 cells done" in result.stdout
+    assert "2 cells, 0 done, 2 to run" in result.stdout and "2 of 2 cells done" in result.stdout
     campaign = plan.read(path)
     for cell in campaign.cells:
         standing = cells.standing(cell, campaign.runs_dir)
-        assert standing.state == "done" and standing.steps > 0, standing
+        assert standing.state == "done" and standing.steps > 0 and standing.latest.startswith("return"), standing
     status = run_zoo("campaign", "status", str(path), cwd=tmp_path)
-    assert status.returncode == 0 and "3 done" in status.stdout, status.stdout
+    assert status.returncode == 0 and "2 done" in status.stdout, status.stdout
     again = run_zoo("campaign", "run", str(path), cwd=tmp_path)
-    assert again.returncode == 0 and "3 done, 0 to run" in again.stdout, again.stdout
+    assert again.returncode == 0 and "2 done, 0 to run" in again.stdout, again.stdout
 
 
 def test_a_campaign_survives_losing_a_node_of_a_two_node_cluster(tmp_path: Path) -> None:
@@ -91,11 +104,11 @@ def test_a_campaign_survives_losing_a_node_of_a_two_node_cluster(tmp_path: Path)
     port, manager = 26379 + os.getpid() % 1000, 27000 + os.getpid() % 1000
     temp = Path(tempfile.mkdtemp(prefix="zr", dir="/tmp"))  # short: Ray's socket paths live under it
     small = ["--object-store-memory", str(80 * 2**20), "--disable-usage-stats"]
-    head = _ray("start", "--head", "--port", str(port), "--num-cpus", "1", "--include-dashboard=false",
+    head = _ray(temp, "start", "--head", "--port", str(port), "--num-cpus", "1", "--include-dashboard=false",
                 "--temp-dir", str(temp), *small)
     assert head.returncode == 0, head.stderr
     try:
-        node = _ray("start", "--address", f"127.0.0.1:{port}", "--num-cpus", "1", "--node-manager-port",
+        node = _ray(temp, "start", "--address", f"127.0.0.1:{port}", "--num-cpus", "1", "--node-manager-port",
                     str(manager), *small)
         assert node.returncode == 0, node.stderr
         path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: cartpole, algo: ppo, seeds: 2, steps: 10240, "
@@ -117,7 +130,9 @@ def test_a_campaign_survives_losing_a_node_of_a_two_node_cluster(tmp_path: Path)
                 if run is not None and on_node and list((run / "checkpoints").glob("step-*/state.json")):
                     lost = cell
             time.sleep(0.5)
-        assert lost is not None, "the second node's cell never reached a checkpoint"
+        if lost is None:
+            driver.kill()
+            raise AssertionError(f"the second node's cell never reached a checkpoint: {driver.communicate()}")
         raylet.send_signal(signal.SIGKILL)
         out, err = driver.communicate(timeout=400)
         assert driver.returncode == 0, err + out
@@ -129,9 +144,5 @@ def test_a_campaign_survives_losing_a_node_of_a_two_node_cluster(tmp_path: Path)
         run = cells.run_folder(lost, campaign.runs_dir)
         resumed = [int(s) for s in re.findall(r"# resumed at step (\d+)", (run / layout.COMMAND).read_text())]
         assert resumed and min(resumed) > 0, (run / layout.COMMAND).read_text()
-    finally:  # this cluster's processes only (a campaign of another test may be running)
-        for proc in psutil.process_iter(["cmdline"]):
-            if any(str(temp) in arg for arg in proc.info["cmdline"] or []):
-                with contextlib.suppress(psutil.Error):
-                    proc.kill()
-        shutil.rmtree(temp, ignore_errors=True)
+    finally:
+        _stop(temp)

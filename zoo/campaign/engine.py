@@ -50,8 +50,11 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
     local = address is None
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     # "local": a new cluster of the campaign's own, never one found running (ray_current_cluster)
+    # worker_niceness: Ray starts its workers at nice 15, where a cell gets a few percent of a core
+    # beside any other busy process (measured: a tabular cell's start-up 11.6 s instead of 1.3 s)
     context = ray.init(address=address or "local", num_cpus=cpus if local else None, log_to_driver=False,
-                       configure_logging=False, object_store_memory=LOCAL_OBJECT_STORE if local else None)
+                       configure_logging=False, object_store_memory=LOCAL_OBJECT_STORE if local else None,
+                       _system_config={"worker_niceness": 0} if local else None)
     dashboard = getattr(context, "dashboard_url", None) or None
     layout.write_yaml(_driver_file(campaign), {
         "host": socket.gethostname(), "pid": os.getpid(), "started": time.strftime("%Y-%m-%d %H:%M:%S"),

@@ -100,6 +100,9 @@ def run_cell(cell: Cell, runs_dir: Path, cpus: int) -> dict[str, object]:
     with cores(cpus) as pinned, (root / LOG).open("a") as log:
         log.write(f"# {time.strftime('%Y-%m-%d %H:%M:%S')} on {os.uname().nodename}, cores "
                   f"{sorted(pinned) or 'all'}: zoo {' '.join(args)}\n")
+        if os.nice(0) > 0:  # a `ray start` node left at Ray's default worker niceness (15)
+            log.write(f"# warning: this worker runs at nice {os.nice(0)}: beside other busy processes the run gets "
+                      f"a small share of its cores; start the node with RAY_worker_niceness=0 ray start ...\n")
         log.flush()
 
         def start() -> None:
