@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import os
+import signal
 import subprocess
 import sys
 import time
+import traceback
 from pathlib import Path
 
 import pytest
@@ -19,6 +21,33 @@ def run_zoo(*args: str, cwd: Path | None = None, timeout: float = 600,
     env = {**os.environ, "PYTHONUNBUFFERED": "1", **(env or {})}
     return subprocess.run([*ZOO, *args], cwd=cwd or ROOT, capture_output=True, text=True,
                           timeout=timeout, env=env)
+
+
+def in_process(args: list[str], cwd: Path, capfd: pytest.CaptureFixture[str]) -> subprocess.CompletedProcess:
+    """``zoo ARGS`` in this process, from ``cwd``, with what it writes to the file descriptors (C
+    libraries included) captured; the environment, signal handlers and working folder it changes
+    are put back. An exception out of ``main`` is a traceback on stderr, as the program would print."""
+    env, here = dict(os.environ), Path.cwd()
+    handlers = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
+    capfd.readouterr()
+    os.chdir(cwd)
+    try:
+        from zoo import cli
+
+        code = cli.main(args)
+    except SystemExit as exc:  # argparse's usage errors
+        code = exc.code if isinstance(exc.code, int) else 1
+    except BaseException:
+        traceback.print_exc()
+        code = 1
+    finally:
+        os.chdir(here)
+        os.environ.clear()
+        os.environ.update(env)
+        for sig, handler in handlers.items():
+            signal.signal(sig, handler)
+    out, err = capfd.readouterr()
+    return subprocess.CompletedProcess(args, code, out, err)
 
 
 def assert_one_line_error(result, expected: str) -> None:

@@ -4,21 +4,16 @@ what to do, exit non-zero, and change no file."""
 
 from __future__ import annotations
 
-import os
 import shutil
-import signal
 import socket
-import subprocess
-import traceback
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
 import torch
 
-from tests.conftest import assert_one_line_error, run_zoo
+from tests.conftest import assert_one_line_error, in_process, run_zoo
 from tests.postgres import PASSWORD
-from zoo import cli
 
 CONFIGS = {
     "malformed.yml": "cartpole:\n  n_timesteps: [1000\n",
@@ -179,31 +174,6 @@ def broken(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
 # run as separate ``zoo`` programs too (the rest in this process, zoo.cli.main as the program runs it):
 # a YAML tag, an argparse usage error, a storage URL holding a password, a port in use
 IN_A_PROCESS = ("python-tag.yml", "--steps 0", "127.0.0.1:1/optuna", "is in use")
-
-
-def in_process(args: list[str], cwd: Path, capfd: pytest.CaptureFixture[str]) -> subprocess.CompletedProcess:
-    """``zoo ARGS`` in this process, from ``cwd``, with what it writes to the file descriptors (C
-    libraries included) captured; the environment, signal handlers and working folder it changes
-    are put back. An exception out of ``main`` is a traceback on stderr, as the program would print."""
-    env, here = dict(os.environ), Path.cwd()
-    handlers = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
-    capfd.readouterr()
-    os.chdir(cwd)
-    try:
-        code = cli.main(args)
-    except SystemExit as exc:  # argparse's usage errors
-        code = exc.code if isinstance(exc.code, int) else 1
-    except BaseException:
-        traceback.print_exc()
-        code = 1
-    finally:
-        os.chdir(here)
-        os.environ.clear()
-        os.environ.update(env)
-        for sig, handler in handlers.items():
-            signal.signal(sig, handler)
-    out, err = capfd.readouterr()
-    return subprocess.CompletedProcess(args, code, out, err)
 
 
 def test_at_least_30_bad_inputs_fail_cleanly_and_change_nothing(broken: tuple[Path, Path], tmp_path: Path,

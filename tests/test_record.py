@@ -141,7 +141,8 @@ def test_web_viewer_serves_on_loopback_and_stops_however_replay_ends(cartpole_ru
 
 
 def test_atari_records_the_screen_and_the_agents_stacked_frames(tmp_path: Path) -> None:
-    run = _train(tmp_path, "pong", "--steps", "256", "--set", "n_envs=2")
+    # breakout: an untrained agent's game ends after its 5 lives, a few hundred steps (Pong's: a thousand)
+    run = _train(tmp_path, "breakout", "--steps", "256", "--set", "n_envs=2")
     result = run_zoo("record", str(run), "--episodes", "1")
     assert result.returncode == 0, result.stderr
     found = contents(Path(result.stdout.strip().splitlines()[-1]))

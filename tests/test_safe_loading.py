@@ -10,15 +10,15 @@ import json
 import os
 import pickle
 import shutil
+import subprocess
 import zipfile
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import tasks
-from tests.conftest import assert_one_line_error, run_zoo
+from tests.conftest import assert_one_line_error, in_process, run_zoo
 from zoo.config.algos import get_algo
 from zoo.learners.sb3.envs import make_vec_env
 from zoo.runs import layout, weights
@@ -142,7 +142,10 @@ def _hostile(trained: dict[str, Path], d: Path) -> dict[str, Path]:
     return markers
 
 
-def test_hostile_run_folders_run_no_code_and_fail_in_one_line(trained: dict[str, Path], tmp_path: Path) -> None:
+def test_hostile_run_folders_run_no_code_and_fail_in_one_line(trained: dict[str, Path], tmp_path: Path,
+                                                              capfd: pytest.CaptureFixture[str]) -> None:
+    """Each command in this process (``zoo.cli.main`` as the program runs it: the loaders are the
+    same, without a fresh interpreter's start-up per command); a payload that ran would leave its marker."""
     markers = _hostile(trained, tmp_path)
     h = lambda name: str(tmp_path / name)  # noqa: E731
     refused = [  # (command, expected error line)
@@ -164,8 +167,7 @@ def test_hostile_run_folders_run_no_code_and_fail_in_one_line(trained: dict[str,
         (["replay", "--file", h("evil.rrd")], "is not a complete Rerun recording"),
     ]
     read_as_data = [["eval", h("data-ppo")], ["eval", h("data-sbx")], ["show", h("data-ppo")]]
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        results = list(pool.map(lambda args: run_zoo(*args), [a for a, _ in refused] + read_as_data))
+    results = [in_process(args, tmp_path, capfd) for args in [a for a, _ in refused] + read_as_data]
     failures = []
     for (args, expected), result in zip(refused, results):
         try:
@@ -180,9 +182,14 @@ def test_hostile_run_folders_run_no_code_and_fail_in_one_line(trained: dict[str,
     assert not ran, f"a loader executed the payload of: {ran}"
 
 
-def test_old_folders_are_refused_then_convert_and_load_the_same(trained: dict[str, Path], tmp_path: Path) -> None:
+def test_old_folders_are_refused_then_convert_and_load_the_same(trained: dict[str, Path], tmp_path: Path,
+                                                                capfd: pytest.CaptureFixture[str]) -> None:
     """A folder as the suite wrote it before safe loading: SBX weights only in the pickled data,
-    statistics as vecnormalize.pkl. Refused, converted, then it evaluates exactly as before."""
+    statistics as vecnormalize.pkl. Refused, converted, then it evaluates exactly as before (each
+    command in this process, as the hostile folders' test runs them)."""
+    def run_zoo(*args: str) -> subprocess.CompletedProcess:
+        return in_process(list(args), tmp_path, capfd)
+
     before = run_zoo("eval", str(trained["sbx"]), "--episodes", "3")
     assert before.returncode == 0, before.stderr
     old = tmp_path / "old"
