@@ -26,7 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 RUNS = {
     "ppo-discrete": ["cartpole", "--steps", "1024", "--set", "normalize=true"],
     "tqc-her": ["fetch-reach", "--algo", "tqc", "--steps", "1200", "--set", "backend=sb3"],
-    "atari-cnn": ["pong", "--steps", "256", "--set", "n_envs=2"],
+    "atari-cnn": ["breakout", "--steps", "256", "--set", "n_envs=2"],  # an untrained game: 5 lives, soon over
 }
 # and shipped policies, copied as run folders: PPO on Box with normalisation, DQN, SBX SAC + HER
 # (dict observations, the compact train states)
@@ -62,7 +62,7 @@ def test_export_matches_the_run_and_plays_its_episodes(trained: dict[str, Path],
         assert [i["name"] for i in meta["inputs"]] == ["achieved_goal", "desired_goal", "observation"]
     if name == "atari-cnn":
         assert meta["inputs"][0]["dtype"] == "uint8" and meta["inputs"][0]["shape"][1:] == [84, 84, 4]
-    episodes = "1" if name == "atari-cnn" else "2"  # an untrained Pong player's game is ~800 steps
+    episodes = "2"
     own = run_zoo("eval", str(run), "--episodes", episodes)
     onnx = run_zoo("eval", str(run), "--episodes", episodes, "--onnx", str(run / "policy.onnx"))
     assert own.returncode == 0 and onnx.returncode == 0, own.stderr + onnx.stderr
