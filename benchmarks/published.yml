@@ -84,6 +84,27 @@ references:
   pong.ppo: [{value: "stochastic policy: 17.9 (16.6 – 19.6) at 2M (PongNoFrameskip-v4, one run; 21.0 at 10M)", source: *rlzooagents}]
   breakout.ppo: [{value: "stochastic policy: 62 (43 – 80) at 2M (BreakoutNoFrameskip-v4, one run; 386 at 10M)", source: *rlzooagents}]
 
+# What 1.0 is on the scoreboard (benchmarks/scoreboard.py) for a task without a success signal:
+# score = (return - floor) / (reference - floor). A published result at the record's budget where
+# one exists: RL Zoo's own trained agents (the SB3 suite beside which this one stands; one run each,
+# read as above) for MuJoCo and Atari, TD-MPC2's SAC baseline for dm_control; else the maximum.
+scoreboard:
+  cartpole.ppo: {reference: 500, what: "the maximum, 500"}
+  cartpole.dqn: {reference: 500, what: "the maximum, 500"}
+  cartpole.trpo: {reference: 500, what: "the maximum, 500"}
+  inverted-pendulum.ppo: {reference: 1000, what: "the maximum, 1,000"}
+  inverted-pendulum.trpo: {reference: 1000, what: "the maximum, 1,000"}
+  cartpole-swingup.sac: {reference: 845, what: "CURL's ≈ maximum, 845"}
+  half-cheetah.sac: {reference: 7294, what: "RL Zoo's SAC agent at 300k, 7,294"}
+  hopper.sac: {reference: 1690, what: "RL Zoo's SAC agent at 300k, 1,690"}
+  walker.sac: {reference: 626, what: "RL Zoo's SAC agent at 300k, 626"}
+  ant.sac: {reference: 2414, what: "RL Zoo's SAC agent at 300k, 2,414"}
+  humanoid.sac: {reference: 3314, what: "RL Zoo's SAC agent at 300k, 3,314"}
+  walker-walk.sac: {reference: 953, what: "TD-MPC2's SAC at 500k, 953"}
+  cheetah-run.sac: {reference: 595, what: "TD-MPC2's SAC at 500k, 595"}
+  pong.ppo: {reference: 17.9, floor: -21, what: "RL Zoo's PPO agent at 2M, 17.9 (from -21, the lowest score)"}
+  breakout.ppo: {reference: 62, what: "RL Zoo's PPO agent at 2M, 62"}
+
 # References read for configs that have no record yet: each moves up to `references` with its
 # record (the tests check that every entry there names a recorded config, and every entry here an
 # unvalidated one). None is pending now.

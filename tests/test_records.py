@@ -13,9 +13,11 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
+import tasks
 from benchmarks.learn import RECORDS, config_hash, run_wall_s
 from tests.conftest import ROOT, run_zoo
 from zoo.config import loading
@@ -290,3 +292,19 @@ def test_readme_results_table_is_the_records() -> None:
         task, algo = key.split(".")
         assert (task, algo) not in RECORDED, f"{key} has a record: move its references up"
         assert (task, algo) in UNVALIDATED, f"{key}: no such config in hyperparams/unvalidated/"
+
+
+def test_the_scoreboard_is_the_records_with_rliables_statistics() -> None:
+    from benchmarks import scoreboard
+
+    assert scoreboard.current(scoreboard.RESULTS_PAGE.read_text()) == scoreboard.table(), (
+        "docs/results.md's scoreboard is stale: run python -m benchmarks.scoreboard --write")
+    # the IQM is the mean of the middle half: of 8 scores, the 4 in the middle
+    assert scoreboard.iqm(np.array([0, 0, 0.2, 0.4, 0.6, 0.8, 1, 1])) == pytest.approx(0.5)
+    # stratified: a config whose seeds agree adds no spread; one whose seeds differ does, within their range
+    agree = scoreboard.interval([(1.0, 1.0, 1.0), (0.5, 0.5)])
+    assert agree[0] == agree[1] == pytest.approx(scoreboard.iqm(np.array([1.0, 1.0, 1.0, 0.5, 0.5])))
+    low, high = scoreboard.interval([(0.0, 1.0, 0.5, 0.25), (0.5, 0.75, 1.0, 0.0)])
+    assert 0.0 <= low < 0.45 < high <= 1.0
+    names = {e.name for e in scoreboard.scored()}
+    assert {f"{t}.{a}" for t, a in RECORDED if tasks.get(t).family != "grid"} == names
