@@ -19,6 +19,7 @@ import tempfile
 import time
 from collections.abc import Iterator
 from pathlib import Path
+from typing import TextIO
 
 from filelock import FileLock, Timeout
 
@@ -33,9 +34,10 @@ WAIT_FOR_LOCK_S = 300  # a killed attempt's training may still be saving its che
 
 
 @contextlib.contextmanager
-def cores(count: int) -> Iterator[set[int]]:
+def cores(count: int, log: TextIO | None = None) -> Iterator[set[int]]:
     """``count`` cores of this machine that no other cell on it holds (file locks, released by the
-    OS if this process dies), waiting for them if need be; all of them where there are fewer."""
+    OS if this process dies), waiting for them if need be (said once in ``log``): cells of two
+    campaigns on one machine take turns; all of the cores where there are fewer."""
     allowed = sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else []
     if len(allowed) <= count:
         yield set(allowed)
@@ -61,6 +63,10 @@ def cores(count: int) -> Iterator[set[int]]:
             return
         for _, core_lock in held:
             core_lock.release()
+        if log is not None:
+            log.write(f"# waiting for {count} free core(s): other cells on this machine hold them\n")
+            log.flush()
+            log = None
         time.sleep(1.0)
 
 
@@ -97,7 +103,7 @@ def run_cell(cell: Cell, runs_dir: Path, cpus: int) -> dict[str, object]:
                                                    "intra_op_parallelism_threads=1") if cpus == 1 else
            os.environ.get("XLA_FLAGS", "")}
     parent = os.getpid()
-    with cores(cpus) as pinned, (root / LOG).open("a") as log:
+    with (root / LOG).open("a") as log, cores(cpus, log) as pinned:
         log.write(f"# {time.strftime('%Y-%m-%d %H:%M:%S')} on {os.uname().nodename}, cores "
                   f"{sorted(pinned) or 'all'}: zoo {' '.join(args)}\n")
         if os.nice(0) > 0:  # a `ray start` node left at Ray's default worker niceness (15)
