@@ -1,0 +1,37 @@
+task: fetch-slide
+algo: sac
+seed: 2
+hyperparams:
+  n_timesteps: 800000
+  policy: MultiInputPolicy
+  n_envs: 4
+  normalize:
+    norm_obs: true
+    norm_reward: false
+    clip_obs: 10.0
+    clip_reward: 10.0
+  policy_kwargs:
+    net_arch:
+    - 256
+    - 256
+  env_kwargs: {}
+  noise_std: 0.1
+  vec_env: dummy
+  eval_freq: 20000
+  eval_episodes: 20
+  checkpoint_freq: 100000
+  checkpoint_minutes: 10.0
+  record_every: 0
+  device: auto
+  backend: sbx
+  updates_per_step: 0.25
+  learning_rate: 0.001
+  batch_size: 512
+  gamma: 0.95
+  buffer_size: 1000000
+  learning_starts: 1000
+  tau: 0.05
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs:
+    n_sampled_goal: 4
+    goal_selection_strategy: future
