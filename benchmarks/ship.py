@@ -7,7 +7,7 @@ ONNX (``zoo export``'s parity check included), evaluates it on fresh held-out ep
 step count and time limits aside, as records compare configs, but not past the record's step budget);
 the folder is replaced whole. Re-shipping a shipped folder (``policies/<task>.<algo>``) rebuilds it.
 
-    python -m benchmarks.ship RUN [--episodes 50]
+    python -m benchmarks.ship RUN [--episodes 50] [--if-median]
 """
 
 from __future__ import annotations
@@ -151,8 +151,20 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks.ship", description=__doc__.splitlines()[0])
     parser.add_argument("run", type=Path)
     parser.add_argument("--episodes", type=int, default=50, help="fresh episodes for the manifest (default 50)")
+    parser.add_argument("--if-median", action="store_true",
+                        help="ship only a run whose seed is its record's median (what zoo campaign's ship asks); "
+                             "say so and leave the shipped policy alone otherwise")
     args = parser.parse_args(argv)
     try:
+        if args.if_median:
+            spec = layout.load_run(args.run)
+            from benchmarks.learn import RECORDS  # RECORDS_DIR redirects it
+
+            record = records.read(spec.task, spec.algo, RECORDS)
+            median = pretrained.median_seed(record) if record else None
+            if median != spec.seed:
+                print(f"{args.run}: seed {spec.seed} is not the median seed of its record ({median}): not shipped")
+                return 0
         path = ship(args.run, args.episodes)
     except KNOWN_ERRORS as exc:
         print(f"ship: error: {exc}", file=sys.stderr)

@@ -17,7 +17,9 @@ from pathlib import Path
 
 import psutil
 import pytest
+import yaml
 
+from benchmarks.learn import RECORDS
 from tests.conftest import assert_one_line_error, run_zoo
 from zoo.campaign import cells, plan
 from zoo.core.errors import ZooError
@@ -77,18 +79,28 @@ def _trains(cell_root: Path) -> list[psutil.Process]:
             if p.info["cmdline"] and "train" in p.info["cmdline"] and any(str(cell_root) in a for a in p.info["cmdline"])]
 
 
-def test_a_campaign_runs_on_its_own_local_cluster_and_a_restart_skips_what_is_done(tmp_path: Path) -> None:
+def test_a_campaign_runs_on_its_own_local_cluster_records_its_seeds_and_a_restart_skips_them(tmp_path: Path) -> None:
     """No --address: the campaign starts a Ray cluster of its own (tabular cells keep it cheap; the
-    two-node test below trains SB3 cells)."""
+    two-node test below trains SB3 cells). ``record`` adds each finished seed to the record (a copy,
+    RECORDS_DIR); ``ship`` ships a run only when its seed is the record's median, which these are not."""
     pytest.importorskip("ray", reason="the campaign extra is part of make install")
-    path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: chain, algo: q-learning, seeds: 2}\n")
-    result = run_zoo("campaign", "run", str(path), cwd=tmp_path, timeout=300)
-    assert result.returncode == 0, result.stderr
+    records_dir = tmp_path / "records"
+    shutil.copytree(RECORDS, records_dir)
+    path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: chain, algo: q-learning, seeds: [3, 4], record: true, "
+                           "ship: true}\n")
+    result = run_zoo("campaign", "run", str(path), cwd=tmp_path, timeout=300, env={"RECORDS_DIR": str(records_dir)})
+    assert result.returncode == 0, result.stderr + result.stdout
     assert "2 cells, 0 done, 2 to run" in result.stdout and "2 of 2 cells done" in result.stdout
+    assert result.stdout.count("benchmarks.learn done") == 2 and result.stdout.count("benchmarks.ship done") == 2
     campaign = plan.read(path)
     for cell in campaign.cells:
         standing = cells.standing(cell, campaign.runs_dir)
         assert standing.state == "done" and standing.steps > 0 and standing.latest.startswith("return"), standing
+        # the median of seeds 0-3 (the first to finish) is seed 1, of seeds 0-4 seed 2
+        assert "is not the median seed of its record" in (cell.root(campaign.runs_dir) / cells.LOG).read_text()
+    record = yaml.safe_load((records_dir / "chain.q-learning.yml").read_text())
+    assert sorted(record["seeds"]) == [0, 1, 2, 3, 4] and len(record["fresh_evaluation"]["return"]["per_seed"]) == 5
+    assert (RECORDS / "chain.q-learning.yml").read_text() != (records_dir / "chain.q-learning.yml").read_text()
     status = run_zoo("campaign", "status", str(path), cwd=tmp_path)
     assert status.returncode == 0 and "2 done" in status.stdout, status.stdout
     again = run_zoo("campaign", "run", str(path), cwd=tmp_path)
@@ -111,8 +123,8 @@ def test_a_campaign_survives_losing_a_node_of_a_two_node_cluster(tmp_path: Path)
         node = _ray(temp, "start", "--address", f"127.0.0.1:{port}", "--num-cpus", "1", "--node-manager-port",
                     str(manager), *small)
         assert node.returncode == 0, node.stderr
-        path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: cartpole, algo: ppo, seeds: 2, steps: 10240, "
-                               "set: {eval_freq: 1024, eval_episodes: 2, checkpoint_freq: 2048, stop_when: null}}\n")
+        path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: cartpole, algo: ppo, seeds: 2, steps: 20480, "
+                               "set: {eval_freq: 2048, eval_episodes: 2, checkpoint_freq: 2048, stop_when: null}}\n")
         campaign = plan.read(path)
         driver = subprocess.Popen([sys.executable, "-m", "zoo.cli", "campaign", "run", str(path), "--address",
                                    f"127.0.0.1:{port}"], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -127,7 +139,8 @@ def test_a_campaign_survives_losing_a_node_of_a_two_node_cluster(tmp_path: Path)
                 run = cells.run_folder(cell, campaign.runs_dir)
                 on_node = [t for t in _trains(cell.root(campaign.runs_dir))
                            if raylet.pid in {a.pid for a in t.parents()}]
-                if run is not None and on_node and list((run / "checkpoints").glob("step-*/state.json")):
+                early = run is not None and int((layout.evaluations(run) or [{"timesteps": 0}])[-1]["timesteps"]) < 8192
+                if early and on_node and list((run / "checkpoints").glob("step-*/state.json")):
                     lost = cell
             time.sleep(0.5)
         if lost is None:
@@ -140,7 +153,7 @@ def test_a_campaign_survives_losing_a_node_of_a_two_node_cluster(tmp_path: Path)
             run = cells.run_folder(cell, campaign.runs_dir)
             assert cells.standing(cell, campaign.runs_dir).state == "done"
             steps = [int(r["timesteps"]) for r in layout.evaluations(run)]
-            assert steps == list(range(1024, 10240 + 1, 1024)), (cell.label, steps)
+            assert steps == list(range(2048, 20480 + 1, 2048)), (cell.label, steps)
         run = cells.run_folder(lost, campaign.runs_dir)
         resumed = [int(s) for s in re.findall(r"# resumed at step (\d+)", (run / layout.COMMAND).read_text())]
         assert resumed and min(resumed) > 0, (run / layout.COMMAND).read_text()

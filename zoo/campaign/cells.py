@@ -18,6 +18,7 @@ from zoo.campaign.plan import Cell
 from zoo.config.loading import read_yaml
 from zoo.runs import layout, lock
 
+LOG = "train.log"  # every attempt's command and output, and the follow-ups', appended
 FAILED = "failed.txt"
 ABANDONED = "abandoned"  # run folders that died before their first checkpoint, kept, not resumed
 

@@ -12,13 +12,15 @@ from __future__ import annotations
 
 import os
 import socket
+import subprocess
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 from zoo.campaign import cells
-from zoo.campaign.plan import Campaign
+from zoo.campaign.plan import Campaign, Cell, checkout
 from zoo.config.loading import read_yaml
 from zoo.runs import layout
 
@@ -81,6 +83,8 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
                 say(f"{cell.label}: {outcome['state']}"
                     f"{' (' + str(outcome['note']) + ')' if outcome.get('note') else ''}"
                     f"{', ' + str(outcome['run']) if outcome.get('run') not in (None, 'None') else ''}")
+                if outcome["state"] == "done" and outcome.get("note") != "already done":
+                    failed += not _follow_up(cell, Path(str(outcome["run"])), campaign.runs_dir, say)
     except KeyboardInterrupt:
         print("interrupted: stopping the running cells at their next step, with a checkpoint "
               "(run the campaign again to resume them)", file=sys.stderr, flush=True)
@@ -94,6 +98,26 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
     say(f"{campaign.path.name}: {len(campaign.cells) - failed} of {len(campaign.cells)} cells done"
         + (f", {failed} failed (zoo campaign status {campaign.path})" if failed else ""))
     return 1 if failed else 0
+
+
+def _follow_up(cell: Cell, run: Path, runs_dir: Path, say: Callable[[str], None]) -> bool:
+    """The cell's ``record`` and ``ship`` commands, in the source checkout, their output in its
+    train.log; False (the cell counts as failed) when one fails."""
+    root = checkout()
+    for command in cell.follow_ups(run):
+        with (cell.root(runs_dir) / cells.LOG).open("a") as log:
+            log.write(f"# python -m {' '.join(command)}\n")
+            log.flush()
+            done = subprocess.run([sys.executable, "-m", *command], cwd=root, stdout=log, stderr=subprocess.PIPE,
+                                  text=True)
+            log.write(done.stderr)
+        last = (done.stderr.strip().splitlines() or [f"exit status {done.returncode}"])[-1]
+        if done.returncode != 0:
+            (cell.root(runs_dir) / cells.FAILED).write_text(f"{command[0]}: {last}\n")
+            say(f"{cell.label}: {command[0]} failed ({last})")
+            return False
+        say(f"{cell.label}: {command[0]} done")
+    return True
 
 
 def driver(campaign: Campaign) -> dict[str, Any] | None:

@@ -36,6 +36,8 @@ class Entry(BaseModel):
     seeds: int | list[int] = Field(default=1)
     steps: int | None = Field(default=None, gt=0)
     set: dict[str, Any] = Field(default_factory=dict)  # zoo train's --set, as a mapping
+    record: bool = False  # add each finished seed to its validation record (benchmarks.learn --add)
+    ship: bool = False  # ship a finished run whose seed is its record's median (benchmarks.ship --if-median)
 
 
 class CampaignFile(BaseModel):
@@ -57,6 +59,8 @@ class Cell:
     seed: int
     steps: int | None
     overrides: tuple[str, ...]  # ``--set`` items, KEY=VALUE with VALUE as YAML
+    record: bool = False
+    ship: bool = False
 
     @property
     def name(self) -> str:
@@ -74,6 +78,17 @@ class Cell:
     def root(self, runs_dir: Path) -> Path:
         """The folder ``zoo train --runs-dir`` writes this cell's run folder into."""
         return runs_dir / self.task / self.algo / self.name
+
+    def follow_ups(self, run: Path) -> list[list[str]]:
+        """The maintainer's commands (``python -m ...`` in the source checkout) for the finished ``run``:
+        its seed added to the record, then its policy shipped if its seed is the record's median."""
+        steps = ["--steps", str(self.steps)] if self.steps is not None else []
+        out = []
+        if self.record:
+            out.append(["benchmarks.learn", self.task, self.algo, *steps, "--add", "--from-runs", str(run)])
+        if self.ship:
+            out.append(["benchmarks.ship", str(run), "--if-median"])
+        return out
 
     def train_args(self, runs_dir: Path) -> list[str]:
         args = ["train", self.task, "--algo", self.algo, "--seed", str(self.seed), "--runs-dir",
@@ -93,6 +108,13 @@ class Campaign:
     cpus_per_run: int
     gpus_per_run: float
     retries: int
+
+
+def checkout() -> Path | None:
+    """The source checkout this zoo runs from (its ``benchmarks/`` beside ``zoo/``), or None."""
+    root = Path(__file__).resolve().parents[2]
+    return root if (root / "benchmarks" / "learn.py").is_file() and (root / "benchmarks" / "ship.py").is_file() \
+        else None
 
 
 def _flat(mapping: dict[str, Any], prefix: str = "") -> list[str]:
@@ -136,12 +158,15 @@ def read(path: Path) -> Campaign:
             raise ZooError(f"{where}: seeds must be a count of at least 1 or a list of distinct seeds >= 0, "
                            f"got {entry.seeds!r}")
         overrides = tuple(_flat(entry.set))
+        if (entry.record or entry.ship) and checkout() is None:
+            raise ZooError(f"{where}: record and ship run the maintainer's tools (benchmarks/ of a source "
+                           f"checkout of robot-zoo, installed with pip install -e), which this install lacks")
         try:  # what zoo train would refuse, refused now, before any run starts
             loading.resolve(task.name, algo, list(overrides))
         except ZooError as exc:
             raise ZooError(f"{where}: {exc}") from None
         for seed in seeds:
-            cell = Cell(task.name, algo.name, seed, entry.steps, overrides)
+            cell = Cell(task.name, algo.name, seed, entry.steps, overrides, entry.record, entry.ship)
             if cell.label in cells:
                 raise ZooError(f"{where}: {cell.label} is already in the campaign (an earlier entry)")
             cells[cell.label] = cell

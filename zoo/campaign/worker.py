@@ -28,7 +28,6 @@ from zoo.campaign.plan import Cell
 from zoo.core.lifetime import die_with
 from zoo.runs import lock
 
-LOG = "train.log"  # every attempt's output, appended, in the cell's folder
 CORES_DIR = Path(tempfile.gettempdir()) / "zoo-campaign-cores"  # per machine: one lock file per core
 WAIT_FOR_LOCK_S = 300  # a killed attempt's training may still be saving its checkpoint
 
@@ -103,7 +102,7 @@ def run_cell(cell: Cell, runs_dir: Path, cpus: int) -> dict[str, object]:
                                                    "intra_op_parallelism_threads=1") if cpus == 1 else
            os.environ.get("XLA_FLAGS", "")}
     parent = os.getpid()
-    with (root / LOG).open("a") as log, cores(cpus, log) as pinned:
+    with (root / cells.LOG).open("a") as log, cores(cpus, log) as pinned:
         log.write(f"# {time.strftime('%Y-%m-%d %H:%M:%S')} on {os.uname().nodename}, cores "
                   f"{sorted(pinned) or 'all'}: zoo {' '.join(args)}\n")
         if os.nice(0) > 0:  # a `ray start` node left at Ray's default worker niceness (15)
