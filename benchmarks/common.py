@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import sys
 import time
 from pathlib import Path
@@ -11,6 +12,25 @@ from zoo.runs import layout
 
 # BENCH_RESULTS redirects the output (the tests' tiny runs write to a temporary folder)
 RESULTS = Path(os.environ.get("BENCH_RESULTS") or Path(__file__).resolve().parent / "results")
+
+
+def _marked(mark: tuple[str, str]) -> re.Pattern[str]:
+    start, end = mark
+    return re.compile(re.escape(start) + r"\n(.*?)" + re.escape(end), re.DOTALL)
+
+
+def marked_block(text: str, mark: tuple[str, str]) -> str | None:
+    """What a page holds between its ``mark`` lines (a generated table), or None without them."""
+    m = _marked(mark).search(text)
+    return m.group(1).rstrip("\n") if m else None
+
+
+def write_marked_block(path: Path, new: str, mark: tuple[str, str], tool: str) -> None:
+    """Replace what ``path`` holds between its ``mark`` lines by ``new``; refuse a page without them."""
+    text = path.read_text()
+    if marked_block(text, mark) is None:
+        raise SystemExit(f"{tool}: error: {path} has no {mark[0]} … {mark[1]} block to replace")
+    path.write_text(_marked(mark).sub(lambda _: f"{mark[0]}\n{new}\n{mark[1]}", text, count=1))
 
 
 def write_csv(name: str, rows: list[dict]) -> Path:

@@ -8,12 +8,12 @@ the docs' results page, and README.md's excerpt of a few flagship rows.
 from __future__ import annotations
 
 import argparse
-import re
 import statistics
 from pathlib import Path
 
 import yaml
 
+from benchmarks.common import marked_block, write_marked_block
 from benchmarks.learn import RECORDS, ROOT
 from zoo.config.records import alone_walls
 
@@ -90,12 +90,8 @@ def excerpt(records: Path = RECORDS) -> str:
     return "\n".join([head, *rows(records, EXCERPT, short=True)])
 
 
-BLOCK = re.compile(re.escape(START) + r"\n(.*?)" + re.escape(END), re.DOTALL)
-
-
 def readme_table(text: str) -> str | None:
-    m = BLOCK.search(text)
-    return m.group(1).rstrip("\n") if m else None
+    return marked_block(text, (START, END))
 
 
 def main() -> None:
@@ -106,10 +102,7 @@ def main() -> None:
         print(table())
         return
     for path, new in ((RESULTS_PAGE, table()), (README, excerpt())):
-        text = path.read_text()
-        if readme_table(text) is None:
-            raise SystemExit(f"records_table: error: {path} has no {START} … {END} block to replace")
-        path.write_text(BLOCK.sub(lambda _, new=new: f"{START}\n{new}\n{END}", text, count=1))
+        write_marked_block(path, new, (START, END), "records_table")
 
 
 if __name__ == "__main__":

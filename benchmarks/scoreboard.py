@@ -21,7 +21,6 @@ the trimmed mean is scipy's. Each bootstrap sample draws every config's seeds ag
 from __future__ import annotations
 
 import argparse
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -30,6 +29,7 @@ import yaml
 from scipy.stats import trim_mean
 
 import tasks
+from benchmarks.common import marked_block, write_marked_block
 from benchmarks.learn import RECORDS, ROOT
 
 PUBLISHED = Path(__file__).resolve().parent / "published.yml"
@@ -99,12 +99,8 @@ def table(entries: list[Scored] | None = None) -> str:
     return "\n".join(rows)
 
 
-BLOCK = re.compile(re.escape(START) + r"\n(.*?)" + re.escape(END), re.DOTALL)
-
-
 def current(text: str) -> str | None:
-    m = BLOCK.search(text)
-    return m.group(1).rstrip("\n") if m else None
+    return marked_block(text, (START, END))
 
 
 def main() -> None:
@@ -115,10 +111,7 @@ def main() -> None:
     if not args.write:
         print(new)
         return
-    text = RESULTS_PAGE.read_text()
-    if current(text) is None:
-        raise SystemExit(f"scoreboard: error: {RESULTS_PAGE} has no {START} … {END} block to replace")
-    RESULTS_PAGE.write_text(BLOCK.sub(lambda _: f"{START}\n{new}\n{END}", text, count=1))
+    write_marked_block(RESULTS_PAGE, new, (START, END), "scoreboard")
 
 
 if __name__ == "__main__":

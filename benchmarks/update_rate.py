@@ -34,10 +34,10 @@ from pathlib import Path
 
 from benchmarks.common import write_csv
 from benchmarks.roofline import SHAPES, matmul_gflops, update_flops
+from zoo.campaign.worker import XLA_ONE_THREAD
 
 ENVS = {"half-cheetah": "HalfCheetah-v5", "fetch-reach": "FetchReach-v4"}
 VARIANTS = ("sb3-default", "threads-1", "threads-2", "chunked-64", "sbx", "sbx-xla-1-thread", "sbx-chunked-64")
-XLA_ONE_THREAD = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"
 LEARNING_STARTS = 256
 ROOT = Path(__file__).resolve().parent.parent
 # the matmul ceilings, one child process each (XLA reads its flags at import): name -> (backend, env)

@@ -22,6 +22,7 @@ from typing import Any
 from zoo.campaign import cells
 from zoo.campaign.plan import Campaign, Cell, checkout
 from zoo.config.loading import read_yaml
+from zoo.core.errors import ZooError
 from zoo.runs import layout
 
 LOCAL_OBJECT_STORE = 128 * 2**20  # cells pass a few paths and a dict: Ray's default would reserve 30 % of memory
@@ -40,8 +41,6 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
     todo = [s.cell for s in before if s.state != "done"]
     busy = [s.cell.label for s in before if s.state == "running"]
     if busy:
-        from zoo.core.errors import ZooError
-
         raise ZooError(f"{', '.join(busy)} {'is' if len(busy) == 1 else 'are'} training now (another campaign "
                        f"or zoo train holds the run folder): stop it, or wait for it, then run the campaign again")
     say = (lambda line: None) if quiet else (lambda line: print(line, flush=True))

@@ -29,6 +29,7 @@ from zoo.core.lifetime import die_with
 from zoo.runs import lock
 
 CORES_DIR = Path(tempfile.gettempdir()) / "zoo-campaign-cores"  # per machine: one lock file per core
+XLA_ONE_THREAD = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"  # JAX on one core
 WAIT_FOR_LOCK_S = 300  # a killed attempt's training may still be saving its checkpoint
 
 
@@ -97,10 +98,9 @@ def run_cell(cell: Cell, runs_dir: Path, cpus: int) -> dict[str, object]:
     if before.state == "done":
         return {"state": "done", "run": str(before.run), "note": "already done"}
     args = _arguments(cell, runs_dir)
-    env = {**os.environ, "OMP_NUM_THREADS": str(cpus), "MKL_NUM_THREADS": str(cpus),
-           "XLA_FLAGS": os.environ.get("XLA_FLAGS", "--xla_cpu_multi_thread_eigen=false "
-                                                   "intra_op_parallelism_threads=1") if cpus == 1 else
-           os.environ.get("XLA_FLAGS", "")}
+    env = {**os.environ, "OMP_NUM_THREADS": str(cpus), "MKL_NUM_THREADS": str(cpus)}
+    if cpus == 1 and "XLA_FLAGS" not in env:  # flags of the user's own are kept
+        env["XLA_FLAGS"] = XLA_ONE_THREAD
     parent = os.getpid()
     with (root / cells.LOG).open("a") as log, cores(cpus, log) as pinned:
         log.write(f"# {time.strftime('%Y-%m-%d %H:%M:%S')} on {os.uname().nodename}, cores "
