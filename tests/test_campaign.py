@@ -79,6 +79,25 @@ def _trains(cell_root: Path) -> list[psutil.Process]:
             if p.info["cmdline"] and "train" in p.info["cmdline"] and any(str(cell_root) in a for a in p.info["cmdline"])]
 
 
+def test_a_cell_holds_a_lock_on_each_of_its_cores_even_when_it_takes_them_all(tmp_path: Path,
+                                                                                monkeypatch: pytest.MonkeyPatch) -> None:
+    """A cell asking for as many cores as the machine has (or more) still locks every one of them,
+    so another campaign's cell on this machine waits instead of sharing its cores."""
+    from zoo.campaign import worker
+
+    monkeypatch.setattr(worker, "CORES_DIR", tmp_path)
+    allowed = sorted(os.sched_getaffinity(0))
+    probe = ("import sys; from filelock import FileLock, Timeout\n"
+             "try: FileLock(sys.argv[1]).acquire(timeout=0)\nexcept Timeout: sys.exit(3)")
+    with worker.cores(len(allowed) + 1) as pinned:
+        assert pinned == set(allowed)
+        for core in allowed:
+            taken = subprocess.run([sys.executable, "-c", probe, str(tmp_path / f"core-{core}.lock")])
+            assert taken.returncode == 3, f"core {core} was not locked"
+    free = subprocess.run([sys.executable, "-c", probe, str(tmp_path / f"core-{allowed[0]}.lock")])
+    assert free.returncode == 0
+
+
 def test_a_campaign_runs_on_its_own_local_cluster_records_its_seeds_and_a_restart_skips_them(tmp_path: Path) -> None:
     """No --address: the campaign starts a Ray cluster of its own (tabular cells keep it cheap; the
     two-node test below trains SB3 cells). ``record`` adds each finished seed to the record (a copy,

@@ -37,11 +37,12 @@ WAIT_FOR_LOCK_S = 300  # a killed attempt's training may still be saving its che
 def cores(count: int, log: TextIO | None = None) -> Iterator[set[int]]:
     """``count`` cores of this machine that no other cell on it holds (file locks, released by the
     OS if this process dies), waiting for them if need be (said once in ``log``): cells of two
-    campaigns on one machine take turns; all of the cores where there are fewer."""
+    campaigns on one machine take turns; all of the cores (each locked) where there are fewer."""
     allowed = sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else []
-    if len(allowed) <= count:
-        yield set(allowed)
+    if not allowed:
+        yield set()
         return
+    count = min(count, len(allowed))
     CORES_DIR.mkdir(exist_ok=True)
     while True:
         held: list[tuple[int, FileLock]] = []
