@@ -189,6 +189,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seconds", type=positive_float, metavar="S",
                    help="end the film after S seconds of play, inside an episode if need be (a clip to share)")
 
+    p = sub.add_parser("demos", help="write demonstrations as a local Minari dataset: a policy's fresh episodes, "
+                                     "or DAPG's released files; --list shows the datasets")
+    p.add_argument("run", type=Path, nargs="?", help="run folder whose policy plays the episodes")
+    _pretrained(p)
+    p.add_argument("--onnx", type=Path, metavar="FILE", help="play the run's exported ONNX file instead of its model")
+    p.add_argument("--import-dapg", type=Path, metavar="FILE",
+                   help="DAPG's demos or policy pickle (aravindr93/hand_dapg), read as data only; needs --task")
+    p.add_argument("--task", help="the task of an --import-dapg file (adroit-door, adroit-hammer, ...)")
+    p.add_argument("--episodes", type=positive_int, default=25, help="episodes (default 25; DAPG's demos: all, up to this)")
+    p.add_argument("--seed", type=non_negative_int, help="first episode's seed (default: zoo eval's, run seed + 20000)")
+    p.add_argument("--out", metavar="NAME", help="the dataset's name, e.g. adroit-door/expert-v0 (-v0 added "
+                                                  "where no version is given)")
+    p.add_argument("--list", action="store_true", help="list the local datasets (where: $MINARI_DATASETS_PATH, "
+                                                       "else ~/.minari/datasets)")
+
     p = sub.add_parser("policies", help="list the trained policies shipped with the suite, with their numbers")
 
     p = sub.add_parser("convert", help="make a run folder from before safe loading load as data (old statistics "

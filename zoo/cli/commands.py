@@ -205,6 +205,36 @@ def _video(args: argparse.Namespace) -> int:
     return 0
 
 
+def _demos(args: argparse.Namespace) -> int:
+    from zoo.core.errors import ZooError
+
+    need("minari", "zoo demos")
+    from zoo.demos import datasets
+
+    if args.list:
+        if args.run or args.pretrained or args.import_dapg or args.out:
+            raise ZooError("--list shows the datasets; give it alone")
+        found = datasets.listing()
+        for item in found:
+            success = f", success {item.success:.2f}" if item.success is not None else ""
+            print(f"{item.ident}: {item.env_id}, {item.episodes} episodes, {item.steps:,d} steps, "
+                  f"mean return {item.mean_return:.1f}{success}; {item.source}")
+        print(f"{len(found)} dataset(s) in {datasets.root()}")
+        return 0
+    if args.out is None:
+        raise ZooError("--out NAME: name the dataset to write (e.g. --out adroit-door/expert-v0)")
+    if args.onnx is not None:
+        need("onnxruntime", "zoo demos --onnx")
+    from zoo.deploy.demos import write_demos
+
+    run = _run(args) if args.run is not None or args.pretrained is not None else None
+    made = write_demos(args.out, args.episodes, run, args.onnx, args.import_dapg, args.task, args.seed)
+    success = f", success {made.success:.2f}" if made.success is not None else ""
+    print(f"wrote {made.episodes} episodes, {made.steps:,d} steps, mean return {made.mean_return:.1f}{success}")
+    print(f"{made.ident} (minari.load_dataset({made.ident!r}); train with --set demos.dataset={made.ident})")
+    return 0
+
+
 def _policies(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.table import Table
@@ -310,6 +340,6 @@ def _campaign(args: argparse.Namespace) -> int:
 
 
 COMMANDS = {"train": _train, "eval": _eval, "tasks": _tasks, "record": _record, "replay": _replay, "show": _show,
-            "export": _export, "robustness": _robustness, "video": _video, "policies": _policies, "convert": _convert,
+            "export": _export, "robustness": _robustness, "video": _video, "demos": _demos, "policies": _policies, "convert": _convert,
             "tune": _tune, "dashboard": _dashboard, "campaign": _campaign}
 

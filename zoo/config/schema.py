@@ -20,6 +20,7 @@ from pydantic import BaseModel, Field, ValidationError, field_validator
 from zoo.config import cadence as cadences
 from zoo.config.algos import NOISE_TYPES, REPLAY_BUFFERS, Algo
 from zoo.config.sections import (
+    DemosConfig,
     ExplorationConfig,
     HerKwargs,
     NonNegInt,
@@ -81,6 +82,7 @@ class SuiteSettings(Strict):
     shaping: ShapingConfig | None = None
     randomize: RandomizeConfig | None = None  # domain randomisation of the training envs (MuJoCo tasks)
     stop_when: StopWhen | None = None  # end training early once the evaluations say it is solved
+    demos: DemosConfig | None = None  # off-policy: a share of every batch from a demonstrations dataset
 
 
 class Hyperparams(SuiteSettings):

@@ -1,5 +1,5 @@
 """The nested sections of a config block (``policy_kwargs``, ``normalize``, ``replay_buffer_kwargs``,
-``shaping``, ``randomize``, ``stop_when``, a tabular ``exploration``) as pydantic models, and the
+``shaping``, ``randomize``, ``stop_when``, ``demos``, a tabular ``exploration``) as pydantic models, and the
 field types the blocks share. ``zoo.config.schema`` puts them together into the blocks."""
 
 from __future__ import annotations
@@ -171,6 +171,16 @@ class StopWhen(Strict):
         if steps is not None and self.out_of_steps(steps):
             return f"step limit: {self.steps:,d} env steps (stop_when.steps)"
         return f"time limit: {self.minutes:g} min of wall-clock (stop_when.minutes)"
+
+
+class DemosConfig(Strict):
+    """``demos:`` of an off-policy config: every batch draws ``share`` of its transitions from the
+    local Minari dataset ``dataset`` (written by ``zoo demos``) and the rest from the run's own
+    replay buffer; 0.5 is RLPD's symmetric sampling. The dataset must be of the task's env (its id,
+    observation and action shapes), checked before training starts."""
+
+    dataset: str
+    share: Annotated[float, Field(gt=0.0, le=1.0)] = 0.5
 
 
 class ExplorationConfig(Strict):

@@ -181,7 +181,24 @@ def prepare(task: Task, algo: Algo, hp: Hyperparams, seed: int, init: layout.Run
         if init is not None:
             put_weights(model, init)
             model.num_timesteps, model._n_updates = 0, 0
-        yield Job(algo, hp, model, eval_env, device)
+        yield Job(algo, hp, _with_demos(model, algo, hp, env), eval_env, device)
+
+
+def _with_demos(model: BaseAlgorithm, algo: Algo, hp: Hyperparams, env: VecEnv) -> BaseAlgorithm:
+    """A training model with its ``demos:`` dataset beside its replay buffer (evaluations and
+    rollouts of the run never need the dataset)."""
+    if hp.demos is None:
+        return model
+    if not algo.off_policy or not hasattr(model, "replay_buffer"):
+        raise ZooError(f"demos: is for off-policy algorithms with a replay buffer (sac, tqc, td3, ddpg, crossq), "
+                       f"not {algo.name}; drop the demos: block or pick one of those")
+    if hp.shaping is not None:
+        raise ZooError("demos: with shaping: the demonstrations hold the task's true reward, the run would learn "
+                       "from two rewards; drop one of the two")
+    from zoo.learners.sb3.demos import attach
+
+    attach(model, hp.demos, env)
+    return model
 
 
 @contextlib.contextmanager
@@ -198,9 +215,10 @@ def resume(spec: layout.RunSpec) -> Iterator[Job]:
     step = checkpoint.step_of(ckpt) if ckpt is not None else 0
     with _envs(task, algo, hp, spec.seed, step, stats) as (env, eval_env, device):
         if saved is None:
-            yield Job(algo, hp, build_model(algo, hp, env, spec.seed, device), eval_env, device)
+            yield Job(algo, hp, _with_demos(build_model(algo, hp, env, spec.seed, device), algo, hp, env), eval_env,
+                      device)
             return
-        model = load_model(saved, env=env, device=device, run=spec.path)
+        model = _with_demos(load_model(saved, env=env, device=device, run=spec.path), algo, hp, env)
         yield Job(algo, hp, model, eval_env, device, checkpoint.restore(saved.path, model))
 
 

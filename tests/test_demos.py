@@ -1,0 +1,160 @@
+"""Demonstrations: DAPG's files read as data only (a hostile pickle runs nothing), ``zoo demos``
+round-trips a dataset that ``minari.load_dataset`` reads with ``zoo eval``'s episodes, bad datasets
+are refused before training, and the replay buffer mixes its batches in the share asked."""
+
+from __future__ import annotations
+
+import os
+import pickle
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tests.conftest import assert_one_line_error, in_process
+from zoo.demos import dapg
+
+DOOR_POLICY = Path(__file__).parent / "data" / "dapg" / "door-v0.pickle"
+
+
+@pytest.fixture
+def minari_root(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    root = tmp_path / "datasets"
+    monkeypatch.setenv("MINARI_DATASETS_PATH", str(root))
+    return root
+
+
+class _Runs:
+    """A payload that, unpickled by a plain ``pickle.load``, calls ``os.system``."""
+
+    def __init__(self, command: str) -> None:
+        self.command = command
+
+    def __reduce__(self):
+        return os.system, (self.command,)
+
+
+class _Evaluates:
+    def __reduce__(self):
+        return eval, ("__import__('os').system('touch /tmp/should-not-exist')",)
+
+
+def test_dapgs_policy_is_read_as_arrays_and_a_hostile_pickle_runs_nothing(tmp_path: Path, capfd, minari_root: Path) -> None:
+    policy = dapg.policy(dapg.read(DOOR_POLICY), DOOR_POLICY)
+    assert (policy.obs_dim, policy.act_dim, policy.activation) == (39, 28, "tanh")
+    assert [w.shape for w, _ in policy.layers] == [(32, 39), (32, 32), (28, 32)]
+    action = policy.mean(np.zeros((1, 39), dtype=np.float32))
+    assert action.shape == (1, 28) and np.isfinite(action).all()
+
+    marker = tmp_path / "ran"
+    hostile = {
+        "os.system": _Runs(f"touch {marker}"),
+        "eval": _Evaluates(),
+        "a policy that hides a call": {"model": _Runs(f"touch {marker}"), "log_std": np.zeros(3)},
+    }
+    for what, payload in hostile.items():
+        path = tmp_path / f"{what.replace(' ', '-')}.pickle"
+        path.write_bytes(pickle.dumps(payload, protocol=3))
+        with pytest.raises(dapg.Refused, match="refused"):
+            dapg.read(path)
+        result = in_process(["demos", "--import-dapg", str(path), "--task", "adroit-door", "--out", "x"], tmp_path, capfd)
+        assert_one_line_error(result, "refused")
+        assert not marker.exists(), f"{what} ran"
+    assert not minari_root.exists() or not any(minari_root.iterdir())
+
+    # a getattr the allow-list does not name (anything but torch's tanh and relu) is refused too
+    sneaky = pickle.dumps(getattr, protocol=3)[:-1] + b"(cbuiltins\nopen\nS'x'\ntR."
+    (tmp_path / "getattr.pickle").write_bytes(sneaky)
+    with pytest.raises(dapg.Refused):
+        dapg.read(tmp_path / "getattr.pickle")
+    # a pickle of plain data that is not DAPG's is refused by shape, in one line
+    (tmp_path / "list.pickle").write_bytes(pickle.dumps([{"actions": np.zeros(3)}], protocol=3))
+    result = in_process(["demos", "--import-dapg", str(tmp_path / "list.pickle"), "--task", "adroit-door",
+                         "--out", "x"], tmp_path, capfd)
+    assert_one_line_error(result, "not DAPG's demonstrations")
+
+
+def test_demos_round_trip_a_dataset_minari_reads_with_zoo_evals_episodes(tmp_path: Path, capfd, minari_root: Path) -> None:
+    import minari
+
+    made = in_process(["demos", "--pretrained", "inverted-pendulum/ppo", "--episodes", "3",
+                       "--out", "pendulum/ppo"], tmp_path, capfd)
+    assert made.returncode == 0, made.stderr
+    assert "pendulum/ppo-v0" in made.stdout
+    evaluated = in_process(["eval", "--pretrained", "inverted-pendulum/ppo", "--episodes", "3"], tmp_path, capfd)
+    assert evaluated.returncode == 0, evaluated.stderr
+
+    dataset = minari.load_dataset("pendulum/ppo-v0")
+    assert dataset.total_episodes == 3
+    assert dataset.spec.env_spec.id == "InvertedPendulum-v5"
+    episodes = list(dataset.iterate_episodes())
+    returns = [float(np.sum(e.rewards)) for e in episodes]
+    mean = float(evaluated.stdout.split("return ")[1].split(" ")[0])
+    assert np.mean(returns) == pytest.approx(mean, abs=0.01)  # the same fresh episodes as zoo eval
+    for episode in episodes:
+        assert len(episode.observations) == len(episode.actions) + 1
+        assert episode.observations.shape[1:] == (4,)
+        assert np.abs(episode.actions).max() <= 3.0  # applied actions, inside the task's bounds
+
+    listed = in_process(["demos", "--list"], tmp_path, capfd)
+    assert "pendulum/ppo-v0: InvertedPendulum-v5, 3 episodes" in listed.stdout
+    again = in_process(["demos", "--pretrained", "inverted-pendulum/ppo", "--out", "pendulum/ppo-v0"], tmp_path, capfd)
+    assert_one_line_error(again, "that dataset exists")
+    assert minari.load_dataset("pendulum/ppo-v0").total_episodes == 3  # the first one untouched
+
+    expert = in_process(["demos", "--import-dapg", str(DOOR_POLICY), "--task", "adroit-door", "--episodes", "2",
+                         "--out", "door/expert"], tmp_path, capfd)
+    assert expert.returncode == 0, expert.stderr
+    assert "success 1.00" in expert.stdout  # DAPG's door policy opens the door in the suite's env
+    wrong = in_process(["demos", "--import-dapg", str(DOOR_POLICY), "--task", "adroit-pen", "--out", "pen/x"],
+                       tmp_path, capfd)
+    assert_one_line_error(wrong, "the DAPG policy's are (39,) and (28,)")
+
+
+def test_bad_datasets_are_refused_before_training(tmp_path: Path, capfd, minari_root: Path) -> None:
+    assert in_process(["demos", "--pretrained", "inverted-pendulum/ppo", "--episodes", "1", "--out", "ip"],
+                      tmp_path, capfd).returncode == 0
+    runs = tmp_path / "train-runs"
+    cases = {
+        "recorded in InvertedPendulum-v5, not in this task's": ["hopper", "--set", "demos.dataset=ip"],
+        "dataset ip-v1: not in": ["inverted-pendulum", "--algo", "sac", "--set", "demos.dataset=ip-v1"],
+        "demos: is for off-policy algorithms": ["inverted-pendulum", "--algo", "ppo", "--set", "demos.dataset=ip"],
+        "share": ["inverted-pendulum", "--algo", "sac", "--set", "demos.dataset=ip", "--set", "demos.share=1.5"],
+    }
+    for expected, args in cases.items():
+        result = in_process(["train", *args, "--steps", "200", "--runs-dir", str(runs)], tmp_path, capfd)
+        assert_one_line_error(result, expected)
+    assert not runs.exists() or not any(runs.rglob("config.yml")), "a refused run left a run folder"
+
+
+def test_the_replay_buffer_mixes_the_share_asked_and_a_run_trains_with_it(tmp_path: Path, capfd,
+                                                                            minari_root: Path) -> None:
+    from gymnasium import spaces
+
+    from zoo.demos.datasets import Transitions
+    from zoo.learners.sb3.demos import DemoReplayBuffer
+
+    obs_space = spaces.Box(-10, 10, (3,), np.float32)
+    act_space = spaces.Box(-2, 2, (1,), np.float32)
+    buffer = DemoReplayBuffer(100, obs_space, act_space, "cpu")
+    for _ in range(50):
+        buffer.add(np.zeros((1, 3)), np.zeros((1, 3)), np.zeros((1, 1)), np.zeros(1), np.zeros(1), [{}])
+    n = 40
+    buffer.add_demonstrations(Transitions(np.ones((n, 3), np.float32), np.ones((n, 3), np.float32),
+                                          np.full((n, 1), 2.0, np.float32), np.ones(n, np.float32),
+                                          np.zeros(n, np.float32), 1), share=0.25)
+    batch = buffer.sample(64)
+    from_demos = batch.observations[:, 0] == 1.0
+    assert int(from_demos.sum()) == 16
+    assert not bool(from_demos[:16].all())  # shuffled: an SBX learner's gradient steps each get the share
+    assert (batch.actions[from_demos] == 1.0).all()  # 2.0 of a [-2, 2] action in the policy's scale
+    assert (batch.rewards[from_demos] == 1.0).all() and (batch.rewards[~from_demos] == 0.0).all()
+
+    assert in_process(["demos", "--pretrained", "inverted-pendulum/ppo", "--episodes", "1", "--out", "ip"],
+                      tmp_path, capfd).returncode == 0
+    trained = in_process(["train", "inverted-pendulum", "--algo", "sac", "--steps", "300", "--set", "learning_starts=100",
+                          "--set", "demos.dataset=ip", "--set", "eval_freq=300", "--set", "eval_episodes=1",
+                          "--runs-dir", str(tmp_path / "runs"), "--quiet"], tmp_path, capfd)
+    assert trained.returncode == 0, trained.stderr
+    run = Path(trained.stdout.strip().splitlines()[-1])
+    assert "dataset: ip" in (run / "config.yml").read_text()

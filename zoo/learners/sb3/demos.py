@@ -1,0 +1,78 @@
+"""``demos:``: an off-policy learner whose every batch draws a fixed share from a demonstrations
+dataset and the rest from its own replay buffer (RLPD's symmetric sampling, Ball et al. 2023, at
+``share: 0.5``).
+
+The demonstrations sit beside the online buffer, never in it: they are read from the dataset at
+the start of each run (and of each resume), so a checkpoint's ``replay_buffer.npz`` holds the
+run's own experience only and the online buffer's capacity is all the run's. Demonstration
+observations and rewards are raw, as the online buffer's are, and pass through the same
+normalisation when sampled; actions are stored in the policy's [-1, 1] scale, as SB3 stores its own.
+The mixed batch is shuffled, so an SBX learner that splits one sample into its gradient steps
+gives each step the same share.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import torch
+from gymnasium import spaces
+from stable_baselines3.common.buffers import ReplayBuffer
+from stable_baselines3.common.type_aliases import ReplayBufferSamples
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize
+
+from zoo.config.sections import DemosConfig
+from zoo.core.errors import ZooError
+
+
+class DemoReplayBuffer(ReplayBuffer):
+    """SB3's replay buffer, whose ``sample`` adds ``share`` of each batch from fixed transitions."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.demos: dict[str, np.ndarray] = {}
+        self.share = 0.0
+
+    def add_demonstrations(self, transitions: Any, share: float) -> None:
+        space = self.action_space
+        assert isinstance(space, spaces.Box)
+        low, high = space.low.astype(np.float32), space.high.astype(np.float32)
+        scaled = 2.0 * (np.clip(transitions.actions, low, high) - low) / (high - low) - 1.0
+        self.demos = {"obs": transitions.observations, "next": transitions.next_observations, "act": scaled,
+                      "rew": transitions.rewards.reshape(-1, 1), "done": transitions.dones.reshape(-1, 1)}
+        self.share = share
+
+    def sample(self, batch_size: int, env: VecNormalize | None = None) -> ReplayBufferSamples:
+        if not self.demos:
+            return super().sample(batch_size, env)
+        n_demo = min(batch_size, int(round(self.share * batch_size)))
+        idx = np.random.randint(0, len(self.demos["act"]), size=n_demo)
+        obs, act, nxt, done, rew = (self.to_torch(np.asarray(a)) for a in (
+            self._normalize_obs(self.demos["obs"][idx], env), self.demos["act"][idx],
+            self._normalize_obs(self.demos["next"][idx], env), self.demos["done"][idx],
+            self._normalize_reward(self.demos["rew"][idx], env)))
+        demo = ReplayBufferSamples(obs, act, nxt, done, rew)
+        if n_demo == batch_size:
+            return demo
+        online = super().sample(batch_size - n_demo, env)
+        order = torch.randperm(batch_size, device=online.observations.device)
+        obs, act, nxt, done, rew = (torch.cat([a.to(b.dtype), b])[order] for a, b in zip(demo[:5], online[:5]))
+        return ReplayBufferSamples(obs, act, nxt, done, rew)
+
+
+def attach(model: Any, config: DemosConfig, env: VecEnv) -> None:
+    """Give ``model`` (an off-policy SB3 or SBX learner over ``env``) the dataset's transitions."""
+    from zoo.demos import datasets
+
+    buffer = model.replay_buffer
+    if type(buffer) is not ReplayBuffer:
+        raise ZooError(f"demos: needs the plain replay buffer, not {type(buffer).__name__} "
+                       f"(HER's relabelled goals are not in a demonstrations dataset); drop one of the two")
+    env_id = env.get_attr("spec")[0].id
+    transitions = datasets.transitions(config.dataset, env_id, env.observation_space, env.action_space)
+    mixed = DemoReplayBuffer(buffer.buffer_size, buffer.observation_space, buffer.action_space, buffer.device,
+                             n_envs=buffer.n_envs, optimize_memory_usage=buffer.optimize_memory_usage,
+                             handle_timeout_termination=buffer.handle_timeout_termination)
+    mixed.add_demonstrations(transitions, config.share)
+    model.replay_buffer = mixed
