@@ -56,6 +56,7 @@ nav:
       - Seeing a policy: seeing.md
       - Searches (Optuna): searches.md
       - Campaigns (Ray): campaigns.md
+      - Learning from demonstrations: demonstrations.md
       - Deploying (ONNX): deploying.md
       - Run folders and safety: run-folders.md
       - The course notes: course.md

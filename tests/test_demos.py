@@ -158,3 +158,21 @@ def test_the_replay_buffer_mixes_the_share_asked_and_a_run_trains_with_it(tmp_pa
     assert trained.returncode == 0, trained.stderr
     run = Path(trained.stdout.strip().splitlines()[-1])
     assert "dataset: ip" in (run / "config.yml").read_text()
+
+
+def test_a_search_over_a_config_with_demos_also_samples_its_share() -> None:
+    import optuna
+
+    from zoo.config import loading
+    from zoo.config.schema import Hyperparams
+    from zoo.search import spaces
+
+    assert "demos_share" not in spaces.distributions(spaces.sac)
+    assert "demos_share" in spaces.distributions(spaces.tqc, demos=True)
+    trial = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=1)).ask()
+    sampled = spaces.sac(trial, 1, False, demos=True)
+    block = {"n_timesteps": 1000, "policy": "MlpPolicy", "demos": {"dataset": "adroit-door/dapg-human-v0"}}
+    hp = Hyperparams(**loading.merge(block, sampled))
+    assert hp.demos is not None and hp.demos.dataset == "adroit-door/dapg-human-v0"
+    assert 0.1 <= hp.demos.share <= 0.9 and hp.demos.share == sampled["demos"]["share"]
+    spaces.check_fixed({"demos_share": 0.5}, spaces.sac, False, "sac", demos=True)

@@ -50,14 +50,14 @@ def _on_policy(trial: optuna.Trial, n_envs: int,
     }
 
 
-def ppo(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides:
+def ppo(trial: optuna.Trial, n_envs: int = 1, goal: bool = False, demos: bool = False) -> Overrides:
     params = _on_policy(trial, n_envs)
     params["n_epochs"] = trial.suggest_categorical("n_epochs", [1, 5, 10, 20])
     params["clip_range"] = trial.suggest_categorical("clip_range", [0.1, 0.2, 0.3, 0.4])
     return params
 
 
-def a2c(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides:
+def a2c(trial: optuna.Trial, n_envs: int = 1, goal: bool = False, demos: bool = False) -> Overrides:
     params = _on_policy(trial, n_envs, (5, 8, 16, 32, 64, 128), minibatches=False)
     params["normalize_advantage"] = trial.suggest_categorical("normalize_advantage", [False, True])
     return params
@@ -80,20 +80,20 @@ def _dqn_like(trial: optuna.Trial) -> Overrides:
     }
 
 
-def dqn(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides:
+def dqn(trial: optuna.Trial, n_envs: int = 1, goal: bool = False, demos: bool = False) -> Overrides:
     params = _dqn_like(trial)
     params["policy_kwargs"] = {"net_arch": _net(trial, ("tiny", "small", "medium"))}
     return params
 
 
-def qrdqn(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides:
+def qrdqn(trial: optuna.Trial, n_envs: int = 1, goal: bool = False, demos: bool = False) -> Overrides:
     params = _dqn_like(trial)
     params["policy_kwargs"] = {"net_arch": _net(trial, ("tiny", "small", "medium")),
                                "n_quantiles": trial.suggest_int("n_quantiles", 5, 200)}
     return params
 
 
-def _off_policy(trial: optuna.Trial, goal: bool) -> Overrides:
+def _off_policy(trial: optuna.Trial, goal: bool, demos: bool = False) -> Overrides:
     params: Overrides = {
         "learning_rate": trial.suggest_float("learning_rate", 1e-5, 3e-3, log=True),
         "batch_size": 2 ** trial.suggest_int("batch_size_pow", 5, 11),
@@ -111,41 +111,43 @@ def _off_policy(trial: optuna.Trial, goal: bool) -> Overrides:
             "goal_selection_strategy": trial.suggest_categorical("goal_selection_strategy",
                                                                  ["future", "final", "episode"]),
         }
+    if demos:  # a config with a demos: block: how much of each batch comes from its dataset
+        params["demos"] = {"share": trial.suggest_float("demos_share", 0.1, 0.9)}
     return params
 
 
-def sac(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides:
-    params = _off_policy(trial, goal)
+def sac(trial: optuna.Trial, n_envs: int = 1, goal: bool = False, demos: bool = False) -> Overrides:
+    params = _off_policy(trial, goal, demos)
     params["policy_kwargs"]["log_std_init"] = trial.suggest_float("log_std_init", -4.0, 1.0)
     return params
 
 
-def tqc(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides:
-    params = sac(trial, n_envs, goal)
+def tqc(trial: optuna.Trial, n_envs: int = 1, goal: bool = False, demos: bool = False) -> Overrides:
+    params = sac(trial, n_envs, goal, demos)
     params["top_quantiles_to_drop_per_net"] = trial.suggest_int("top_quantiles_to_drop_per_net", 0, 5)
     params["policy_kwargs"]["n_quantiles"] = trial.suggest_int("n_quantiles", 5, 50)
     return params
 
 
-def crossq(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides:
-    params = _off_policy(trial, goal)
+def crossq(trial: optuna.Trial, n_envs: int = 1, goal: bool = False, demos: bool = False) -> Overrides:
+    params = _off_policy(trial, goal, demos)
     del params["tau"]  # CrossQ has no target network
     params["policy_delay"] = trial.suggest_categorical("policy_delay", [1, 2, 3])
     return params
 
 
-def td3(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides:
-    params = _off_policy(trial, goal)
+def td3(trial: optuna.Trial, n_envs: int = 1, goal: bool = False, demos: bool = False) -> Overrides:
+    params = _off_policy(trial, goal, demos)
     params["noise_type"] = trial.suggest_categorical("noise_type", ["normal", "ornstein-uhlenbeck"])
     params["noise_std"] = trial.suggest_float("noise_std", 0.05, 0.5)
     return params
 
 
-def ddpg(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides:
-    return td3(trial, n_envs, goal)
+def ddpg(trial: optuna.Trial, n_envs: int = 1, goal: bool = False, demos: bool = False) -> Overrides:
+    return td3(trial, n_envs, goal, demos)
 
 
-def trpo(trial: optuna.Trial, n_envs: int = 1, goal: bool = False) -> Overrides:
+def trpo(trial: optuna.Trial, n_envs: int = 1, goal: bool = False, demos: bool = False) -> Overrides:
     params = _on_policy(trial, n_envs)
     for key in ("ent_coef", "max_grad_norm", "vf_coef"):
         del params[key]
@@ -163,7 +165,7 @@ def space_for(algo: Algo) -> Callable[..., Overrides]:
     return globals()[algo.space]  # a name from the fixed registry, one of this module's functions
 
 
-def distributions(space: Callable[..., Overrides], goal: bool = False) -> dict[str, BaseDistribution]:
+def distributions(space: Callable[..., Overrides], goal: bool = False, demos: bool = False) -> dict[str, BaseDistribution]:
     """What ``space`` samples (``space_for(algo)``), as Optuna records it for a dry-run trial."""
     verbosity = optuna.logging.get_verbosity()
     optuna.logging.set_verbosity(optuna.logging.WARNING)  # not "a new study created in memory"
@@ -172,20 +174,20 @@ def distributions(space: Callable[..., Overrides], goal: bool = False) -> dict[s
     finally:
         optuna.logging.set_verbosity(verbosity)
     trial = study.ask()
-    space(trial, 1, goal)
+    space(trial, 1, goal, demos)
     return dict(trial.distributions)
 
 
-def describe(space: Callable[..., Overrides], goal: bool = False) -> list[str]:
-    """One line per parameter ``space`` samples."""
-    return [f"{name}: {dist}" for name, dist in distributions(space, goal).items()]
+def describe(space: Callable[..., Overrides], goal: bool = False, demos: bool = False) -> list[str]:
+    """One line per parameter ``space`` samples (``demos``: for a config with a ``demos:`` block)."""
+    return [f"{name}: {dist}" for name, dist in distributions(space, goal, demos).items()]
 
 
 def check_fixed(fixed: dict[str, Any], space: Callable[..., Overrides], goal: bool, algo: str,
-                flag: str = "--fix") -> None:
+                flag: str = "--fix", demos: bool = False) -> None:
     """``zoo tune --fix NAME=VALUE`` (or ``--enqueue``): each name is one the space samples, each
     value one it could."""
-    known = distributions(space, goal)
+    known = distributions(space, goal, demos)
     for name, value in fixed.items():
         if name not in known:
             raise ZooError(f"{flag} {name}: {algo}'s search space has no parameter {name!r}"

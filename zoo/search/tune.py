@@ -132,6 +132,7 @@ def objective(spec: TuneSpec, runs_dir: Path, heartbeats: bool = False,
     goal = tasks.get(spec.task).goal_conditioned
     resolved = block.resolve().hyperparams
     n_envs = resolved.n_envs if isinstance(resolved, Hyperparams) else 1  # a tabular search has no envs
+    demos = isinstance(resolved, Hyperparams) and resolved.demos is not None
 
     def run(trial: optuna.Trial) -> float | tuple[float, float]:
         if _surplus(trial, spec.trials, heartbeats):
@@ -139,7 +140,7 @@ def objective(spec: TuneSpec, runs_dir: Path, heartbeats: bool = False,
             trial.study.stop()
             raise Surplus
         stale.mark(trial)
-        value, wall = fit(spec, block, space(trial, n_envs, goal), study_dir(runs_dir, trial.study.study_name),
+        value, wall = fit(spec, block, space(trial, n_envs, goal, demos), study_dir(runs_dir, trial.study.study_name),
                           f"trial-{trial.number}", trial)
         return (value, wall) if spec.multi_objective else value
 
@@ -306,16 +307,18 @@ def tune(spec: TuneSpec, runs_dir: Path = Path("runs"), name: str | None = None,
     algo = get_algo(spec.algo)
     space = spaces.space_for(algo)  # an algorithm without one (the tabular ones) fails here, in one line
     goal, fixed = tasks.get(spec.task).goal_conditioned, dict(spec.fixed)
-    spaces.check_fixed(fixed, space, goal, algo.name)
+    block = loading.block(spec.task, algo)  # so does a task without a config for the algorithm
+    resolved = block.resolve().hyperparams  # and a block that does not validate
+    demos = isinstance(resolved, Hyperparams) and resolved.demos is not None  # the space samples its share
+    spaces.check_fixed(fixed, space, goal, algo.name, demos=demos)
     for values in spec.enqueued:
-        spaces.check_fixed(dict(values), space, goal, algo.name, flag="--enqueue")
+        spaces.check_fixed(dict(values), space, goal, algo.name, flag="--enqueue", demos=demos)
         clash = [f"{k}={v!r}" for k, v in values if k in fixed and fixed[k] != v]
         if clash:
             raise ZooError(f"--enqueue {', '.join(clash)}: --fix holds {'that' if len(clash) == 1 else 'those'} "
                            f"at another value; drop one of the two")
-    block = loading.block(spec.task, algo)  # so does a task without a config for the algorithm
     heartbeats = storage_url is not None and storage_url.startswith(DB_SCHEMES)
-    run_trial = objective(spec, runs_dir, heartbeats, block)  # and a block that does not validate
+    run_trial = objective(spec, runs_dir, heartbeats, block)
     if spec.metric == "success" and not tasks.get(spec.task).success:
         raise ZooError(f"{spec.task} has no success signal; use --metric return")
     with _quiet_optuna():
