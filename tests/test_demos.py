@@ -150,14 +150,19 @@ def test_the_replay_buffer_mixes_the_share_asked_and_a_run_trains_with_it(tmp_pa
     assert (batch.actions[from_demos] == 1.0).all()  # 2.0 of a [-2, 2] action in the policy's scale
     assert (batch.rewards[from_demos] == 1.0).all() and (batch.rewards[~from_demos] == 0.0).all()
 
-    assert in_process(["demos", "--pretrained", "inverted-pendulum/ppo", "--episodes", "1", "--out", "ip"],
-                      tmp_path, capfd).returncode == 0
-    trained = in_process(["train", "inverted-pendulum", "--algo", "sac", "--steps", "300", "--set", "learning_starts=100",
-                          "--set", "demos.dataset=ip", "--set", "eval_freq=300", "--set", "eval_episodes=1",
-                          "--runs-dir", str(tmp_path / "runs"), "--quiet"], tmp_path, capfd)
-    assert trained.returncode == 0, trained.stderr
-    run = Path(trained.stdout.strip().splitlines()[-1])
-    assert "dataset: ip" in (run / "config.yml").read_text()
+    # behaviour cloning alone (no learner update before learning_starts, 10k) learns to open the door
+    # from 10 episodes of DAPG's policy, with SB3's torch actor and with SBX's JAX one
+    assert in_process(["demos", "--import-dapg", str(DOOR_POLICY), "--task", "adroit-door", "--episodes", "10",
+                       "--out", "door10"], tmp_path, capfd).returncode == 0
+    for backend in ("sb3", "sbx"):
+        trained = in_process(["train", "adroit-door", "--steps", "200", "--backend", backend, "--set", "demos.dataset=door10",
+                              "--set", "demos.bc_steps=2000", "--set", "eval_freq=200", "--set", "eval_episodes=5",
+                              "--runs-dir", str(tmp_path / "runs")], tmp_path, capfd)
+        assert trained.returncode == 0, trained.stderr
+        success = float(trained.stdout.split("final: ")[1].split("success ")[1].split(" ")[0])
+        assert success >= 0.8, f"{backend}: behaviour cloning reached success {success} (DAPG's policy: 1.00)"
+        run = Path(trained.stdout.strip().splitlines()[-1])
+        assert "dataset: door10" in (run / "config.yml").read_text()
 
 
 def test_a_search_over_a_config_with_demos_also_samples_its_share() -> None:

@@ -181,6 +181,9 @@ class DemosConfig(Strict):
 
     dataset: str
     share: Annotated[float, Field(gt=0.0, le=1.0)] = 0.5
+    # before the first env step of a new run, this many gradient steps of the actor alone on the
+    # dataset, maximising the likelihood of its actions (behaviour cloning; SAC and TQC)
+    bc_steps: NonNegInt = 0
 
 
 class ExplorationConfig(Strict):

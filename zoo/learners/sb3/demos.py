@@ -76,3 +76,50 @@ def attach(model: Any, config: DemosConfig, env: VecEnv) -> None:
                              handle_timeout_termination=buffer.handle_timeout_termination)
     mixed.add_demonstrations(transitions, config.share)
     model.replay_buffer = mixed
+
+
+_BC_ALGOS = ("SAC", "TQC")  # a squashed-Gaussian actor whose log-likelihood of an action is defined
+_EDGE = 1e-3  # demonstrated actions at the bounds are pulled inside, where tanh is invertible
+
+
+def _bc_jax() -> Any:
+    import jax
+
+    @jax.jit
+    def step(actor_state: Any, observations: Any, actions: Any) -> tuple[Any, Any]:
+        def loss(params: Any) -> Any:
+            return -actor_state.apply_fn(params, observations).log_prob(actions).mean()
+
+        value, grads = jax.value_and_grad(loss)(actor_state.params)
+        return actor_state.apply_gradients(grads=grads), value
+
+    return step
+
+
+def behaviour_clone(model: Any, steps: int, batch_size: int) -> float:
+    """``steps`` gradient steps of the actor alone, maximising the likelihood of the dataset's
+    actions (``demos.bc_steps``), with its own optimiser; the last batch's loss."""
+    if type(model).__name__ not in _BC_ALGOS:
+        raise ZooError(f"demos.bc_steps: behaviour cloning is for SAC and TQC (a squashed-Gaussian actor), "
+                       f"not {type(model).__name__}; set demos.bc_steps=0")
+    buffer = model.replay_buffer
+    demos, env = buffer.demos, model._vec_normalize_env
+    jax_step = _bc_jax() if type(model).__module__.startswith("sbx.") else None
+    loss = float("nan")
+    for _ in range(steps):
+        idx = np.random.randint(0, len(demos["act"]), size=batch_size)
+        obs = np.asarray(buffer._normalize_obs(demos["obs"][idx], env), dtype=np.float32)
+        act = np.clip(demos["act"][idx], -1 + _EDGE, 1 - _EDGE)
+        if jax_step is not None:
+            model.policy.actor_state, value = jax_step(model.policy.actor_state, obs, act)
+            loss = float(value)
+        else:
+            actor = model.actor
+            mean, log_std, kwargs = actor.get_action_dist_params(torch.as_tensor(obs, device=model.device))
+            dist = actor.action_dist.proba_distribution(mean, log_std, **kwargs)
+            value = -dist.log_prob(torch.as_tensor(act, device=model.device)).mean()
+            actor.optimizer.zero_grad()
+            value.backward()
+            actor.optimizer.step()
+            loss = float(value.detach())
+    return loss

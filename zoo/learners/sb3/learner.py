@@ -181,12 +181,13 @@ def prepare(task: Task, algo: Algo, hp: Hyperparams, seed: int, init: layout.Run
         if init is not None:
             put_weights(model, init)
             model.num_timesteps, model._n_updates = 0, 0
-        yield Job(algo, hp, _with_demos(model, algo, hp, env), eval_env, device)
+        yield Job(algo, hp, _with_demos(model, algo, hp, env, fresh=True), eval_env, device)
 
 
-def _with_demos(model: BaseAlgorithm, algo: Algo, hp: Hyperparams, env: VecEnv) -> BaseAlgorithm:
+def _with_demos(model: BaseAlgorithm, algo: Algo, hp: Hyperparams, env: VecEnv, fresh: bool = False) -> BaseAlgorithm:
     """A training model with its ``demos:`` dataset beside its replay buffer (evaluations and
-    rollouts of the run never need the dataset)."""
+    rollouts of the run never need the dataset); a ``fresh`` one (not resumed) first clones the
+    dataset's actions for ``demos.bc_steps`` steps."""
     if hp.demos is None:
         return model
     if not algo.off_policy or not hasattr(model, "replay_buffer"):
@@ -195,9 +196,11 @@ def _with_demos(model: BaseAlgorithm, algo: Algo, hp: Hyperparams, env: VecEnv) 
     if hp.shaping is not None:
         raise ZooError("demos: with shaping: the demonstrations hold the task's true reward, the run would learn "
                        "from two rewards; drop one of the two")
-    from zoo.learners.sb3.demos import attach
+    from zoo.learners.sb3.demos import attach, behaviour_clone
 
     attach(model, hp.demos, env)
+    if fresh and hp.demos.bc_steps:
+        behaviour_clone(model, hp.demos.bc_steps, hp.batch_size or 256)
     return model
 
 
@@ -215,8 +218,8 @@ def resume(spec: layout.RunSpec) -> Iterator[Job]:
     step = checkpoint.step_of(ckpt) if ckpt is not None else 0
     with _envs(task, algo, hp, spec.seed, step, stats) as (env, eval_env, device):
         if saved is None:
-            yield Job(algo, hp, _with_demos(build_model(algo, hp, env, spec.seed, device), algo, hp, env), eval_env,
-                      device)
+            yield Job(algo, hp, _with_demos(build_model(algo, hp, env, spec.seed, device), algo, hp, env, fresh=True),
+                      eval_env, device)
             return
         model = _with_demos(load_model(saved, env=env, device=device, run=spec.path), algo, hp, env)
         yield Job(algo, hp, model, eval_env, device, checkpoint.restore(saved.path, model))
