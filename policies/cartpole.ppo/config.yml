@@ -1,6 +1,6 @@
 task: cartpole
 algo: ppo
-seed: 1
+seed: 2
 hyperparams:
   n_timesteps: 100000
   policy: MlpPolicy

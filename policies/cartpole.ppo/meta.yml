@@ -1,9 +1,9 @@
-seed: 1
+seed: 2
 backend: sb3
 device: cpu
 python: 3.11.7
-platform: Linux-6.18.44-fc-v4990-x86_64-with-glibc2.36
-started: 2026-12-22T03:01:38+0000
+platform: Linux-7.3.0-fc-v793-x86_64-with-glibc2.36
+started: 2026-12-24T07:14:51+0000
 packages:
   robot-zoo: 0.2.0
   stable-baselines3: 2.9.2

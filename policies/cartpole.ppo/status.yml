@@ -2,15 +2,15 @@ status: finished
 steps: 20000
 solved: mean_return >= 500 in 2 evaluations in a row
 seconds:
-  start_up: 1.88
-  training: 5.218
-  evaluation: 0.504
-  model_saves: 0.013
-  tensorboard: 0.036
-  total: 7.651
+  start_up: 3.73
+  training: 5.221
+  evaluation: 0.377
+  model_saves: 0.016
+  tensorboard: 0.126
+  total: 9.469
 machine:
   cpus: 2
-  others_busy_cpus: 1.0
+  others_busy_cpus: 1.54
   alone: false
   core_gflops: null
-  cpu: AMD EPYC (family 25, model 1; avx2)
+  cpu: AMD EPYC (family 26, model 2; avx512f)
