@@ -164,6 +164,12 @@ def main(argv: list[str] | None = None) -> int:
             median = pretrained.median_seed(record) if record else None
             if median != spec.seed:
                 print(f"{args.run}: seed {spec.seed} is not the median seed of its record ({median}): not shipped")
+                shipped = next((p for p in pretrained.available() if (p.manifest["task"], p.manifest["algo"])
+                                == (spec.task, spec.algo)), None)
+                if shipped is not None and median is not None and shipped.manifest["seed"] != median:
+                    print(f"the shipped {shipped.name} is of seed {shipped.manifest['seed']}, no longer its record's "
+                          f"median ({median}): train seed {median} again and ship it (python -m benchmarks.ship RUN)",
+                          file=sys.stderr)
                 return 0
         path = ship(args.run, args.episodes)
     except KNOWN_ERRORS as exc:
