@@ -29,7 +29,7 @@ RESUME ?=
 
 export MUJOCO_GL ?= egl
 
-.PHONY: install train eval tasks policies show record replay video tune dashboard test lint docs docs-serve ship bench \
+.PHONY: install train eval tasks policies demos show record replay video tune dashboard test lint docs docs-serve ship bench \
 	bench-versus bench-default-job bench-faults bench-learn clean
 
 install: $(STAMP)
@@ -75,6 +75,15 @@ policies: install
 ship: install
 	@test -n "$(RUN)" || { echo "make ship: set RUN=<run folder>"; exit 2; }
 	$(BIN)/python -m benchmarks.ship $(RUN) $(ARGS)
+
+# make demos: the demonstration datasets the configs in hyperparams/demos/ name, made once from DAPG's
+# release in data/dapg/ (25 episodes of each Adroit policy, the 25 human door demonstrations)
+demos: install
+	@for t in door hammer pen relocate; do \
+		$(BIN)/zoo demos --if-missing --import-dapg data/dapg/$$t-v0.pickle --task adroit-$$t --episodes 25 \
+			--out adroit-$$t/dapg-expert || exit 1; done
+	$(BIN)/zoo demos --if-missing --import-dapg data/dapg/door-v0_demos.pickle --task adroit-door --out adroit-door/dapg-human
+	@$(BIN)/zoo demos --list
 
 tasks: install
 	@$(BIN)/zoo tasks

@@ -14,7 +14,7 @@ import pytest
 from tests.conftest import assert_one_line_error, in_process
 from zoo.demos import dapg
 
-DOOR_POLICY = Path(__file__).parent / "data" / "dapg" / "door-v0.pickle"
+DOOR_POLICY = Path(__file__).parent.parent / "data" / "dapg" / "door-v0.pickle"
 
 
 @pytest.fixture
@@ -100,6 +100,9 @@ def test_demos_round_trip_a_dataset_minari_reads_with_zoo_evals_episodes(tmp_pat
     assert "pendulum/ppo-v0: InvertedPendulum-v5, 3 episodes" in listed.stdout
     again = in_process(["demos", "--pretrained", "inverted-pendulum/ppo", "--out", "pendulum/ppo-v0"], tmp_path, capfd)
     assert_one_line_error(again, "that dataset exists")
+    once = in_process(["demos", "--pretrained", "inverted-pendulum/ppo", "--out", "pendulum/ppo", "--if-missing"],
+                      tmp_path, capfd)
+    assert once.returncode == 0 and "pendulum/ppo-v0 exists: nothing written" in once.stdout
     assert minari.load_dataset("pendulum/ppo-v0").total_episodes == 3  # the first one untouched
 
     expert = in_process(["demos", "--import-dapg", str(DOOR_POLICY), "--task", "adroit-door", "--episodes", "2",

@@ -201,6 +201,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=non_negative_int, help="first episode's seed (default: zoo eval's, run seed + 20000)")
     p.add_argument("--out", metavar="NAME", help="the dataset's name, e.g. adroit-door/expert-v0 (-v0 added "
                                                   "where no version is given)")
+    p.add_argument("--if-missing", action="store_true", help="say so and write nothing when --out exists "
+                                                             "(for scripts that make datasets once)")
     p.add_argument("--list", action="store_true", help="list the local datasets (where: $MINARI_DATASETS_PATH, "
                                                        "else ~/.minari/datasets)")
 

@@ -223,6 +223,9 @@ def _demos(args: argparse.Namespace) -> int:
         return 0
     if args.out is None:
         raise ZooError("--out NAME: name the dataset to write (e.g. --out adroit-door/expert-v0)")
+    if args.if_missing and datasets.exists(args.out):
+        print(f"{datasets.dataset_id(args.out)} exists: nothing written")
+        return 0
     if args.onnx is not None:
         need("onnxruntime", "zoo demos --onnx")
     from zoo.deploy.demos import write_demos

@@ -119,6 +119,10 @@ def write(name: str, env: gym.Env, episodes: list[Episode], source: str, descrip
     return ident
 
 
+def exists(name: str) -> bool:
+    return (root() / dataset_id(name)).exists()
+
+
 @dataclass(frozen=True)
 class Summary:
     ident: str
