@@ -20,7 +20,7 @@ EXTRAS = {
     "psycopg": "postgres",
     "optuna_dashboard": "dashboard",
     "ray": "campaign",
-    "minari": "demos", "h5py": "demos",
+    "minari": "demos",
 }
 
 

@@ -184,3 +184,18 @@ def test_a_search_over_a_config_with_demos_also_samples_its_share() -> None:
     assert hp.demos is not None and hp.demos.dataset == "adroit-door/dapg-human-v0"
     assert 0.1 <= hp.demos.share <= 0.9 and hp.demos.share == sampled["demos"]["share"]
     spaces.check_fixed({"demos_share": 0.5}, spaces.sac, False, "sac", demos=True)
+
+
+def test_the_demonstration_configs_validate_and_name_datasets_make_demos_writes() -> None:
+    from zoo.config import loading
+
+    makefile = (Path(__file__).parent.parent / "Makefile").read_text()
+    folders = sorted((Path(__file__).parent.parent / "hyperparams" / "demos").iterdir())
+    assert [f.name for f in folders] == ["expert", "human"]
+    for folder in folders:
+        blocks = loading.read_yaml(folder / "sac.yml")
+        for task in blocks:
+            hp = loading.load(task, "sac", directory=folder)
+            assert hp.demos is not None and hp.demos.dataset.endswith(f"dapg-{folder.name}-v0"), (folder, task)
+            assert hp.demos.dataset.startswith(f"{task}/")
+    assert "--out adroit-$$t/dapg-expert" in makefile and "--out adroit-door/dapg-human" in makefile

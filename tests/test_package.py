@@ -120,7 +120,7 @@ def test_the_base_install_trains_and_names_each_missing_extra(tmp_path: Path) ->
     for args, extra in ((["train", "pong"], "atari"), (["train", "walker-walk"], "dmc"),
                         (["train", "hand-reach"], "sbx"), (["record", run], "rerun"),
                         (["export", run], "onnx"), (["dashboard", str(tmp_path)], "dashboard"),
-                        (["video", run, "--out", str(tmp_path / "a.mp4")], "video"),
+                        (["video", run, "--out", str(tmp_path / "a.mp4")], "video"), (["demos", "--list"], "demos"),
                         (["tune", "cartpole", "--storage", "postgresql+psycopg://u:p@127.0.0.1:1/x"], "postgres")):
         result = _without_extras(*args, cwd=tmp_path)
         assert_one_line_error(result, f"need the {extra!r} extra")

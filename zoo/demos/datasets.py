@@ -140,8 +140,10 @@ def load(name: str) -> Any:
     ident = dataset_id(name)
     if not (root() / ident / "data").is_dir():
         have = sorted(_local())
+        how = ("make demos (in a source checkout) writes it from DAPG's release" if "/dapg-" in ident
+               else f"make it with zoo demos SOURCE --out {name}")
         raise ZooError(f"dataset {ident}: not in {root()}{nearest(ident, have)}; list them with "
-                       f"zoo demos --list, or make it with zoo demos SOURCE --out {name}")
+                       f"zoo demos --list, or {how}")
     import minari
 
     try:
