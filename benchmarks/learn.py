@@ -240,6 +240,12 @@ def main() -> None:
         trained = f"{old['trained']}; then seed{'s' if len(added) > 1 else ''} {', '.join(map(str, added))} {trained}"
     args.seeds = len(seeds)
     command = f"make bench-learn TASK={task.name} ALGO={args.algo} SEEDS={args.seeds}"
+    if own := os.environ.get(loading.CONFIG_DIR_ENV):  # a config of a folder of its own (hyperparams/demos/...)
+        def shown(path: Path) -> Path:
+            path = path.resolve()
+            return path.relative_to(ROOT) if path.is_relative_to(ROOT) else path
+
+        command = f"{loading.CONFIG_DIR_ENV}={shown(Path(own))} RECORDS_DIR={shown(RECORDS)} " + command
     record = {
         "task": task.name, "algo": args.algo, "command": command + (f" STEPS={args.steps}" if args.steps else ""),
         "seeds": seeds, "budget_steps": budget,

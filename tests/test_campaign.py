@@ -79,6 +79,15 @@ def _trains(cell_root: Path) -> list[psutil.Process]:
             if p.info["cmdline"] and "train" in p.info["cmdline"] and any(str(cell_root) in a for a in p.info["cmdline"])]
 
 
+def test_record_adds_a_seed_to_its_record_and_makes_the_first_one(tmp_path: Path,
+                                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    cell = plan.Cell("chain", "q-learning", 5, None, (), record=True)
+    monkeypatch.setenv("RECORDS_DIR", str(tmp_path))
+    assert cell.follow_ups(Path("RUN")) == [["benchmarks.learn", "chain", "q-learning", "--from-runs", "RUN"]]
+    shutil.copy(RECORDS / "chain.q-learning.yml", tmp_path)
+    assert cell.follow_ups(Path("RUN")) == [["benchmarks.learn", "chain", "q-learning", "--add", "--from-runs", "RUN"]]
+
+
 def test_a_cell_holds_a_lock_on_each_of_its_cores_even_when_it_takes_them_all(tmp_path: Path,
                                                                                 monkeypatch: pytest.MonkeyPatch) -> None:
     """A cell asking for as many cores as the machine has (or more) still locks every one of them,

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -22,7 +23,7 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 import tasks
-from zoo.config import loading
+from zoo.config import loading, records
 from zoo.config.algos import get_algo
 from zoo.config.schema import check_known, first_error
 from zoo.core.errors import ZooError
@@ -81,11 +82,15 @@ class Cell:
 
     def follow_ups(self, run: Path) -> list[list[str]]:
         """The maintainer's commands (``python -m ...`` in the source checkout) for the finished ``run``:
-        its seed added to the record, then its policy shipped if its seed is the record's median."""
+        its seed added to the record (the record made, for a task with none yet, in ``$RECORDS_DIR``
+        where set, as ``benchmarks.learn`` reads it), then its policy shipped if its seed is the
+        record's median."""
         steps = ["--steps", str(self.steps)] if self.steps is not None else []
         out = []
         if self.record:
-            out.append(["benchmarks.learn", self.task, self.algo, *steps, "--add", "--from-runs", str(run)])
+            directory = Path(os.environ.get("RECORDS_DIR") or records.RECORDS_DIR)
+            add = ["--add"] if (directory / f"{self.task}.{self.algo}.yml").is_file() else []
+            out.append(["benchmarks.learn", self.task, self.algo, *steps, *add, "--from-runs", str(run)])
         if self.ship:
             out.append(["benchmarks.ship", str(run), "--if-median"])
         return out
