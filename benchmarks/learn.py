@@ -46,6 +46,17 @@ def config_hash(task: str, algo: str) -> tuple[dict, str]:
     return data, records.digest(data)
 
 
+def _demonstrations(name: str) -> dict:
+    """What a record trained with ``demos:`` learnt from: the dataset's size, result and source."""
+    from zoo.demos import datasets
+
+    found = datasets.summary(datasets.load(name))
+    return {"dataset": found.ident, "episodes": found.episodes, "steps": found.steps,
+            "mean_return": round(found.mean_return, 2),
+            **({"success_rate": round(found.success, 4)} if found.success is not None else {}),
+            "source": found.source}
+
+
 def check_run(run: Path, task: str, algo: str, data: dict, budget: int) -> int:
     """A finished run of exactly the shipped config at ``budget`` steps: its seed, or a ZooError."""
     spec = layout.load_run(run)
@@ -272,6 +283,7 @@ def main() -> None:
                     "packages": layout.package_versions()},
         "date": time.strftime("%Y-%m-%d"),
         "config_sha": digest, "config": data,
+        **({"demonstrations": _demonstrations(data["demos"]["dataset"])} if data.get("demos") else {}),
     }
     RECORDS.mkdir(parents=True, exist_ok=True)
     layout.write_csv(RECORDS / f"{stem}.csv", curves)
