@@ -82,7 +82,7 @@ def _size(n: int) -> str:
     return f"{n / 1e6:.2f} MB" if n >= 1e6 else f"{n / 1e3:.1f} kB"
 
 
-GALLERY = ("hand-manipulate", "fetch-pick-place", "humanoid", "pong", "hand-reach", "fetch-push", "walker",
+GALLERY = ("hand-manipulate", "fetch-pick-place", "humanoid", "pong", "breakout", "hand-reach", "fetch-push", "walker",
            "fetch-reach", "cartpole")  # filmed in this order, where a policy ships
 GALLERY_DIR = DOCS / "gallery"
 GALLERY_MARK = ("<!-- gallery -->", "<!-- /gallery -->")

@@ -88,6 +88,37 @@ def test_record_adds_a_seed_to_its_record_and_makes_the_first_one(tmp_path: Path
     assert cell.follow_ups(Path("RUN")) == [["benchmarks.learn", "chain", "q-learning", "--add", "--from-runs", "RUN"]]
 
 
+def test_a_cells_child_takes_sigint_even_from_a_thread_that_blocks_it(tmp_path: Path) -> None:
+    """Ray's worker threads block SIGINT; a cell's ``zoo train`` must not inherit that, or the
+    campaign's Ctrl-C (a Ray cancel, SIGINT to the child) never stops it."""
+    import threading
+
+    from zoo.campaign import worker
+
+    masks: dict[str, int] = {}
+
+    def in_a_blocking_thread() -> None:
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        with (tmp_path / "log").open("w") as log:
+            proc = worker.spawn([sys.executable, "-c", "import time; time.sleep(30)"], log, dict(os.environ),
+                                set(), os.getpid())
+        try:
+            status = Path(f"/proc/{proc.pid}/status").read_text()
+            masks["child"] = int(re.search(r"SigBlk:\s+([0-9a-f]+)", status).group(1), 16)
+            masks["thread"] = int(re.search(r"SigBlk:\s+([0-9a-f]+)", Path(
+                f"/proc/self/task/{threading.get_native_id()}/status").read_text()).group(1), 16)
+        finally:
+            proc.kill()
+            proc.wait()
+
+    thread = threading.Thread(target=in_a_blocking_thread)
+    thread.start()
+    thread.join()
+    sigint = 1 << (signal.SIGINT - 1)
+    assert masks["thread"] & sigint, "the thread did not block SIGINT: the test tests nothing"
+    assert not masks["child"] & sigint, "the cell's child starts with SIGINT blocked"
+
+
 def test_a_cell_holds_a_lock_on_each_of_its_cores_even_when_it_takes_them_all(tmp_path: Path,
                                                                                 monkeypatch: pytest.MonkeyPatch) -> None:
     """A cell asking for as many cores as the machine has (or more) still locks every one of them,

@@ -90,6 +90,19 @@ def _arguments(cell: Cell, runs_dir: Path) -> list[str]:
     return cell.train_args(runs_dir)
 
 
+def spawn(command: list[str], log: TextIO, env: dict[str, str], pinned: set[int], parent: int) -> subprocess.Popen:
+    """``command`` as the cell's child: on the ``pinned`` cores, dying with ``parent``, with SIGINT
+    and SIGTERM unblocked (a child inherits the signal mask of the thread that forks it, and Ray's
+    worker threads block SIGINT, which would leave a cancel's SIGINT pending for ever)."""
+    def start() -> None:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+        die_with(parent)
+        if pinned and hasattr(os, "sched_setaffinity"):
+            os.sched_setaffinity(0, pinned)
+
+    return subprocess.Popen(command, stdout=log, stderr=subprocess.PIPE, text=True, env=env, preexec_fn=start)
+
+
 def run_cell(cell: Cell, runs_dir: Path, cpus: int) -> dict[str, object]:
     """Run ``cell`` to its end (or its next stop); what became of it, as ``cells.standing`` reads it."""
     root = cell.root(runs_dir)
@@ -110,14 +123,7 @@ def run_cell(cell: Cell, runs_dir: Path, cpus: int) -> dict[str, object]:
             log.write(f"# warning: this worker runs at nice {os.nice(0)}: beside other busy processes the run gets "
                       f"a small share of its cores; start the node with RAY_worker_niceness=0 ray start ...\n")
         log.flush()
-
-        def start() -> None:
-            die_with(parent)
-            if pinned and hasattr(os, "sched_setaffinity"):
-                os.sched_setaffinity(0, pinned)
-
-        proc = subprocess.Popen([sys.executable, "-m", "zoo.cli", *args], stdout=log, stderr=subprocess.PIPE,
-                                text=True, env=env, preexec_fn=start)
+        proc = spawn([sys.executable, "-m", "zoo.cli", *args], log, env, pinned, parent)
         try:
             _, err = proc.communicate()
         except KeyboardInterrupt:  # ray.cancel: stop the training as Ctrl-C would, with a checkpoint
