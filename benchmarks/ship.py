@@ -103,8 +103,7 @@ def _build(run: Path, spec: layout.RunSpec, status: dict[str, Any], record: dict
         **({"model_zip": f"data without {', '.join(dropped)} (pickled copies of the msgpack weights); load it "
                           f"with zoo (api.load), not SBX's own load"} if dropped else
            {"model_zip": previous["model_zip"]} if "model_zip" in previous else {}),
-        **({"train_states": "networks and critics without optimiser states or target networks: fine-tuning "
-                            "starts Adam afresh with targets equal to the critics"} if compact else {}),
+        **({"train_states": compact} if compact else {}),
         "shipped": previous.get("shipped") or time.strftime("%Y-%m-%d"),
         **({"rebuilt": time.strftime("%Y-%m-%d")} if previous else {}),
         "files": files,
@@ -122,16 +121,20 @@ def _training_time(run: Path, status: dict[str, Any]) -> dict[str, Any]:
 
 
 BIG_PICKLE = 64 * 1024
+COMPACT_JAX = ("networks and critics without optimiser states or target networks: fine-tuning starts Adam afresh "
+               "with targets equal to the critics")
+COMPACT_TORCH = "networks without their optimiser states (Adam's moments): fine-tuning starts Adam afresh"
 
 
-def slim(model: Path) -> tuple[list[str], bool]:
+def slim(model: Path) -> tuple[list[str], str | None]:
     """Rewrite ``model`` once, compressed: without the large cloudpickled entries of its ``data`` (SBX
     pickles its whole policy object, weights and optimiser states included, a copy of the msgpack
     entry zoo loads) and, for SBX, without optimiser states and target networks
     (``zoo.runs.weights.compact_jax``): a fine-tunable full model at a tenth of the size, and fewer
-    pickles in what ships. SB3 (torch) models keep every entry: theirs are small, and SB3's own
-    ``load`` still opens them. The entries dropped from ``data``, and whether the train states were
-    compacted."""
+    pickles in what ships. SB3 (torch) models keep every entry (and SB3's own ``load`` still opens
+    them) unless their optimiser states are large (``zoo.runs.weights.compact_torch``: a CNN's Adam
+    moments, twice its weights). The entries dropped from ``data``, and how the train states were
+    compacted (the ``train_states`` note of the manifest), or None."""
     with zipfile.ZipFile(model) as archive:
         entries = {info.filename: archive.read(info) for info in archive.infolist()}
     data = json.loads(entries["data"])
@@ -140,7 +143,8 @@ def slim(model: Path) -> tuple[list[str], bool]:
     for key in dropped:
         del data[key]
     entries["data"] = json.dumps(data, indent=4).encode()
-    compact = weights.compact_jax(entries)
+    compact = (COMPACT_JAX if weights.compact_jax(entries) else
+               COMPACT_TORCH if weights.compact_torch(entries) else None)
     with atomic_path(model) as tmp, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as archive:
         for name, blob in entries.items():
             archive.writestr(name, blob)

@@ -171,3 +171,19 @@ def test_fine_tuning_an_sbx_policy_shipped_without_optimiser_states(tmp_path: Pa
         successes = [float(row["success_rate"]) for row in csv.DictReader(fh)]
     assert successes[0] >= 0.7, successes  # at 1,000 steps, before any update: the shipped actor itself
     assert successes[-1] >= 0.5, successes  # after 250 updates from the restored critics
+
+
+def test_fine_tuning_a_cnn_policy_shipped_without_its_optimiser_states(tmp_path: Path) -> None:
+    """breakout's CNN ships without Adam's moments (zoo.runs.weights.compact_torch: 13.5 MB of a
+    20 MB model): training starts from its networks with Adam afresh, and still plays (an untrained
+    policy scores about 1 a game)."""
+    manifest = pretrained.find("breakout").manifest
+    assert "train_states" in manifest, "breakout ships its optimiser states: the compact torch model is untested"
+    result = run_zoo("train", "breakout", "--init-from-pretrained", "--steps", "512", "--set", "n_envs=2",
+                     "--set", "eval_freq=512", "--set", "eval_episodes=1", "--runs-dir", str(tmp_path), "--quiet",
+                     cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    run = Path(result.stdout.strip().splitlines()[-1])
+    with (run / layout.EVALUATIONS).open() as fh:
+        returns = [float(row["mean_return"]) for row in csv.DictReader(fh)]
+    assert returns[-1] >= 5, returns

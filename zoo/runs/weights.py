@@ -89,6 +89,9 @@ def load_weights(model: BaseAlgorithm, path: Path, run: Path | str) -> None:
         if "policy.pth" not in names:
             raise Unsafe(f"{path} has no policy.pth: it is not an SB3 model file")
         _, params, variables = load_from_zip_file(str(path), device=model.device, load_data=False)
+        for name in model._get_torch_save_params()[0]:  # a shipped CNN leaves out its optimisers' states
+            if name not in params and name.rpartition(".")[2].startswith("optim"):
+                params[name] = _attribute(model, name).state_dict()  # the fresh optimiser's: Adam from zero
         model.set_parameters(params, exact_match=True, device=model.device)
         allowed = set(model._get_torch_save_params()[1])
         for name, tensor in (variables or {}).items():
@@ -98,6 +101,26 @@ def load_weights(model: BaseAlgorithm, path: Path, run: Path | str) -> None:
                 getattr(target, attr).data = tensor.data
     for name, value in counters.items():
         setattr(model, name, value)
+
+
+def _attribute(model: BaseAlgorithm, dotted: str) -> Any:
+    for part in dotted.split("."):
+        model = getattr(model, part)
+    return model
+
+
+TORCH_OPTIMISER_KEPT_UP_TO = 1_000_000  # bytes: a CNN's Adam moments (13.5 MB for Atari's) are left out
+
+
+def compact_torch(entries: dict[str, bytes]) -> bool:
+    """Take the optimiser states out of the SB3 (torch) model whose zip ``entries`` these are, in
+    place, where they are large (``TORCH_OPTIMISER_KEPT_UP_TO``): twice the network's bytes, which
+    acting never reads; loading starts those optimisers afresh, as training starts. False: kept."""
+    large = [name for name, blob in entries.items()
+             if name.endswith(".pth") and "optimizer" in name and len(blob) > TORCH_OPTIMISER_KEPT_UP_TO]
+    for name in large:
+        del entries[name]
+    return bool(large)
 
 
 def compact_jax(entries: dict[str, bytes]) -> bool:
