@@ -166,6 +166,48 @@ def test_a_campaign_runs_on_its_own_local_cluster_records_its_seeds_and_a_restar
     assert again.returncode == 0 and "2 done, 0 to run" in again.stdout, again.stdout
 
 
+def test_a_stop_reaches_a_running_cell_which_saves_a_checkpoint_and_resumes_from_it(tmp_path: Path) -> None:
+    """The stop file in a cell's folder (what the driver writes on Ctrl-C: a Ray cancel does not
+    always reach a worker waiting on its child) makes the cell's worker pass SIGINT to its training,
+    which stops at its next step with a checkpoint; the next run of the campaign resumes the cell from
+    it, and Ctrl-C to that run stops it the same way, exit status 130."""
+    pytest.importorskip("ray", reason="the campaign extra is part of make install")
+    path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: cartpole, algo: ppo, seeds: [0], steps: 400000,\n"
+                           "     set: {eval_freq: 2048, stop_when: null}}\n")
+    (cell,) = plan.read(path).cells
+    runs_dir, log = tmp_path / "out", cell.root(tmp_path / "out") / cells.LOG
+
+    def start() -> subprocess.Popen:
+        return subprocess.Popen([sys.executable, "-m", "zoo.cli", "campaign", "run", str(path)], cwd=tmp_path,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+    def wait_for(condition, what: str) -> None:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and not condition():
+            time.sleep(0.5)
+        assert condition(), what
+
+    first = start()
+    wait_for(lambda: cells.standing(cell, runs_dir).steps > 0, "the cell never evaluated")
+    (cell.root(runs_dir) / cells.STOP).touch()
+    out, err = first.communicate(timeout=200)
+    assert first.returncode == 1 and "0 of 1 cells done, 1 stopped" in out, out + err
+    assert cells.standing(cell, runs_dir).state == "interrupted"
+    assert log.read_text().count("checkpoint saved") == 1, log.read_text()[-2000:]
+
+    second = start()  # the driver clears the stop of the first run, and the cell resumes
+    wait_for(lambda: re.search(r"^# .*: zoo train --resume", log.read_text(), re.M), "the cell did not resume")
+    wait_for(lambda: cells.standing(cell, runs_dir).state == "running", "the resumed cell did not start")
+    time.sleep(3)
+    second.send_signal(signal.SIGINT)
+    out, err = second.communicate(timeout=200)
+    assert second.returncode == 130, out + err
+    text = log.read_text()
+    assert text.count("checkpoint saved") == 2, text[-2000:]
+    steps = [int(n.replace(",", "")) for n in re.findall(r"interrupted at ([\d,]+) steps", text)]
+    assert steps[1] > steps[0] > 0, steps  # resumed from the first stop's checkpoint, not from zero
+
+
 def test_a_campaign_survives_losing_a_node_of_a_two_node_cluster(tmp_path: Path) -> None:
     """A head and a second node (``ray start``, one CPU each) on this machine; the second node is
     killed (its raylet, SIGKILL) once its cell has a checkpoint. Ray runs the cell again on the head,

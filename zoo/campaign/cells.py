@@ -20,6 +20,7 @@ from zoo.runs import layout, lock
 
 LOG = "train.log"  # every attempt's command and output, and the follow-ups', appended
 FAILED = "failed.txt"
+STOP = "stop.requested"  # written by a campaign's driver on Ctrl-C: the cell's training stops with a checkpoint
 ABANDONED = "abandoned"  # run folders that died before their first checkpoint, kept, not resumed
 
 

@@ -25,6 +25,7 @@ from zoo.config.loading import read_yaml
 from zoo.core.errors import ZooError
 from zoo.runs import layout
 
+STOP_WAIT_S = 300  # Ctrl-C: how long the cells get to save their checkpoints
 LOCAL_OBJECT_STORE = 128 * 2**20  # cells pass a few paths and a dict: Ray's default would reserve 30 % of memory
 
 
@@ -33,7 +34,8 @@ def _driver_file(campaign: Campaign) -> Path:
 
 
 def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> int:
-    """Run every cell not done yet; 0 when all are done, 1 when any failed, 130 when interrupted."""
+    """Run every cell not done yet; 0 when all are done, 1 when any failed or was stopped, 130 when
+    interrupted."""
     import ray
 
     campaign.runs_dir.mkdir(parents=True, exist_ok=True)
@@ -48,6 +50,8 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
         f"{len(todo)} to run")
     if not todo:
         return 0
+    for cell in todo:  # a stop asked of an earlier run of the campaign
+        (cell.root(campaign.runs_dir) / cells.STOP).unlink(missing_ok=True)
     local = address is None
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     # "local": a new cluster of the campaign's own, never one found running (ray_current_cluster)
@@ -67,7 +71,7 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
                       max_retries=campaign.retries, retry_exceptions=False)(run_cell)
     pending = {task.options(name=cell.label).remote(cell, campaign.runs_dir, campaign.cpus_per_run): cell
                for cell in todo}
-    failed = 0
+    failed = stopped = 0
     try:
         while pending:
             finished, _ = ray.wait(list(pending), num_returns=1)
@@ -79,6 +83,7 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
                     outcome = {"state": "failed", "note": str(exc).strip().splitlines()[0]}
                     (cell.root(campaign.runs_dir) / cells.FAILED).write_text(f"{outcome['note']}\n")
                 failed += outcome["state"] == "failed"
+                stopped += outcome["state"] not in ("done", "failed")
                 say(f"{cell.label}: {outcome['state']}"
                     f"{' (' + str(outcome['note']) + ')' if outcome.get('note') else ''}"
                     f"{', ' + str(outcome['run']) if outcome.get('run') not in (None, 'None') else ''}")
@@ -87,16 +92,21 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
     except KeyboardInterrupt:
         print("interrupted: stopping the running cells at their next step, with a checkpoint "
               "(run the campaign again to resume them)", file=sys.stderr, flush=True)
-        for ref in pending:
+        for cell in pending.values():  # each cell's worker passes it on to its training (worker._follow)
+            root = cell.root(campaign.runs_dir)
+            root.mkdir(parents=True, exist_ok=True)
+            (root / cells.STOP).touch()
+        for ref in pending:  # the cells not started yet end at once; a running one stops with a checkpoint
             ray.cancel(ref)
-        ray.wait(list(pending), num_returns=len(pending), timeout=120)
+        ray.wait(list(pending), num_returns=len(pending), timeout=STOP_WAIT_S)
         return 130
     finally:
         ray.shutdown()
         _driver_file(campaign).unlink(missing_ok=True)
-    say(f"{campaign.path.name}: {len(campaign.cells) - failed} of {len(campaign.cells)} cells done"
-        + (f", {failed} failed (zoo campaign status {campaign.path})" if failed else ""))
-    return 1 if failed else 0
+    say(f"{campaign.path.name}: {len(campaign.cells) - failed - stopped} of {len(campaign.cells)} cells done"
+        + (f", {failed} failed (zoo campaign status {campaign.path})" if failed else "")
+        + (f", {stopped} stopped (run the campaign again to resume)" if stopped else ""))
+    return 1 if failed or stopped else 0
 
 
 def _follow_up(cell: Cell, run: Path, runs_dir: Path, say: Callable[[str], None]) -> bool:

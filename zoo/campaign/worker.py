@@ -3,8 +3,9 @@ pinned to cores of its own, resumed from its newest checkpoint when an earlier a
 
 The child dies with the worker (``zoo.core.lifetime.die_with``: a worker Ray kills, or one whose
 node goes, takes its training with it, which stops at its next step with a checkpoint where it still
-can), and a Ray cancel (the campaign's Ctrl-C) reaches it as SIGINT, the same stop. Nothing here
-trusts the worker's memory: what the cell has done is read from its folder each attempt.
+can), and the campaign's Ctrl-C (a stop file the driver writes in the cell's folder) reaches it as
+SIGINT, the same stop. Nothing here trusts the worker's memory: what the cell has done is read from
+its folder each attempt.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ from zoo.runs import lock
 CORES_DIR = Path(tempfile.gettempdir()) / "zoo-campaign-cores"  # per machine: one lock file per core
 XLA_ONE_THREAD = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"  # JAX on one core
 WAIT_FOR_LOCK_S = 300  # a killed attempt's training may still be saving its checkpoint
+POLL_S = 1.0  # how often a worker looks for the campaign's stop
 
 
 @contextlib.contextmanager
@@ -100,7 +102,20 @@ def spawn(command: list[str], log: TextIO, env: dict[str, str], pinned: set[int]
         if pinned and hasattr(os, "sched_setaffinity"):
             os.sched_setaffinity(0, pinned)
 
-    return subprocess.Popen(command, stdout=log, stderr=subprocess.PIPE, text=True, env=env, preexec_fn=start)
+    return subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, text=True, env=env, preexec_fn=start)
+
+
+def _follow(proc: subprocess.Popen, stop: Path) -> None:
+    """Wait for the cell's child; when the campaign asks its cells to stop (``stop``, a file the
+    driver writes in the shared folder: a Ray cancel does not reach a worker waiting on a child),
+    pass it on as SIGINT, the stop at the next step with a checkpoint."""
+    asked = False
+    while proc.poll() is None:
+        if not asked and stop.exists():
+            proc.send_signal(signal.SIGINT)
+            asked = True
+        with contextlib.suppress(subprocess.TimeoutExpired):
+            proc.wait(timeout=POLL_S)
 
 
 def run_cell(cell: Cell, runs_dir: Path, cpus: int) -> dict[str, object]:
@@ -111,6 +126,8 @@ def run_cell(cell: Cell, runs_dir: Path, cpus: int) -> dict[str, object]:
     before = cells.standing(cell, runs_dir)
     if before.state == "done":
         return {"state": "done", "run": str(before.run), "note": "already done"}
+    if (root / cells.STOP).exists():  # the campaign was stopped before this cell began
+        return {"state": before.state, "run": str(before.run), "note": "not started: the campaign stopped"}
     args = _arguments(cell, runs_dir)
     env = {**os.environ, "OMP_NUM_THREADS": str(cpus), "MKL_NUM_THREADS": str(cpus)}
     if cpus == 1 and "XLA_FLAGS" not in env:  # flags of the user's own are kept
@@ -123,18 +140,20 @@ def run_cell(cell: Cell, runs_dir: Path, cpus: int) -> dict[str, object]:
             log.write(f"# warning: this worker runs at nice {os.nice(0)}: beside other busy processes the run gets "
                       f"a small share of its cores; start the node with RAY_worker_niceness=0 ray start ...\n")
         log.flush()
+        start = log.tell()
         proc = spawn([sys.executable, "-m", "zoo.cli", *args], log, env, pinned, parent)
         try:
-            _, err = proc.communicate()
-        except KeyboardInterrupt:  # ray.cancel: stop the training as Ctrl-C would, with a checkpoint
+            _follow(proc, root / cells.STOP)
+        except KeyboardInterrupt:  # a Ray cancel that reached this thread: the same stop
             proc.send_signal(signal.SIGINT)
-            _, err = proc.communicate()
-            log.write(err)
+            proc.wait()
             raise
-        log.write(err)
     after = cells.standing(cell, runs_dir)
     if proc.returncode not in (0, 130):
-        errors = [line for line in err.splitlines() if "error" in line] or err.strip().splitlines()[-1:]
+        with (root / cells.LOG).open() as log:
+            log.seek(start)
+            output = log.read().splitlines()
+        errors = [line for line in output if "error" in line] or [line for line in output if line.strip()][-1:]
         note = errors[-1] if errors else f"exit status {proc.returncode}"
         (root / cells.FAILED).write_text(f"{note}\n")
         return {"state": "failed", "run": str(after.run), "note": note}
