@@ -199,3 +199,26 @@ def test_the_demonstration_configs_validate_and_name_datasets_make_demos_writes(
             assert hp.demos is not None and hp.demos.dataset.endswith(f"dapg-{folder.name}-v0"), (folder, task)
             assert hp.demos.dataset.startswith(f"{task}/")
     assert "--out adroit-$$t/dapg-expert" in makefile and "--out adroit-door/dapg-human" in makefile
+
+
+def test_the_critic_warmup_holds_the_cloned_actor_while_the_critics_learn(tmp_path: Path, capfd,
+                                                                          minari_root: Path) -> None:
+    """With ``critic_warmup_steps`` past the run's end, the actor after 300 updates is the cloned one
+    to the bit (the same seed clones the same weights) while the critics have moved."""
+    import torch
+
+    from zoo import api
+
+    assert in_process(["demos", "--pretrained", "inverted-pendulum/ppo", "--episodes", "1", "--out", "ip"],
+                      tmp_path, capfd).returncode == 0
+    common = ["demos.dataset=ip", "demos.bc_steps=300", "eval_freq=400", "eval_episodes=1", "backend=sb3"]
+
+    def networks(*extra: str) -> tuple[dict[str, torch.Tensor], dict[str, torch.Tensor]]:
+        result = api.train("inverted-pendulum", "sac", steps=400, runs_dir=tmp_path / "runs", overrides=[*common, *extra])
+        model = api.load(result.run).model
+        return model.actor.state_dict(), model.critic.state_dict()
+
+    cloned, untrained = networks("learning_starts=1000")  # no update of the learner: the cloned actor itself
+    held, critic = networks("learning_starts=100", "demos.critic_warmup_steps=1000")
+    assert all(torch.equal(cloned[k], held[k]) for k in cloned), "the warm-up let the actor move"
+    assert not all(torch.equal(untrained[k], critic[k]) for k in critic), "the critics did not learn"

@@ -184,6 +184,9 @@ class DemosConfig(Strict):
     # before the first env step of a new run, this many gradient steps of the actor alone on the
     # dataset, maximising the likelihood of its actions (behaviour cloning; SAC and TQC)
     bc_steps: NonNegInt = 0
+    # for the first this many env steps of a new run, the actor is held at its cloned weights while
+    # the critics learn (SAC and TQC); 0: the actor learns from the first update
+    critic_warmup_steps: NonNegInt = 0
 
 
 class ExplorationConfig(Strict):

@@ -13,12 +13,14 @@ gives each step the same share.
 
 from __future__ import annotations
 
+import copy
 from typing import Any
 
 import numpy as np
 import torch
 from gymnasium import spaces
 from stable_baselines3.common.buffers import ReplayBuffer
+from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.type_aliases import ReplayBufferSamples
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
@@ -123,3 +125,40 @@ def behaviour_clone(model: Any, steps: int, batch_size: int) -> float:
             actor.optimizer.step()
             loss = float(value.detach())
     return loss
+
+
+class HoldActor(BaseCallback):
+    """``demos.critic_warmup_steps``: until ``until`` env steps, the actor (with its optimiser) is put
+    back to the cloned one before every rollout, so the critics' first updates learn the value of
+    the cloned policy instead of the actor following critics that have learnt nothing yet (which
+    undoes the cloning within the first 5k updates). The entropy coefficient learns meanwhile."""
+
+    def __init__(self, until: int) -> None:
+        super().__init__()
+        self.until = until
+        self.saved: Any = None
+
+    def _on_training_start(self) -> None:
+        model: Any = self.model
+        if type(model).__module__.startswith("sbx."):
+            self.saved = model.policy.actor_state
+        else:
+            self.saved = copy.deepcopy((model.actor.state_dict(), model.actor.optimizer.state_dict()))
+
+    def _on_training_end(self) -> None:  # the updates after the last rollout: a run that ends held saves the held actor
+        self._on_rollout_start()
+
+    def _on_rollout_start(self) -> None:
+        if self.saved is None or self.model.num_timesteps > self.until:
+            self.saved = None
+            return
+        model: Any = self.model
+        if type(model).__module__.startswith("sbx."):
+            model.policy.actor_state = self.saved  # JAX train states are immutable: the saved one stays as it was
+        else:
+            weights, optimiser = self.saved
+            model.actor.load_state_dict(weights)
+            model.actor.optimizer.load_state_dict(copy.deepcopy(optimiser))
+
+    def _on_step(self) -> bool:
+        return True

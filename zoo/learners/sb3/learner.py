@@ -91,6 +91,10 @@ class Job:
         stop = StopOnSignal()
         callbacks = [stop, progress, DivergenceGuard(), TrainingEpisodes(), *([shaped] if shaped else []),
                      evaluation, saver, TensorBoardClock(phases)]
+        if hp.demos is not None and hp.demos.critic_warmup_steps > start:  # not past it on a resume
+            from zoo.learners.sb3.demos import HoldActor
+
+            callbacks.append(HoldActor(hp.demos.critic_warmup_steps))
         recorder = None
         if hp.record_every:
             from zoo.learners.sb3.record_every import RecordEvery
