@@ -138,7 +138,16 @@ def test_a_clip_of_a_fast_task_keeps_real_time_and_ends_after_its_seconds(tmp_pa
     result = run_zoo("video", "--pretrained", "cartpole", "--seconds", "1", "--out", str(out), cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert "25 frames at 25 fps" in result.stdout and "0 whole episode(s)" in result.stdout
-    assert len(list(imageio.imiter(out))) == 25
+    assert len(list(imageio.imiter(out))) <= 25  # WebP keeps a repeated frame once, with the two durations
+    from PIL import Image
+
+    durations = []
+    with Image.open(out) as clip:
+        for frame in range(clip.n_frames):
+            clip.seek(frame)
+            clip.load()
+            durations.append(clip.info["duration"])
+    assert sum(durations) == 1000 and all(d % 40 == 0 for d in durations), durations  # 25 frames of 40 ms
     assert_one_line_error(run_zoo("video", "--pretrained", "cartpole", "--out", str(tmp_path / "c.avi"),
                                   cwd=tmp_path), ".webp or .gif")
     assert not (tmp_path / "c.avi").exists()

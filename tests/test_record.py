@@ -183,10 +183,12 @@ def test_recording_workers_end_with_a_killed_training_run_and_leave_no_files(tmp
     finally:
         proc.kill()
         proc.wait()
+    theirs = [Path(part) for worker in workers for part in worker.cmdline() if ".snapshot-" in part]
     gone, alive = psutil.wait_procs(workers, timeout=20)
     assert not alive, f"left running after training was killed: {alive}"
     rollouts = next(tmp_path.rglob("rollouts"))
-    assert not [p.name for p in rollouts.iterdir() if p.name.startswith(".")]
+    assert theirs and not [p.name for p in theirs if p.exists()]  # a later snapshot, whose worker the kill
+    # came before, is the resume's to remove (below)
     from zoo.runs import layout
 
     (rollouts / ".snapshot-1000.zip").write_bytes(b"left by a kill")  # as a kill -9 of both would

@@ -235,8 +235,10 @@ def test_zoo_train_says_what_the_record_reached() -> None:
 
     record = records.read("cartpole", "ppo")
     line = records.expectation(record, layout.resolved(loading.load("cartpole", "ppo")))
+    low, high = record["steps_trained"]["min"], record["steps_trained"]["max"]
     assert line is not None and line.startswith(
-        "validated: return 500 on fresh episodes, 3 seeds, solved and stopped at 20,000 of 100,000 steps")
+        f"validated: return 500 on fresh episodes, {len(record['seeds'])} seeds, solved and stopped at "
+        f"{low:,d}{f'-{high:,d}' if high != low else ''} of 100,000 steps")
     assert records.expectation(record, layout.resolved(loading.load("cartpole", "ppo", ["n_epochs=3"]))) is None
     budgeted = records.expectation(record, layout.resolved(loading.load("cartpole", "ppo", ["n_timesteps=512"])))
     assert budgeted is not None and budgeted.endswith("this run is 512 steps")
