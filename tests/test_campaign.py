@@ -26,6 +26,13 @@ from zoo.core.errors import ZooError
 from zoo.runs import layout
 
 
+@pytest.fixture(autouse=True)
+def _cores_of_their_own(tmp_path_factory: pytest.TempPathFactory, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The cells of these tests lock cores in a folder of their own: a campaign training on this
+    machine (its cells hold the machine's core locks) must not hold the suite up."""
+    monkeypatch.setenv("ZOO_CAMPAIGN_CORES_DIR", str(tmp_path_factory.mktemp("cores")))
+
+
 def _file(tmp_path: Path, text: str) -> Path:
     path = tmp_path / "campaign.yml"
     path.write_text(text)

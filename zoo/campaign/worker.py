@@ -29,7 +29,9 @@ from zoo.campaign.plan import Cell
 from zoo.core.lifetime import die_with
 from zoo.runs import lock
 
-CORES_DIR = Path(tempfile.gettempdir()) / "zoo-campaign-cores"  # per machine: one lock file per core
+# per machine: one lock file per core (ZOO_CAMPAIGN_CORES_DIR moves them: the test suite's cells use a
+# folder of their own, so a campaign training on the machine does not hold them up)
+CORES_DIR = Path(os.environ.get("ZOO_CAMPAIGN_CORES_DIR") or Path(tempfile.gettempdir()) / "zoo-campaign-cores")
 XLA_ONE_THREAD = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"  # JAX on one core
 WAIT_FOR_LOCK_S = 300  # a killed attempt's training may still be saving its checkpoint
 POLL_S = 1.0  # how often a worker looks for the campaign's stop
