@@ -184,9 +184,27 @@ def test_a_stop_reaches_a_running_cell_which_saves_a_checkpoint_and_resumes_from
     (cell,) = plan.read(path).cells
     runs_dir, log = tmp_path / "out", cell.root(tmp_path / "out") / cells.LOG
 
+    drivers: list[subprocess.Popen] = []
+
     def start() -> subprocess.Popen:
-        return subprocess.Popen([sys.executable, "-m", "zoo.cli", "campaign", "run", str(path)], cwd=tmp_path,
-                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        drivers.append(subprocess.Popen([sys.executable, "-m", "zoo.cli", "campaign", "run", str(path)],
+                                        cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True))
+        return drivers[-1]
+
+    try:
+        _stop_and_resume(cell, runs_dir, log, start)
+    finally:  # a failed assertion must not leave a campaign training
+        for driver in drivers:
+            if driver.poll() is None:
+                driver.send_signal(signal.SIGINT)  # its cells stop, then its Ray cluster
+                try:
+                    driver.wait(timeout=120)
+                except subprocess.TimeoutExpired:
+                    driver.kill()
+                    driver.wait()
+
+
+def _stop_and_resume(cell: plan.Cell, runs_dir: Path, log: Path, start) -> None:
 
     def wait_for(condition, what: str) -> None:
         deadline = time.monotonic() + 120
