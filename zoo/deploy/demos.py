@@ -68,19 +68,21 @@ class Recorder(gym.Wrapper):
         return obs, reward, terminated, truncated, info
 
 
-def _record(env: Any, policy: Any, episodes: int) -> tuple[list[datasets.Episode], Any]:
+def _record(env: Any, policy: Any, episodes: int) -> list[datasets.Episode]:
     base = env.unwrapped
     recorder = Recorder(base.envs[0])
     base.envs[0] = recorder
     try:
-        result = evaluate(policy, env, episodes)
+        evaluate(policy, env, episodes)
     finally:
         env.close()
-    return recorder.done[:episodes], result
+    return recorder.done[:episodes]
 
 
-def from_run(run: Path, episodes: int, onnx: Path | None = None, seed: int | None = None):
-    """``episodes`` fresh deterministic episodes of the run's model (or of its exported ONNX file)."""
+def from_run(run: Path, episodes: int, onnx: Path | None = None,
+             seed: int | None = None) -> tuple[layout.RunSpec, list[datasets.Episode]]:
+    """``episodes`` fresh deterministic episodes of the run's model (or of its exported ONNX file),
+    with what the run folder says of the run."""
     spec = layout.load_run(run)
     hp = spec.deep  # a tabular run is refused here, in one line
     task = tasks.get(spec.task)
@@ -96,8 +98,7 @@ def from_run(run: Path, episodes: int, onnx: Path | None = None, seed: int | Non
         stats = layout.stats_for(spec)
         policy = load_for_rollout(spec, run / layout.MODEL, stats)
         env = make_vec_env(task, hp, fresh, n_envs=1, training=False, stats=stats if hp.normalize else None)
-    episodes_, result = _record(env, policy, episodes)
-    return spec.task, episodes_, result
+    return spec, _record(env, policy, episodes)
 
 
 def _task_env(task: tasks.Task, seed: int):
@@ -108,7 +109,7 @@ def _task_env(task: tasks.Task, seed: int):
                         training=False)
 
 
-def from_dapg_policy(policy: dapg.Policy, task: tasks.Task, episodes: int, seed: int):
+def from_dapg_policy(policy: dapg.Policy, task: tasks.Task, episodes: int, seed: int) -> list[datasets.Episode]:
     """``episodes`` fresh episodes of DAPG's policy (its mean action) in ``task``."""
     env = _task_env(task, seed)
     space = env.observation_space
@@ -118,8 +119,7 @@ def from_dapg_policy(policy: dapg.Policy, task: tasks.Task, episodes: int, seed:
         raise ZooError(f"--task {task.name}: observations {space.shape} and actions {env.action_space.shape}, "
                        f"the DAPG policy's are ({policy.obs_dim},) and ({policy.act_dim},): pick its task "
                        f"(door-v0.pickle: adroit-door, ...)")
-    episodes_, result = _record(env, policy, episodes)
-    return episodes_, result
+    return _record(env, policy, episodes)
 
 
 _DOOR = slice(28, 29)  # AdroitHandDoor-v1's observation: qpos[1:-2] (27), latch, door hinge, palm (3),
@@ -182,7 +182,7 @@ def write_demos(out: str, episodes: int, run: Path | None = None, onnx: Path | N
         else:
             policy = dapg.policy(data, dapg_file)
             fresh = seed if seed is not None else layout.FRESH_SEED
-            found, _ = from_dapg_policy(policy, task, episodes, fresh)
+            found = from_dapg_policy(policy, task, episodes, fresh)
             env = task.make()
             source = f"DAPG's trained policy ({dapg_file.name}), mean actions, fresh seed {fresh}"
         found = found[:episodes]
@@ -190,10 +190,10 @@ def write_demos(out: str, episodes: int, run: Path | None = None, onnx: Path | N
         assert run is not None
         if task_name is not None:
             raise ZooError("--task is for --import-dapg; a run folder names its own task")
-        name, found, _ = from_run(run, episodes, onnx, seed)
-        task = tasks.get(name)
+        spec, found = from_run(run, episodes, onnx, seed)
+        task = tasks.get(spec.task)
         env = task.make()
-        source = f"{'ONNX ' + onnx.name + ' of ' if onnx else ''}run {run.name} ({layout.load_run(run).algo}), " \
+        source = f"{'ONNX ' + onnx.name + ' of ' if onnx else ''}run {run.name} ({spec.algo}), " \
                  f"deterministic, zoo eval's fresh episodes"
     try:
         ident = datasets.write(out, env, found, source, f"{len(found)} episodes of {task.name}: {source}")

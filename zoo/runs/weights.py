@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.running_mean_std import RunningMeanStd
-from stable_baselines3.common.save_util import load_from_zip_file
+from stable_baselines3.common.save_util import load_from_zip_file, recursive_getattr
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 from zoo.core.errors import ZooError
@@ -91,7 +91,7 @@ def load_weights(model: BaseAlgorithm, path: Path, run: Path | str) -> None:
         _, params, variables = load_from_zip_file(str(path), device=model.device, load_data=False)
         for name in model._get_torch_save_params()[0]:  # a shipped CNN leaves out its optimisers' states
             if name not in params and name.rpartition(".")[2].startswith("optim"):
-                params[name] = _attribute(model, name).state_dict()  # the fresh optimiser's: Adam from zero
+                params[name] = recursive_getattr(model, name).state_dict()  # the fresh optimiser's: Adam from zero
         model.set_parameters(params, exact_match=True, device=model.device)
         allowed = set(model._get_torch_save_params()[1])
         for name, tensor in (variables or {}).items():
@@ -101,12 +101,6 @@ def load_weights(model: BaseAlgorithm, path: Path, run: Path | str) -> None:
                 getattr(target, attr).data = tensor.data
     for name, value in counters.items():
         setattr(model, name, value)
-
-
-def _attribute(model: BaseAlgorithm, dotted: str) -> Any:
-    for part in dotted.split("."):
-        model = getattr(model, part)
-    return model
 
 
 TORCH_OPTIMISER_KEPT_UP_TO = 1_000_000  # bytes: a CNN's Adam moments (13.5 MB for Atari's) are left out

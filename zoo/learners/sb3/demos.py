@@ -26,6 +26,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 from zoo.config.sections import DemosConfig
 from zoo.core.errors import ZooError
+from zoo.runs.weights import is_jax
 
 
 class DemoReplayBuffer(ReplayBuffer):
@@ -106,7 +107,7 @@ def behaviour_clone(model: Any, steps: int, batch_size: int) -> float:
                        f"not {type(model).__name__}; set demos.bc_steps=0")
     buffer = model.replay_buffer
     demos, env = buffer.demos, model._vec_normalize_env
-    jax_step = _bc_jax() if type(model).__module__.startswith("sbx.") else None
+    jax_step = _bc_jax() if is_jax(model) else None
     loss = float("nan")
     for _ in range(steps):
         idx = np.random.randint(0, len(demos["act"]), size=batch_size)
@@ -140,7 +141,7 @@ class HoldActor(BaseCallback):
 
     def _on_training_start(self) -> None:
         model: Any = self.model
-        if type(model).__module__.startswith("sbx."):
+        if is_jax(model):
             self.saved = model.policy.actor_state
         else:
             self.saved = copy.deepcopy((model.actor.state_dict(), model.actor.optimizer.state_dict()))
@@ -153,7 +154,7 @@ class HoldActor(BaseCallback):
             self.saved = None
             return
         model: Any = self.model
-        if type(model).__module__.startswith("sbx."):
+        if is_jax(model):
             model.policy.actor_state = self.saved  # JAX train states are immutable: the saved one stays as it was
         else:
             weights, optimiser = self.saved
