@@ -33,6 +33,12 @@ def write_marked_block(path: Path, new: str, mark: tuple[str, str], tool: str) -
     path.write_text(_marked(mark).sub(lambda _: f"{mark[0]}\n{new}\n{mark[1]}", text, count=1))
 
 
+def significant(x: float, digits: int = 3) -> float:
+    """``x`` to ``digits`` significant figures: a rate or ratio on a slow machine stays non-zero,
+    where rounding to fixed decimals wrote 0.0 (a busy host's of_peak of 0.004 read as zero)."""
+    return float(f"{x:.{digits}g}")
+
+
 def write_csv(name: str, rows: list[dict]) -> Path:
     """Write ``rows`` to ``benchmarks/results/<name>`` (header from the first row)."""
     path = RESULTS / name

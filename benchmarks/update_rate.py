@@ -32,7 +32,7 @@ import sys
 import time
 from pathlib import Path
 
-from benchmarks.common import write_csv
+from benchmarks.common import significant, write_csv
 from benchmarks.roofline import SHAPES, matmul_gflops, update_flops
 from zoo.campaign.worker import XLA_ONE_THREAD
 
@@ -81,12 +81,12 @@ def measure(env_name: str, variant: str, steps: int) -> dict:
     after = model._n_updates if hasattr(model, "_n_updates") else model.num_timesteps
     gflop = update_flops(model, 256) / 1e9
     return {"env": env_name, "variant": variant, "env_steps": steps, "updates": after - before,
-            "wall_s": round(wall, 2), "updates_per_s": round((after - before) / wall, 1),
-            "env_steps_per_s": round(steps / wall, 1),
+            "wall_s": round(wall, 2), "updates_per_s": significant((after - before) / wall),
+            "env_steps_per_s": significant(steps / wall),
             "threads": os.environ.get("XLA_FLAGS", "xla default") if variant.startswith("sbx")
             else f"torch {torch.get_num_threads()}",
-            "net_arch": "256x256", "batch_size": 256, "gflop_per_update": round(gflop, 4),
-            "gflops": round(gflop * (after - before) / wall, 1)}
+            "net_arch": "256x256", "batch_size": 256, "gflop_per_update": significant(gflop, 4),
+            "gflops": significant(gflop * (after - before) / wall)}
 
 
 def peak(name: str, seconds: float) -> list[dict]:
@@ -96,7 +96,7 @@ def peak(name: str, seconds: float) -> list[dict]:
         import torch
 
         torch.set_num_threads(int(os.environ["ZOO_TORCH_THREADS"]))
-    return [{"setting": name, "shape": "x".join(map(str, shape)), "gflops": round(matmul_gflops(backend, shape, seconds), 1)}
+    return [{"setting": name, "shape": "x".join(map(str, shape)), "gflops": significant(matmul_gflops(backend, shape, seconds))}
             for shape in SHAPES]
 
 
@@ -141,12 +141,12 @@ def main() -> None:
             extra = {"XLA_FLAGS": XLA_ONE_THREAD} if variant == "sbx-xla-1-thread" else {}
             row = child(["--one", ENVS[name], variant, "--steps", str(args.steps)], extra)
             layer = next(p["gflops"] for p in peaks if p["setting"] == PEAK_OF[variant] and p["shape"] == "256x256x256")
-            rows.append({"task": name, **row, "of_peak": round(row["gflops"] / ceiling, 2),
-                         "of_layer": round(row["gflops"] / layer, 2)})
+            rows.append({"task": name, **row, "of_peak": significant(row["gflops"] / ceiling, 2),
+                         "of_layer": significant(row["gflops"] / layer, 2)})
             print(rows[-1], flush=True)
     for row in rows:  # each variant against SB3's default on the same env
         base = next(r for r in rows if r["task"] == row["task"] and r["variant"] == "sb3-default")
-        row["vs_sb3_default"] = round(row["updates_per_s"] / base["updates_per_s"], 2)
+        row["vs_sb3_default"] = significant(row["updates_per_s"] / base["updates_per_s"], 2)
     write_csv("update_rate.csv", rows)
 
 
