@@ -27,7 +27,7 @@ from zoo.config import records
 from zoo.config.loading import read_yaml
 from zoo.core.atomic import atomic_path
 from zoo.core.errors import KNOWN_ERRORS, ZooError
-from zoo.deploy import pretrained
+from zoo.deploy import half, pretrained
 from zoo.deploy.export import export
 from zoo.runs import layout, weights
 from zoo.train import evaluate_run
@@ -75,10 +75,10 @@ def _build(run: Path, spec: layout.RunSpec, status: dict[str, Any], record: dict
             shutil.copyfile(run / name, build / name)
     # re-shipping a shipped folder keeps what only the training run knew
     previous = read_yaml(run / pretrained.MANIFEST) if (run / pretrained.MANIFEST).is_file() else {}
-    dropped, compact = slim(build / layout.MODEL)
+    dropped, compact, halved = slim(build / layout.MODEL)
     if dropped:
         print(f"model.zip: dropped {', '.join(dropped)} from its data (pickles zoo never reads)")
-    done = export(build, build / "policy.onnx")
+    done = export(build, build / "policy.onnx", float16=halved)
     meta = json.loads((build / "policy.json").read_text())
     meta["run"] = f"policies/{spec.task}.{spec.algo}"  # not the temporary folder it was exported in
     (build / "policy.json").write_text(json.dumps(meta, indent=2) + "\n")
@@ -104,6 +104,7 @@ def _build(run: Path, spec: layout.RunSpec, status: dict[str, Any], record: dict
                           f"with zoo (api.load), not SBX's own load"} if dropped else
            {"model_zip": previous["model_zip"]} if "model_zip" in previous else {}),
         **({"train_states": compact} if compact else {}),
+        **({"weights": HALVED} if halved else {}),
         "shipped": previous.get("shipped") or time.strftime("%Y-%m-%d"),
         **({"rebuilt": time.strftime("%Y-%m-%d")} if previous else {}),
         "files": files,
@@ -126,15 +127,20 @@ COMPACT_JAX = ("networks and critics without optimiser states or target networks
 COMPACT_TORCH = "networks without their optimiser states (Adam's moments): fine-tuning starts Adam afresh"
 
 
-def slim(model: Path) -> tuple[list[str], str | None]:
+HALVED = ("float16 in model.zip and policy.onnx, computed in float32 (zoo.deploy.half); the fresh evaluation "
+          "is of these weights")
+
+
+def slim(model: Path) -> tuple[list[str], str | None, bool]:
     """Rewrite ``model`` once, compressed: without the large cloudpickled entries of its ``data`` (SBX
     pickles its whole policy object, weights and optimiser states included, a copy of the msgpack
     entry zoo loads) and, for SBX, without optimiser states and target networks
     (``zoo.runs.weights.compact_jax``): a fine-tunable full model at a tenth of the size, and fewer
     pickles in what ships. SB3 (torch) models keep every entry (and SB3's own ``load`` still opens
     them) unless their optimiser states are large (``zoo.runs.weights.compact_torch``: a CNN's Adam
-    moments, twice its weights). The entries dropped from ``data``, and how the train states were
-    compacted (the ``train_states`` note of the manifest), or None."""
+    moments, twice its weights). A policy over ``zoo.deploy.half.ABOVE_BYTES`` keeps its weights in
+    float16. The entries dropped from ``data``, how the train states were compacted (the
+    ``train_states`` note of the manifest, or None), and whether the weights were halved."""
     with zipfile.ZipFile(model) as archive:
         entries = {info.filename: archive.read(info) for info in archive.infolist()}
     data = json.loads(entries["data"])
@@ -145,10 +151,13 @@ def slim(model: Path) -> tuple[list[str], str | None]:
     entries["data"] = json.dumps(data, indent=4).encode()
     compact = (COMPACT_JAX if weights.compact_jax(entries) else
                COMPACT_TORCH if weights.compact_torch(entries) else None)
+    smaller = half.torch_state(entries["policy.pth"]) if "policy.pth" in entries else None
+    if smaller is not None:
+        entries["policy.pth"] = smaller
     with atomic_path(model) as tmp, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as archive:
         for name, blob in entries.items():
             archive.writestr(name, blob)
-    return dropped, compact
+    return dropped, compact, smaller is not None
 
 
 def main(argv: list[str] | None = None) -> int:

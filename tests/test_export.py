@@ -7,6 +7,7 @@ import json
 import shutil
 import subprocess
 import sys
+import zipfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -120,3 +121,31 @@ def test_export_bad_input_is_one_line(trained: dict[str, Path], tmp_path: Path) 
     tabular = run_zoo("train", "chain", "--algo", "value-iteration", "--runs-dir", str(tmp_path), "--quiet")
     assert_one_line_error(run_zoo("export", tabular.stdout.strip().splitlines()[-1]), "nothing to export")
     assert not list(tmp_path.glob("*.onnx.tmp*")) and not (tmp_path / "p.txt").exists()
+
+
+def test_a_cnn_policy_ships_in_float16_at_half_the_bytes_and_acts_as_its_halved_model(
+        trained: dict[str, Path], tmp_path: Path) -> None:
+    """benchmarks.ship's float16 storage (zoo.deploy.half): the CNN's weights rounded once, stored at
+    half the bytes in both files (the features extractor the actor and critic share stored once), the
+    model loading them into its float32 network and the ONNX file acting exactly as that model."""
+    import onnx
+
+    from benchmarks.ship import slim
+    from zoo.deploy.export import export
+
+    run = Path(shutil.copytree(trained["atari-cnn"], tmp_path / "cnn"))
+    before = zipfile.ZipFile(run / "model.zip").getinfo("policy.pth").file_size
+    assert slim(run / "model.zip")[2], "a 6.7 MB CNN was not halved"
+    after = zipfile.ZipFile(run / "model.zip").getinfo("policy.pth").file_size
+    assert 0.45 < after / before < 0.55, (before, after)
+    full = export(trained["atari-cnn"], tmp_path / "full.onnx", steps=100)
+    halved = export(run, run / "policy.onnx", steps=100, float16=True)
+    assert halved.max_diff == 0.0  # the ONNX file's float16 weights are the model's, cast alike
+    assert 0.45 < halved.path.stat().st_size / full.path.stat().st_size < 0.55
+    kinds = {init.data_type for init in onnx.load(str(halved.path)).graph.initializer if len(init.dims) > 1}
+    assert kinds == {onnx.TensorProto.FLOAT16}
+    assert json.loads(halved.meta.read_text())["weights"] == "float16, computed in float32"
+    own = run_zoo("eval", str(run), "--episodes", "1")
+    onnx_run = run_zoo("eval", str(run), "--episodes", "1", "--onnx", str(halved.path))
+    assert own.returncode == 0 and onnx_run.returncode == 0, own.stderr + onnx_run.stderr
+    assert onnx_run.stdout.splitlines()[-1] == own.stdout.splitlines()[-1]

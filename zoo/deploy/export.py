@@ -30,6 +30,7 @@ from zoo.config.algos import activation as torch_activation
 from zoo.config.algos import get_algo
 from zoo.core.atomic import atomic_path
 from zoo.core.errors import ZooError
+from zoo.deploy import half
 from zoo.deploy.runtime import OnnxPolicy
 from zoo.learners.sb3.envs import make_vec_env
 from zoo.learners.sb3.evaluate import load_model
@@ -188,12 +189,14 @@ def _feeds(raw: list[Any], keys: list[str] | None) -> dict[str, np.ndarray]:
     return {"obs": batch if batch.dtype == np.uint8 else batch.astype(np.float32)}
 
 
-def export(run: Path, out: Path | None = None, best: bool = False, steps: int = PARITY_STEPS) -> Exported:
+def export(run: Path, out: Path | None = None, best: bool = False, steps: int = PARITY_STEPS,
+           float16: bool = False) -> Exported:
+    """``float16``: the weights stored as float16 in the file (``zoo.deploy.half``), checked as the rest."""
     with torch_settings():  # the policy is run and traced as in training: without distribution checks
-        return _export(run, out, best, steps)
+        return _export(run, out, best, steps, float16)
 
 
-def _export(run: Path, out: Path | None, best: bool, steps: int) -> Exported:
+def _export(run: Path, out: Path | None, best: bool, steps: int, float16: bool) -> Exported:
     spec = layout.load_run(run)
     if get_algo(spec.algo).tabular:
         raise ZooError(f"{run} is a tabular run: its policy is q_table.npy (argmax of a row), nothing to export")
@@ -223,11 +226,14 @@ def _export(run: Path, out: Path | None, best: bool, steps: int) -> Exported:
         torch.onnx.export(module, sample, str(tmp), input_names=names, output_names=["action"],
                           dynamic_axes={n: {0: "batch"} for n in [*names, "action"]}, opset_version=OPSET,
                           dynamo=False)  # the TorchScript tracer: torch.export needs dynamic_shapes per input
+        if float16:
+            half.onnx_file(tmp)
         got = OnnxPolicy(tmp).session.run(["action"], feeds)[0]
         max_diff = _check_parity(got, expected, model.action_space, out, margins)
     meta = out.with_suffix(".json")
     with atomic_path(meta) as tmp:
-        tmp.write_text(json.dumps(_meta(spec, which, model, feeds, names, max_diff, len(expected)), indent=2) + "\n")
+        tmp.write_text(json.dumps({**_meta(spec, which, model, feeds, names, max_diff, len(expected)),
+                                   **({"weights": "float16, computed in float32"} if float16 else {})}, indent=2) + "\n")
     return Exported(out, meta, max_diff, len(expected))
 
 
