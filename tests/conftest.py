@@ -16,6 +16,18 @@ ROOT = Path(__file__).resolve().parent.parent
 ZOO = [sys.executable, "-m", "zoo.cli"]
 
 
+def pytest_configure(config: pytest.Config) -> None:
+    """Under pytest-xdist (``make test`` runs ``-n auto``, a worker per core), each worker keeps to
+    cores of its own, and so does everything it starts: torch, XLA and OpenMP size their thread pools
+    from the cores a process may use, so two workers no longer run two threads each on two cores,
+    whose spinning waits made one test 4-8x slower beside another (a 25 s benchmark test took 150 s)."""
+    worker, count = os.environ.get("PYTEST_XDIST_WORKER", ""), int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "0"))
+    if not worker.startswith("gw") or count < 2 or not hasattr(os, "sched_setaffinity"):
+        return
+    allowed, index = sorted(os.sched_getaffinity(0)), int(worker[2:])
+    os.sched_setaffinity(0, allowed[index::count] or [allowed[index % len(allowed)]])
+
+
 def run_zoo(*args: str, cwd: Path | None = None, timeout: float = 600,
             env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONUNBUFFERED": "1", **(env or {})}

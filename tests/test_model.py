@@ -63,3 +63,15 @@ def test_torch_settings_hold_for_the_run_and_are_put_back() -> None:
         assert torch.get_num_threads() == 1 and Distribution._validate_args is False
         raise RuntimeError("the run failed")
     assert (torch.get_num_threads(), Distribution._validate_args) == (threads, checks)
+
+
+def test_a_run_takes_as_many_torch_threads_as_cores_it_may_use(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A run pinned to one core (taskset, a campaign cell, a test worker) gets one torch thread, not
+    the machine's two on one core; on-policy MLPs one thread wherever they run."""
+    from zoo.learners.sb3 import learner
+
+    sac, ppo = loading.load("half-cheetah", "sac"), loading.load("cartpole", "ppo")
+    for cores, off_policy in ((1, 1), (2, 2), (8, 2)):
+        monkeypatch.setattr(learner, "usable_cpus", lambda n=cores: n)
+        assert learner.default_threads(get_algo("sac"), sac) == off_policy
+        assert learner.default_threads(get_algo("ppo"), ppo) == 1

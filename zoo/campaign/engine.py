@@ -22,6 +22,7 @@ from typing import Any
 from zoo.campaign import cells
 from zoo.campaign.plan import Campaign, Cell, checkout
 from zoo.config.loading import read_yaml
+from zoo.core.bounds import usable_cpus
 from zoo.core.errors import ZooError
 from zoo.runs import layout
 
@@ -53,7 +54,7 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
     for cell in todo:  # a stop asked of an earlier run of the campaign
         (cell.root(campaign.runs_dir) / cells.STOP).unlink(missing_ok=True)
     local = address is None
-    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    cpus = usable_cpus()
     # "local": a new cluster of the campaign's own, never one found running (ray_current_cluster)
     # worker_niceness: Ray starts its workers at nice 15, where a cell gets a few percent of a core
     # beside any other busy process (measured: a tabular cell's start-up 11.6 s instead of 1.3 s)

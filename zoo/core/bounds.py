@@ -24,6 +24,12 @@ SUBPROC_ENVS_PER_CPU = 8  # a SubprocVecEnv worker is a process: more than this 
 MEASURE_FROM = 16  # below this many envs their memory is not worth measuring
 
 
+def usable_cpus() -> int:
+    """The cores this process may run on: its affinity (``taskset``, a campaign's pinned cell, a
+    test worker's core), not the machine's count, which would put two threads on one pinned core."""
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+
+
 def gigabytes(n: float) -> str:
     return f"{n / 1e9:.1f} GB"
 
@@ -37,7 +43,7 @@ def check_env_count(n: int, subproc: bool) -> None:
     if n > MAX_ENVS:
         raise ZooError(f"n_envs={n:,d} is more than {MAX_ENVS:,d} envs in one process; lower n_envs "
                        f"(or train on more machines: zoo tune --storage)")
-    cpus = os.cpu_count() or 1
+    cpus = usable_cpus()
     if subproc and n > SUBPROC_ENVS_PER_CPU * cpus:
         raise ZooError(f"n_envs={n:,d} with vec_env: subproc is {n:,d} processes for {cpus} CPU core"
                        f"{'s' if cpus > 1 else ''}; lower n_envs to {SUBPROC_ENVS_PER_CPU * cpus} or fewer, "

@@ -4,7 +4,6 @@ evaluations, checkpoints, divergence guard, Rerun recordings), resumable from th
 from __future__ import annotations
 
 import contextlib
-import os
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -16,11 +15,13 @@ import tasks
 from tasks import Task
 from zoo.config.algos import Algo, get_algo
 from zoo.config.schema import Hyperparams
+from zoo.core.bounds import usable_cpus
 from zoo.core.errors import DiskFull, Diverged, ZooError
 from zoo.core.results import EvalResult, TrainResult
 from zoo.core.timing import Phases
 from zoo.learners.alarm import HackingAlarm
 from zoo.learners.base import OnEval
+from zoo.learners.sb3 import overlap
 from zoo.learners.sb3.callbacks import DivergenceGuard, Progress, ShapedReturns, TensorBoardClock, TrainingEpisodes
 from zoo.learners.sb3.envs import make_vec_env
 from zoo.learners.sb3.evaluate import evaluate as evaluate_model
@@ -46,10 +47,10 @@ def eval_envs(hp: Hyperparams) -> int:
 
 def default_threads(algo: Algo, hp: Hyperparams) -> int:
     """Measured on 2 cores: small on-policy MLPs run fastest on one thread, SAC-style updates and
-    CNNs on two."""
+    CNNs on two (of the cores the process may use: a run pinned to one core gets one thread)."""
     if not algo.off_policy and hp.policy != "CnnPolicy":
         return 1
-    return max(1, min(2, os.cpu_count() or 1))
+    return max(1, min(2, usable_cpus()))
 
 
 def resolve_device(requested: str) -> str:
@@ -109,6 +110,7 @@ class Job:
                 with stop:
                     model.learn(total_timesteps=hp.n_timesteps - start, callback=callbacks, tb_log_name=algo.cls,
                                 reset_num_timesteps=start == 0)
+                    overlap.finish(model)  # the last collection's updates, queued (overlap_updates)
                 if stop.requested:
                     status = "interrupted"
             except KeyboardInterrupt:
