@@ -13,14 +13,17 @@ from tests.conftest import assert_one_line_error, run_zoo
 
 def test_sbx_sac_her_learns_fetch_reach_on_subprocess_envs_and_its_run_loads_back(tmp_path: Path) -> None:
     """The scaling knobs of a bigger machine on the JAX backend: envs in subprocesses, two of them,
-    at the shipped one update per env step (updates_per_step counts over all envs)."""
+    at the shipped one update per env step (updates_per_step counts over all envs), the updates run
+    while the envs step (overlap_updates, HER's rewards from the learner's local env)."""
     result = run_zoo("train", "fetch-reach", "--steps", "4000", "--set", "backend=sbx", "--set", "vec_env=subproc",
-                     "--set", "n_envs=2", "--set", "updates_per_step=1", "--runs-dir", str(tmp_path), "--quiet")
+                     "--set", "n_envs=2", "--set", "updates_per_step=1", "--set", "overlap_updates=true",
+                     "--runs-dir", str(tmp_path), "--quiet")
     assert result.returncode == 0, result.stderr
     run = Path(result.stdout.strip().splitlines()[-1])
     assert yaml.safe_load((run / "meta.yml").read_text())["backend"] == "sbx"
     hp = yaml.safe_load((run / "config.yml").read_text())["hyperparams"]
-    assert (hp["backend"], hp["vec_env"], hp["n_envs"], hp["updates_per_step"]) == ("sbx", "subproc", 2, 1.0)
+    assert (hp["backend"], hp["vec_env"], hp["n_envs"], hp["updates_per_step"], hp["overlap_updates"]) == \
+        ("sbx", "subproc", 2, 1.0, True)
     evaluated = run_zoo("eval", str(run), "--episodes", "20", "--seed", "12345")  # SBX's loader, from the folder
     assert evaluated.returncode == 0, evaluated.stderr
     success = float(evaluated.stdout.split("success ")[1])

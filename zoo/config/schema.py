@@ -67,6 +67,9 @@ class SuiteSettings(Strict):
     noise_type: Literal[NOISE_TYPES] | None = None  # type: ignore[valid-type]
     noise_std: Annotated[float, Field(gt=0)] = 0.1
     vec_env: Literal["dummy", "subproc"] = "dummy"
+    # off-policy with vec_env subproc: the updates run while the envs step (zoo.learners.sb3.overlap);
+    # None, not False, when off, so that configs from before it hash as they did
+    overlap_updates: bool | None = None
     eval_freq: PositiveInt = 10_000
     eval_episodes: PositiveInt = 10
     checkpoint_freq: PositiveInt = 100_000
@@ -203,6 +206,10 @@ def _validate_deep(block: dict[str, Any], algo: Algo, where: str) -> Hyperparams
         raise first_error(exc, where) from None
     if hp.updates_per_step is not None:
         _check_cadence(hp, hp.updates_per_step, algo, where)
+    if hp.overlap_updates and not (algo.off_policy and hp.vec_env == "subproc" and hp.n_envs > 1):
+        raise ZooError(f"{where}: overlap_updates runs an off-policy learner's updates while its subprocess envs "
+                       f"step; it needs an off-policy algorithm, vec_env: subproc and n_envs of 2 or more "
+                       f"({algo.name}, vec_env: {hp.vec_env}, n_envs: {hp.n_envs})")
     cls = algo.load_class(hp.backend)  # SBX's PPO has no MultiInputPolicy: the policy check says so
     params = inspect.signature(cls.__init__).parameters
     for key in algo_kwargs(hp):

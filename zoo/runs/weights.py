@@ -57,8 +57,10 @@ def _jax_states(model: BaseAlgorithm) -> dict[str, Any]:
 
 def save_model(model: BaseAlgorithm, path: Path) -> None:
     """SB3's archive, plus (SBX) the train states as msgpack, so the suite never needs ``data``'s pickles."""
+    # an instance's own ``train`` is behaviour, not data (zoo.learners.sb3.overlap queues updates with it)
+    exclude = ["train"] if "train" in vars(model) else None
     with path.open("wb") as fh:  # a handle: SB3 would append ".zip" to a path without a suffix
-        model.save(fh)
+        model.save(fh, exclude=exclude)
     if is_jax(model):
         from flax import serialization
 

@@ -22,6 +22,7 @@ from tasks.shaping import Shaped
 from zoo.config.schema import Hyperparams
 from zoo.config.sections import NormalizeKwargs
 from zoo.core import bounds
+from zoo.learners.sb3.overlap import Overlap
 from zoo.runs import weights
 
 
@@ -52,7 +53,9 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
     Evaluation envs (``training=False``) never normalise rewards, so returns are the task's own;
     ``stats`` is a saved ``vecnormalize.npz (zoo.runs.weights)`` to start from: frozen for evaluation, still updated
     for training (a resumed run).
-    ``DummyVecEnv`` is the default: on a 2-core machine it beats ``SubprocVecEnv``.
+    ``DummyVecEnv`` is the default: on a 2-core machine it beats ``SubprocVecEnv`` for light
+    simulators; ``overlap_updates`` (``zoo.learners.sb3.overlap``) runs a learner's updates while its
+    subprocess envs step.
     """
     n = n_envs or hp.n_envs
     randomized = hp.randomize is not None and (training if randomize is None else randomize)
@@ -63,9 +66,9 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
 
     subproc = hp.vec_env == "subproc" and n > 1
 
-    def factory(rank: int):
+    def factory(rank: int, worker: bool = subproc):
         def build():
-            if subproc:
+            if worker:
                 _leave_signals_to_parent()
             env = task.make(render_mode=render_mode, monitor=_monitor, render_size=render_size,
                             **options)
@@ -82,6 +85,8 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
     if not subproc and n > 1:
         builders[1] = bounds.measured(builders[1], n)
     venv: VecEnv = (SubprocVecEnv if subproc else DummyVecEnv)(builders)
+    if subproc and hp.overlap_updates:  # the local env answers HER (never stepped, so unseeded)
+        venv = Overlap(venv, factory(n, worker=False) if training else None)
     venv.seed(seed)
     if task.frame_stack:
         venv = VecFrameStack(venv, task.frame_stack)

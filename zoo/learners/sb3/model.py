@@ -12,6 +12,7 @@ from stable_baselines3.common.noise import (
     NormalActionNoise,
     OrnsteinUhlenbeckActionNoise,
 )
+from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from stable_baselines3.common.vec_env import VecEnv
 
 from tasks import Task
@@ -20,6 +21,7 @@ from zoo.config.cadence import cadence
 from zoo.config.schema import Hyperparams, algo_kwargs
 from zoo.core import bounds
 from zoo.core.errors import ZooError
+from zoo.learners.sb3 import overlap
 from zoo.learners.sb3.conv_layout import channels_last
 from zoo.learners.sb3.optim import eager, without_compiler_hooks
 
@@ -94,4 +96,6 @@ def build_model(algo: Algo, hp: Hyperparams, env: VecEnv, seed: int | None, devi
     if hp.backend == "sb3":
         eager(model)
         channels_last(model)  # CNN policies: oneDNN's faster conv layout (zoo.learners.sb3.conv_layout)
+    if (queue := overlap.find(env)) is not None and isinstance(model, OffPolicyAlgorithm):  # overlap_updates
+        overlap.attach(model, queue)
     return model
