@@ -46,6 +46,28 @@ def manipulate_gap(env: gym.Env, achieved_goal: np.ndarray, desired_goal: np.nda
     return 10.0 * d_pos + d_rot
 
 
+def _batched_pen_distance(base: Any) -> Any:
+    """The pen's goal distance (which ignores rotation about the pen's own axis) for batches too.
+    Gymnasium-Robotics 1.4.2 aligns the z Euler angle with ``euler_a[2] = euler_b[2]``, which for a
+    batch overwrites the third goal instead of each goal's z: batches of one or two goals raise
+    IndexError and larger ones (HER's relabelling) get wrong rewards (Farama-Foundation/
+    Gymnasium-Robotics#338, open). The same computation with the axis fixed; one goal gives the
+    library's own result (tests/test_tasks.py checks both)."""
+    from gymnasium_robotics.utils import rotations
+
+    def distance(goal_a: np.ndarray, goal_b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        goal_a, goal_b = np.asarray(goal_a), np.asarray(goal_b)
+        assert goal_a.shape == goal_b.shape and goal_a.shape[-1] == 7
+        d_pos = (np.linalg.norm(goal_a[..., :3] - goal_b[..., :3], axis=-1) if base.target_position != "ignore"
+                 else np.zeros_like(goal_a[..., 0]))
+        euler_a, euler_b = rotations.quat2euler(goal_a[..., 3:]), rotations.quat2euler(goal_b[..., 3:])
+        euler_a[..., 2] = euler_b[..., 2]
+        diff = rotations.quat_mul(rotations.euler2quat(euler_a), rotations.quat_conjugate(goal_b[..., 3:]))
+        return d_pos, 2 * np.arccos(np.clip(diff[..., 0], -1.0, 1.0))
+
+    return distance
+
+
 def _manipulate(render_mode: str | None = None, render_size: Size = None, object: str = "block",
                 target: str = "rotate-z", dense: bool = False, touch_sensors: str = "none",
                 distance_reward: float = 0.0) -> gym.Env:
@@ -53,6 +75,9 @@ def _manipulate(render_mode: str | None = None, render_size: Size = None, object
                            "per radian between the object's orientation and its target")
     env = _gym.make(manipulate_env_id(object, target, dense, touch_sensors), render_mode=render_mode,
                     render_size=render_size)
+    base: Any = env.unwrapped
+    if base.ignore_z_target_rotation and base.target_rotation != "ignore":  # the pen
+        base._goal_distance = _batched_pen_distance(base)  # this env's only: compute_reward and success read it
     return _gym.GoalDistanceReward(env, weight, partial(manipulate_gap, env)) if weight else env
 
 
@@ -96,6 +121,16 @@ register(Task(
     success=True, goal_conditioned=True,
     description="Shadow hand: rotate an object (block/egg/pen) in hand to a target pose",
 ))
+# the other in-hand objects at full rotation, each a task of its own so that each has its own
+# recipe and record (a config block is per task); hand-manipulate's options still reach every variant
+for obj, what in [("block", "a block"), ("egg", "an egg"), ("pen", "a pen")]:
+    register(Task(
+        name=f"hand-{obj}", family="dexterous", env_id=manipulate_env_id(obj, "rotate-xyz", False, "none"),
+        default_algo="tqc", builder=partial(_manipulate, object=obj, target="rotate-xyz"),
+        options={"dense": False, "touch_sensors": "none", "distance_reward": 0.0},
+        success=True, goal_conditioned=True,
+        description=f"Shadow hand: rotate {what} in hand to a target orientation about all three axes",
+    ))
 for name, base, what in [
     ("adroit-door", "AdroitHandDoor", "unlatch and swing a door open"),
     ("adroit-hammer", "AdroitHandHammer", "hammer a nail into a board"),

@@ -21,7 +21,8 @@ from tests.conftest import ROOT
 ALL = [t.name for t in tasks.all_tasks()]
 EXPECTED = {
     "cartpole", "cartpole-swingup", "inverted-pendulum", "half-cheetah", "hopper", "walker", "ant",
-    "humanoid", "walker-walk", "cheetah-run", "hand-reach", "hand-manipulate", "adroit-door",
+    "humanoid", "walker-walk", "cheetah-run", "hand-reach", "hand-manipulate", "hand-block", "hand-egg",
+    "hand-pen", "adroit-door",
     "adroit-hammer", "adroit-pen", "adroit-relocate", "fetch-reach", "fetch-push", "fetch-slide",
     "fetch-pick-place", "pong", "breakout", "mine-field", "grid-2x2", "chain", "maze", "coin-loop",
 }
@@ -302,3 +303,23 @@ def test_indexed_joint_reads_give_the_library_s_own_observations(name: str) -> N
         own.model, own.data, own._model_names.joint_names)))
     env.close()
     own.close()
+
+
+@pytest.mark.parametrize(("name", "options"), [("hand-pen", {}), ("hand-manipulate", {"object": "pen", "target": "full"})])
+def test_the_pen_s_rewards_for_a_batch_of_goals_are_each_goal_s_own(name: str, options: dict) -> None:
+    """HER relabels batches of goals: the pen's batched rewards and success equal one goal at a time
+    (tasks.hands._batched_pen_distance; Gymnasium-Robotics 1.4.2 raises for 2 goals, errs for more)."""
+    env = tasks.get(name).make(**options, distance_reward=1.0)
+    base = env.unwrapped
+    achieved = np.stack([env.reset(seed=i)[0]["achieved_goal"] for i in range(8)])
+    desired = np.stack([env.reset(seed=100 + i)[0]["desired_goal"] for i in range(8)])
+    achieved[:4, 3:] = desired[:4, 3:]  # four goals met in orientation, so success varies in the batch
+    library = type(base)._goal_distance
+    with pytest.raises(IndexError):  # the bug worked around; when this fails, the library has fixed it
+        library(base, achieved[:2], desired[:2])
+    one_by_one = np.array([library(base, a, d) for a, d in zip(achieved, desired, strict=True)])
+    assert np.allclose(np.array(base._goal_distance(achieved, desired)).T, one_by_one)
+    rewards = env.compute_reward(achieved, desired, [{}] * 8)
+    assert np.allclose(rewards, [env.compute_reward(a, d, {}) for a, d in zip(achieved, desired, strict=True)])
+    assert set(base._is_success(achieved, desired)) == {0.0, 1.0}
+    env.close()
