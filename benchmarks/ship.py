@@ -100,15 +100,23 @@ def _build(run: Path, spec: layout.RunSpec, status: dict[str, Any], record: dict
         "trained_on": previous.get("trained_on") or {
             **{k: (status.get("machine") or {}).get(k) for k in ("cpu", "cpus", "others_busy_cpus")},
             **_training_time(run, status)},
-        **({"model_zip": f"data without {', '.join(dropped)} (pickled copies of the msgpack weights); load it "
-                          f"with zoo (api.load), not SBX's own load"} if dropped else
+        **({"model_zip": _without(dropped, spec.deep.backend)} if dropped else
            {"model_zip": previous["model_zip"]} if "model_zip" in previous else {}),
-        **({"train_states": compact} if compact else {}),
+        **({"train_states": compact} if compact else
+           {"train_states": previous["train_states"]} if "train_states" in previous else {}),
         **({"weights": HALVED} if halved else {}),
         "shipped": previous.get("shipped") or time.strftime("%Y-%m-%d"),
         **({"rebuilt": time.strftime("%Y-%m-%d")} if previous else {}),
         "files": files,
     })
+
+
+def _without(dropped: list[str], backend: str) -> str:
+    """The manifest's note on the ``data`` entries ``slim`` dropped."""
+    if backend == "sbx":
+        return (f"data without {', '.join(dropped)} (pickled copies of the msgpack weights); load it with zoo "
+                f"(api.load), not SBX's own load")
+    return f"data without {', '.join(dropped)} (large pickles zoo never reads); load it with zoo (api.load)"
 
 
 def _training_time(run: Path, status: dict[str, Any]) -> dict[str, Any]:

@@ -18,11 +18,14 @@ trained_on:
   cpus: 2
   others_busy_cpus: 0.46
   seconds: 5019.6
-model_zip: data without _last_obs, observation_space (pickled copies of the msgpack
-  weights); load it with zoo (api.load), not SBX's own load
+model_zip: data without _last_obs, observation_space (large pickles zoo never reads);
+  load it with zoo (api.load)
 train_states: 'networks without their optimiser states (Adam''s moments): fine-tuning
   starts Adam afresh'
+weights: float16 in model.zip and policy.onnx, computed in float32 (zoo.deploy.half);
+  the fresh evaluation is of these weights
 shipped: '2026-12-24'
+rebuilt: '2026-12-24'
 files:
   config.yml:
     bytes: 486
@@ -40,11 +43,11 @@ files:
     bytes: 981
     sha256: f4cadc626f8fb5f338bce3d8970913488974f26569dc4a8b493f5843261a799f
   model.zip:
-    bytes: 6279269
-    sha256: 83c267a1cd959f14b7bf3782e234dbbb362d86fa32837d4e94b25c6e0746a47d
+    bytes: 3127514
+    sha256: cb592fabc35cf2938f0a608c4054b65a387754f32b77c6afef7046caaed043c1
   policy.onnx:
-    bytes: 6748308
-    sha256: c96f01cbf663d1ada87eb3b6b3194dfd80ef5d5e58b7f9780bd0486862ac26fe
+    bytes: 3378071
+    sha256: 84612da49edc15a6ecce51ac011d1eacb2bf9b4b1117c0acd74af4d8e3fad5cc
   policy.json:
-    bytes: 729
-    sha256: c397e1c2b686d45e6ed9e9903e5ca6a70f19c15d2442b3b388881ebbd75629a2
+    bytes: 774
+    sha256: aafb37815c9a76240545bb14786a7bd28183d92bf2c00d37883d70c1f967adf9

@@ -21,11 +21,13 @@ SMALLEST = 1024  # elements: smaller tensors (biases, norms) stay float32, a Cas
 
 
 def torch_state(blob: bytes) -> bytes | None:
-    """``policy.pth``'s bytes with its float32 tensors in float16, or None where it is not over
-    ``ABOVE_BYTES`` (kept as it is)."""
-    if len(blob) <= ABOVE_BYTES:
+    """``policy.pth``'s bytes with its float32 tensors in float16, or None where its network is not
+    over ``ABOVE_BYTES`` in float32 (kept as it is). A halved one stays halved (re-shipping)."""
+    if len(blob) <= ABOVE_BYTES // 2:
         return None
     state = torch.load(io.BytesIO(blob), map_location="cpu", weights_only=True)
+    if sum(t.numel() * 4 for t in {_identity(t): t for t in state.values() if t.is_floating_point()}.values()) <= ABOVE_BYTES:
+        return None
     # one float16 copy of each tensor, however many names it has: a policy whose actor and critic
     # share a features extractor lists its tensors under three names, which torch.save stores once
     copies: dict[tuple, torch.Tensor] = {}
