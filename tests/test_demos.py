@@ -222,3 +222,33 @@ def test_the_critic_warmup_holds_the_cloned_actor_while_the_critics_learn(tmp_pa
     held, critic = networks("learning_starts=100", "demos.critic_warmup_steps=1000")
     assert all(torch.equal(cloned[k], held[k]) for k in cloned), "the warm-up let the actor move"
     assert not all(torch.equal(untrained[k], critic[k]) for k in critic), "the critics did not learn"
+
+
+def test_the_bc_term_keeps_the_actor_on_the_demonstrations_while_it_learns(tmp_path: Path, capfd,
+                                                                          minari_root: Path) -> None:
+    """``bc_steps_per_update``: after the same 300 updates from the same cloned start, the actor that
+    took a cloning step after each of them gives the dataset's actions a higher likelihood than the
+    one that did not (the RL updates alone pull it off the demonstrations)."""
+    import torch
+
+    from zoo import api
+    from zoo.demos import datasets
+
+    assert in_process(["demos", "--pretrained", "inverted-pendulum/ppo", "--episodes", "1", "--out", "ip"],
+                      tmp_path, capfd).returncode == 0
+    common = ["demos.dataset=ip", "demos.bc_steps=300", "eval_freq=400", "eval_episodes=1", "backend=sb3",
+              "learning_starts=100"]
+
+    def likelihood(*extra: str) -> float:
+        result = api.train("inverted-pendulum", "sac", steps=400, runs_dir=tmp_path / "runs", overrides=[*common, *extra])
+        model = api.load(result.run).model
+        data = datasets.transitions("ip", "InvertedPendulum-v5", model.observation_space, model.action_space)
+        low, high = model.action_space.low, model.action_space.high
+        actions = np.clip(2 * (data.actions - low) / (high - low) - 1, -0.999, 0.999)
+        with torch.no_grad():
+            mean, log_std, kwargs = model.actor.get_action_dist_params(torch.as_tensor(data.observations))
+            dist = model.actor.action_dist.proba_distribution(mean, log_std, **kwargs)
+            return float(dist.log_prob(torch.as_tensor(actions, dtype=torch.float32)).mean())
+
+    alone, regularised = likelihood(), likelihood("demos.bc_steps_per_update=1")
+    assert regularised > alone + 1.0, (alone, regularised)  # measured: -0.80 and 2.93

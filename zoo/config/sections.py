@@ -187,6 +187,10 @@ class DemosConfig(Strict):
     # for the first this many env steps of a new run, the actor is held at its cloned weights while
     # the critics learn (SAC and TQC); 0: the actor learns from the first update
     critic_warmup_steps: NonNegInt = 0
+    # throughout training, after each of the learner's gradient updates, this many behaviour-cloning
+    # steps of the actor on the dataset (SAC and TQC): a demonstration term beside the RL loss, as
+    # Nair et al. 2018 add one, so the actor stays near the demonstrations while the critics learn
+    bc_steps_per_update: NonNegInt = 0
 
 
 class ExplorationConfig(Strict):

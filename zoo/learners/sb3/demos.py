@@ -14,6 +14,7 @@ gives each step the same share.
 from __future__ import annotations
 
 import copy
+import functools
 from typing import Any
 
 import numpy as np
@@ -85,7 +86,9 @@ _BC_ALGOS = ("SAC", "TQC")  # a squashed-Gaussian actor whose log-likelihood of 
 _EDGE = 1e-3  # demonstrated actions at the bounds are pulled inside, where tanh is invertible
 
 
+@functools.cache
 def _bc_jax() -> Any:
+    """The JAX behaviour-cloning step, compiled once per process (per batch shape)."""
     import jax
 
     @jax.jit
@@ -126,6 +129,23 @@ def behaviour_clone(model: Any, steps: int, batch_size: int) -> float:
             actor.optimizer.step()
             loss = float(value.detach())
     return loss
+
+
+def regularise(model: Any, steps_per_update: int, batch_size: int) -> None:
+    """``demos.bc_steps_per_update``: every call of ``model.train`` (whatever it is now: SB3's, or
+    ``zoo.learners.sb3.overlap``'s queue of it) is followed by ``steps_per_update`` behaviour-cloning
+    steps per gradient update it asks for. An instance attribute, which ``weights.save_model``
+    leaves out of the saved model."""
+    if type(model).__name__ not in _BC_ALGOS:
+        raise ZooError(f"demos.bc_steps_per_update: behaviour cloning is for SAC and TQC, not "
+                       f"{type(model).__name__}; set it to 0")
+    train = model.train
+
+    def train_then_clone(gradient_steps: int, batch_size: int = batch_size) -> None:
+        train(gradient_steps=gradient_steps, batch_size=batch_size)
+        behaviour_clone(model, steps_per_update * gradient_steps, batch_size)
+
+    model.train = train_then_clone
 
 
 class HoldActor(BaseCallback):

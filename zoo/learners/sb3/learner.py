@@ -202,11 +202,13 @@ def _with_demos(model: BaseAlgorithm, algo: Algo, hp: Hyperparams, env: VecEnv, 
     if hp.shaping is not None:
         raise ZooError("demos: with shaping: the demonstrations hold the task's true reward, the run would learn "
                        "from two rewards; drop one of the two")
-    from zoo.learners.sb3.demos import attach, behaviour_clone
+    from zoo.learners.sb3.demos import attach, behaviour_clone, regularise
 
     attach(model, hp.demos, env)
     if fresh and hp.demos.bc_steps:
         behaviour_clone(model, hp.demos.bc_steps, hp.batch_size or 256)
+    if hp.demos.bc_steps_per_update:
+        regularise(model, hp.demos.bc_steps_per_update, hp.batch_size or 256)
     return model
 
 
