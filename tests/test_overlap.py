@@ -73,3 +73,18 @@ def test_overlap_without_what_it_needs_is_a_one_line_error(overrides: list[str],
                      "--runs-dir", str(tmp_path / "runs"), "--quiet")
     assert_one_line_error(result, "overlap_updates runs an off-policy learner's updates")
     assert named in result.stderr and not (tmp_path / "runs").exists()
+
+
+def test_evaluation_envs_are_wrapped_as_the_training_envs_are_for_sb3_to_copy_statistics() -> None:
+    """SB3 copies VecNormalize's statistics from the training env to the evaluation env wrapper by
+    wrapper: one evaluation env (built in-process, no workers) is wrapped too, with no local env."""
+    from zoo.config import loading
+    from zoo.learners.sb3.envs import make_vec_env
+
+    hp = loading.load("fetch-reach", "sac").model_copy(update={"n_envs": 2, "vec_env": "subproc",
+                                                                "overlap_updates": True, "normalize": True})
+    for n in (1, 2):
+        env = make_vec_env(tasks.get("fetch-reach"), hp, seed=0, n_envs=n, training=False)
+        found = overlap.find(env)
+        assert found is not None and found.local is None, n
+        env.close()

@@ -85,8 +85,8 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
     if not subproc and n > 1:
         builders[1] = bounds.measured(builders[1], n)
     venv: VecEnv = (SubprocVecEnv if subproc else DummyVecEnv)(builders)
-    if subproc and hp.overlap_updates:  # the local env answers HER (never stepped, so unseeded)
-        venv = Overlap(venv, factory(n, worker=False) if training else None)
+    if hp.overlap_updates:  # evaluation envs wrapped alike (SB3 copies the statistics wrapper by wrapper)
+        venv = Overlap(venv, factory(n, worker=False) if training and subproc else None)  # local: never stepped
     venv.seed(seed)
     if task.frame_stack:
         venv = VecFrameStack(venv, task.frame_stack)
