@@ -13,7 +13,7 @@ Beside them, the simulator's own rate with random actions: one env on one core, 
 core on every core the benchmark may use (the most any loop on these cores can step). Writes
 ``benchmarks/results/loop.csv``.
 
-    python -m benchmarks.loop [--task hand-manipulate] [--steps 6000] [--rounds 2]
+    python -m benchmarks.loop [--task hand-manipulate] [--steps 16000] [--rounds 2] [--set n_envs=8]
 """
 
 from __future__ import annotations
@@ -38,9 +38,9 @@ VARIANTS = {"dummy": ["vec_env=dummy"], "subproc": ["vec_env=subproc"],
             "overlap": ["vec_env=subproc", "overlap_updates=true"]}
 
 
-def loop_rate(task: str, algo: str | None, steps: int, variant: str, runs: Path) -> dict:
+def loop_rate(task: str, algo: str | None, steps: int, variant: str, runs: Path, extra: list[str]) -> dict:
     """Train in a fresh process; the loop's steps/s from its status.yml."""
-    overrides = [*VARIANTS[variant], f"eval_freq={10 * steps}", "eval_episodes=1", f"checkpoint_freq={10 * steps}",
+    overrides = [*VARIANTS[variant], *extra, f"eval_freq={10 * steps}", "eval_episodes=1", f"checkpoint_freq={10 * steps}",
                  "checkpoint_minutes=0"]
     command = [sys.executable, "-m", "zoo.cli", "train", task, *(["--algo", algo] if algo else []), "--steps",
                str(steps), "--runs-dir", str(runs / variant), "--quiet", *[a for o in overrides for a in ("--set", o)]]
@@ -83,15 +83,20 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--task", default="hand-manipulate")
     parser.add_argument("--algo", help="default: the task's shipped algorithm")
-    parser.add_argument("--steps", type=int, default=6000, help="env steps per training run (default 6000)")
+    parser.add_argument("--steps", type=int, default=16000,
+                        help="env steps per training run (default 16000: the first update's compilation, a few "
+                             "seconds, is then a small part of the loop)")
     parser.add_argument("--rounds", type=int, default=2, help="alternating rounds of the variants (default 2)")
     parser.add_argument("--variants", nargs="*", default=list(VARIANTS), choices=list(VARIANTS))
     parser.add_argument("--sim-seconds", type=float, default=10.0, help="random-action stepping per reading")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="a config override for every variant (n_envs=8)")
     parser.add_argument("--out", default="loop.csv")
     args = parser.parse_args(argv)
     cores = sorted(os.sched_getaffinity(0))[:usable_cpus()]
     cpu = cpu_model()
-    rows = [{"task": args.task, "variant": f"simulator, {n} core{'s' if n > 1 else ''}", "round": 0, "steps": "",
+    rows = [{"task": args.task, "variant": f"simulator, {n} core{'s' if n > 1 else ''}", "round": 0, "overrides": "",
+             "steps": "",
              "loop_s": "", "env_steps_per_s": significant(simulator_rate(args.task, cores[:n], args.sim_seconds)),
              "cpu": cpu} for n in sorted({1, len(cores)})]
     for row in rows:
@@ -99,8 +104,8 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         for number in range(1, args.rounds + 1):
             for variant in args.variants:
-                rows.append({"task": args.task, "variant": variant, "round": number,
-                             **loop_rate(args.task, args.algo, args.steps, variant, Path(tmp)), "cpu": cpu})
+                rows.append({"task": args.task, "variant": variant, "round": number, "overrides": " ".join(args.set),
+                             **loop_rate(args.task, args.algo, args.steps, variant, Path(tmp), args.set), "cpu": cpu})
                 print(rows[-1], flush=True)
     write_csv(args.out, rows)
     return 0

@@ -17,15 +17,22 @@ ZOO = [sys.executable, "-m", "zoo.cli"]
 
 
 def pytest_configure(config: pytest.Config) -> None:
-    """Under pytest-xdist (``make test`` runs ``-n auto``, a worker per core), each worker keeps to
-    cores of its own, and so does everything it starts: torch, XLA and OpenMP size their thread pools
-    from the cores a process may use, so two workers no longer run two threads each on two cores,
-    whose spinning waits made one test 4-8x slower beside another (a 25 s benchmark test took 150 s)."""
-    worker, count = os.environ.get("PYTEST_XDIST_WORKER", ""), int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "0"))
-    if not worker.startswith("gw") or count < 2 or not hasattr(os, "sched_setaffinity"):
+    """Under pytest-xdist (``make test`` runs ``-n auto``, a worker per core), each worker and
+    everything it starts computes on its share of the cores: torch and OpenMP (``OMP_NUM_THREADS``,
+    which the suite's runs honour) and XLA (single-threaded flags) size their thread pools to it.
+    Two workers each running two-thread torch and XLA pools on two cores made a test 4-8x slower
+    beside another (a 25 s benchmark test took 150 s). Processes are not pinned: a test that starts
+    several (subprocess envs, a browser, a cluster) still spreads them over every core."""
+    count = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "0"))
+    if not os.environ.get("PYTEST_XDIST_WORKER") or count < 2:
         return
-    allowed, index = sorted(os.sched_getaffinity(0)), int(worker[2:])
-    os.sched_setaffinity(0, allowed[index::count] or [allowed[index % len(allowed)]])
+    share = max(1, len(os.sched_getaffinity(0)) // count)
+    os.environ.setdefault("OMP_NUM_THREADS", str(share))
+    os.environ.setdefault("MKL_NUM_THREADS", str(share))
+    if share == 1:
+        from zoo.campaign.worker import XLA_ONE_THREAD
+
+        os.environ.setdefault("XLA_FLAGS", XLA_ONE_THREAD)
 
 
 def run_zoo(*args: str, cwd: Path | None = None, timeout: float = 600,

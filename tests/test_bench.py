@@ -157,3 +157,12 @@ def test_fault_injection_kills_where_it_says_and_the_resume_loses_nothing(tmp_pa
     row = faults.run_point(faults.BY_NAME["checkpoint-latest"], tmp_path)
     assert row["killed"] and faults.ok(row), row
     assert row["resumed_from"] == 3 * faults.EVERY  # the renamed checkpoint counts, whatever latest says
+
+
+def test_loop_against_the_simulator(tmp_path: Path) -> None:
+    bench("loop", "--task", "fetch-reach", "--steps", "400", "--rounds", "1", "--variants", "dummy", "overlap",
+          "--set", "n_envs=2", "--set", "learning_starts=100", "--sim-seconds", "0.3", results=tmp_path)
+    found = rows(tmp_path / "loop.csv")
+    assert [r["variant"] for r in found][-2:] == ["dummy", "overlap"]
+    assert found[0]["variant"].startswith("simulator, 1 core") and float(found[0]["env_steps_per_s"]) > 0
+    assert all(int(r["steps"]) == 400 and float(r["env_steps_per_s"]) > 0 for r in found[-2:])

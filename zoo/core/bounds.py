@@ -30,6 +30,13 @@ def usable_cpus() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
+def thread_budget() -> int:
+    """The compute threads a run may take: its cores (``usable_cpus``), or fewer where
+    ``OMP_NUM_THREADS`` says so (a user's, a campaign cell's, a test worker's)."""
+    asked = os.environ.get("OMP_NUM_THREADS", "")
+    return min(usable_cpus(), int(asked)) if asked.isdigit() and int(asked) > 0 else usable_cpus()
+
+
 def gigabytes(n: float) -> str:
     return f"{n / 1e9:.1f} GB"
 

@@ -45,7 +45,7 @@ def _identity(t: torch.Tensor) -> tuple:
 def onnx_file(path: Path) -> int:
     """Rewrite ``path`` (the export's file before it is moved into place) with its float32 initializers of ``SMALLEST`` elements or more stored
     as float16, each cast back to float32 before use; the number of tensors halved."""
-    model = onnx.load(str(path))
+    model = onnx.load_model(path)  # protobuf: data only
     graph, casts = model.graph, []
     for init in graph.initializer:
         if init.data_type != TensorProto.FLOAT or int(np.prod(init.dims)) < SMALLEST:
@@ -57,5 +57,5 @@ def onnx_file(path: Path) -> int:
     del graph.node[:]
     graph.node.extend(nodes)
     onnx.checker.check_model(model)
-    onnx.save(model, str(path))
+    onnx.save_model(model, path)
     return len(casts)

@@ -15,7 +15,7 @@ import tasks
 from tasks import Task
 from zoo.config.algos import Algo, get_algo
 from zoo.config.schema import Hyperparams
-from zoo.core.bounds import usable_cpus
+from zoo.core.bounds import thread_budget, usable_cpus
 from zoo.core.errors import DiskFull, Diverged, ZooError
 from zoo.core.results import EvalResult, TrainResult
 from zoo.core.timing import Phases
@@ -34,6 +34,7 @@ from zoo.learners.sb3.signals import StopOnSignal
 from zoo.runs import checkpoint, layout
 
 MAX_EVAL_ENVS = 10
+SUBPROC_EVAL_ENVS_PER_CPU = 2
 # what torch says when a policy's outputs are no longer finite: with argument validation (SB3's
 # default) a distribution refuses NaN parameters; without it, sampling a NaN categorical fails
 NON_FINITE = ("invalid values", "probability tensor contains either `inf`, `nan` or element < 0")
@@ -41,16 +42,20 @@ NON_FINITE = ("invalid values", "probability tensor contains either `inf`, `nan`
 
 def eval_envs(hp: Hyperparams) -> int:
     """Evaluation episodes run side by side, one policy forward pass for all of them: on
-    CartPole this makes an evaluation several times cheaper than one env at a time."""
-    return min(hp.eval_episodes, MAX_EVAL_ENVS)
+    CartPole this makes an evaluation several times cheaper than one env at a time. In worker
+    processes (``vec_env: subproc``) two per core the run may use: more only wait, and each is a
+    process to start and hold."""
+    side_by_side = min(hp.eval_episodes, MAX_EVAL_ENVS)
+    return min(side_by_side, SUBPROC_EVAL_ENVS_PER_CPU * usable_cpus()) if hp.vec_env == "subproc" else side_by_side
 
 
 def default_threads(algo: Algo, hp: Hyperparams) -> int:
     """Measured on 2 cores: small on-policy MLPs run fastest on one thread, SAC-style updates and
-    CNNs on two (of the cores the process may use: a run pinned to one core gets one thread)."""
+    CNNs on two (of the cores the process may use, and no more than ``OMP_NUM_THREADS``: a run
+    pinned to one core gets one thread)."""
     if not algo.off_policy and hp.policy != "CnnPolicy":
         return 1
-    return max(1, min(2, usable_cpus()))
+    return max(1, min(2, thread_budget()))
 
 
 def resolve_device(requested: str) -> str:
