@@ -189,8 +189,9 @@ def describe_record(task: str, algo: str) -> str:
         return "no record"
     fresh = record["fresh_evaluation"]
     key = "success_rate" if "success_rate" in fresh else "return"
+    seeds = len(record["seeds"])
     return f"record {key.replace('_rate', '')} {statistics.fmean(fresh[key]['per_seed']):.2f} over " \
-           f"{len(record['seeds'])} seeds"
+           f"{seeds} seed{'' if seeds == 1 else 's'}"
 
 
 def shows_learning(record: dict[str, Any]) -> bool:
