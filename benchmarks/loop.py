@@ -30,7 +30,6 @@ from pathlib import Path
 import tasks
 from benchmarks.common import significant, steps_per_s, write_csv
 from zoo.config.loading import read_yaml
-from zoo.core.bounds import usable_cpus
 from zoo.core.timing import cpu_model
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -93,7 +92,7 @@ def main(argv: list[str] | None = None) -> int:
                         help="a config override for every variant (n_envs=8)")
     parser.add_argument("--out", default="loop.csv")
     args = parser.parse_args(argv)
-    cores = sorted(os.sched_getaffinity(0))[:usable_cpus()]
+    cores = sorted(os.sched_getaffinity(0))
     cpu = cpu_model()
     rows = [{"task": args.task, "variant": f"simulator, {n} core{'s' if n > 1 else ''}", "round": 0, "overrides": "",
              "steps": "",

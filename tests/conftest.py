@@ -26,7 +26,9 @@ def pytest_configure(config: pytest.Config) -> None:
     count = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "0"))
     if not os.environ.get("PYTEST_XDIST_WORKER") or count < 2:
         return
-    share = max(1, len(os.sched_getaffinity(0)) // count)
+    from zoo.core.bounds import usable_cpus
+
+    share = max(1, usable_cpus() // count)
     os.environ.setdefault("OMP_NUM_THREADS", str(share))
     os.environ.setdefault("MKL_NUM_THREADS", str(share))
     if share == 1:

@@ -25,8 +25,8 @@ MEASURE_FROM = 16  # below this many envs their memory is not worth measuring
 
 
 def usable_cpus() -> int:
-    """The cores this process may run on: its affinity (``taskset``, a campaign's pinned cell, a
-    test worker's core), not the machine's count, which would put two threads on one pinned core."""
+    """The cores this process may run on: its affinity (``taskset``, a campaign's pinned cell), not
+    the machine's count, which would put two threads on one pinned core."""
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 

@@ -26,13 +26,13 @@ def torch_state(blob: bytes) -> bytes | None:
     if len(blob) <= ABOVE_BYTES // 2:
         return None
     state = torch.load(io.BytesIO(blob), map_location="cpu", weights_only=True)
-    if sum(t.numel() * 4 for t in {_identity(t): t for t in state.values() if t.is_floating_point()}.values()) <= ABOVE_BYTES:
+    # each tensor once, however many names it has: a policy whose actor and critic share a features
+    # extractor lists its tensors under three names, which torch.save stores once
+    tensors = {_identity(t): t for t in state.values()}
+    if sum(t.numel() * 4 for t in tensors.values() if t.is_floating_point()) <= ABOVE_BYTES:
         return None
-    # one float16 copy of each tensor, however many names it has: a policy whose actor and critic
-    # share a features extractor lists its tensors under three names, which torch.save stores once
-    copies: dict[tuple, torch.Tensor] = {}
-    halved = {name: copies.setdefault(_identity(t), t.half()) if t.dtype == torch.float32 and t.numel() >= SMALLEST
-              else t for name, t in state.items()}
+    halves = {key: t.half() for key, t in tensors.items() if t.dtype == torch.float32 and t.numel() >= SMALLEST}
+    halved = {name: halves.get(_identity(t), t) for name, t in state.items()}
     out = io.BytesIO()
     torch.save(halved, out)
     return out.getvalue()

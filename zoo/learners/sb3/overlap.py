@@ -7,21 +7,21 @@ only queues the updates, which run at the next ``step_wait`` of the training env
 actions of the next step went to the workers and before their results are read. The updates read
 the same replay buffer as without overlap (the step in flight is not in it yet); what changes is
 that the actions of that one step come from the policy before those updates instead of after:
-a lag of one vector step, measured to leave the learning curve per env step as it was (the
-throughput page shows both curves). HER's relabelling asks the env for ``compute_reward`` in the
+a lag of one vector step (the throughput page compares the learning curves per env step; one
+seed so far, which does not settle whether the lag matters). HER's relabelling asks the env for ``compute_reward`` in the
 middle of the updates, while the workers are busy: a local copy of the env, never stepped, answers
 it (a reward is arithmetic on goals), which also saves a round trip to a worker per batch.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from typing import Any
 
 import gymnasium as gym
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
-from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
+from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper, unwrap_vec_wrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvStepReturn
 
 LOCAL_METHODS = ("compute_reward",)  # answered by the local env: pure functions of their arguments
@@ -46,9 +46,6 @@ class Overlap(VecEnvWrapper):
         self.flush()
         return self.venv.reset()
 
-    def step_async(self, actions: Any) -> None:
-        self.venv.step_async(actions)
-
     def step_wait(self) -> VecEnvStepReturn:
         self.flush()  # the workers step meanwhile
         return self.venv.step_wait()
@@ -64,17 +61,9 @@ class Overlap(VecEnvWrapper):
             self.local.close()
         self.venv.close()
 
-    def _get_indices(self, indices: VecEnvIndices) -> Sequence[int]:
-        return range(self.num_envs) if indices is None else [indices] if isinstance(indices, int) else list(indices)
-
 
 def find(env: VecEnv) -> Overlap | None:
-    while True:
-        if isinstance(env, Overlap):
-            return env
-        if not isinstance(env, VecEnvWrapper):
-            return None
-        env = env.venv
+    return unwrap_vec_wrapper(env, Overlap)
 
 
 def attach(model: OffPolicyAlgorithm, env: Overlap) -> None:
