@@ -171,13 +171,25 @@ def test_a_campaign_runs_on_its_own_local_cluster_records_its_seeds_and_a_restar
     assert status.returncode == 0 and "2 done" in status.stdout, status.stdout
     again = run_zoo("campaign", "run", str(path), cwd=tmp_path)
     assert again.returncode == 0 and "2 done, 0 to run" in again.stdout, again.stdout
+    assert [cells.follow_ups_owed(cell, campaign.runs_dir) for cell in campaign.cells] == [[], []]
+
+    # a stop that cut seed 3's ship short, after its record took the seed: the next run ships it, and only that
+    # (a second --add of the seed would fail)
+    cut = campaign.cells[0]
+    cells.owe(cut, campaign.runs_dir, ["benchmarks.ship"])
+    assert cells.standing(cut, campaign.runs_dir).note.startswith("benchmarks.ship owed")
+    owed = run_zoo("campaign", "run", str(path), cwd=tmp_path, env={"RECORDS_DIR": str(records_dir)})
+    assert owed.returncode == 0 and "2 done, 0 to run, 1 with follow-ups to finish" in owed.stdout, owed.stdout
+    assert "benchmarks.ship done" in owed.stdout and "benchmarks.learn" not in owed.stdout, owed.stdout
+    assert cells.follow_ups_owed(cut, campaign.runs_dir) == [] and cells.standing(cut, campaign.runs_dir).note == ""
 
 
 def test_a_stop_reaches_a_running_cell_which_saves_a_checkpoint_and_resumes_from_it(tmp_path: Path) -> None:
     """The stop file in a cell's folder (what the driver writes on Ctrl-C: a Ray cancel does not
     always reach a worker waiting on its child) makes the cell's worker pass SIGINT to its training,
     which stops at its next step with a checkpoint; the next run of the campaign resumes the cell from
-    it, and Ctrl-C to that run stops it the same way, exit status 130."""
+    it, and SIGTERM to that run's driver (Slurm's time limit, ``scancel``; Ray's own handler would
+    shut the cluster down under the cells) stops it the same way, exit status 143."""
     pytest.importorskip("ray", reason="the campaign extra is part of make install")
     path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: cartpole, algo: ppo, seeds: [0], steps: 400000,\n"
                            "     set: {eval_freq: 2048, stop_when: null}}\n")
@@ -224,9 +236,9 @@ def _stop_and_resume(cell: plan.Cell, runs_dir: Path, log: Path, start) -> None:
     wait_for(lambda: re.search(r"^# .*: zoo train --resume", log.read_text(), re.M), "the cell did not resume")
     wait_for(lambda: cells.standing(cell, runs_dir).state == "running", "the resumed cell did not start")
     time.sleep(3)
-    second.send_signal(signal.SIGINT)
+    second.send_signal(signal.SIGTERM)  # as Slurm's time limit or scancel ends a job: the same stop as Ctrl-C
     out, err = second.communicate(timeout=200)
-    assert second.returncode == 130, out + err
+    assert second.returncode == 143 and "terminated (SIGTERM): stopping the running cells" in err, out + err
     text = log.read_text()
     assert text.count("checkpoint saved") == 2, text[-2000:]
     steps = [int(n.replace(",", "")) for n in re.findall(r"interrupted at ([\d,]+) steps", text)]

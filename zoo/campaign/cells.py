@@ -1,7 +1,8 @@
 """Where each cell of a campaign stands, read from its folder alone (the shared ``runs_dir``), so any
 node, a restarted campaign and ``zoo campaign status`` agree without a database:
 
-- ``done``: its run folder's ``status.yml`` says finished;
+- ``done``: its run folder's ``status.yml`` says finished (its note names any follow-up, ``record``
+  or ``ship``, still owed: a stop or a failure cut it short, and the campaign's next run does it);
 - ``running``: a ``zoo train`` holds the run folder's lock (``zoo.runs.lock``) now;
 - ``failed``: its last attempt exited with an error (``failed.txt`` in the cell's folder says which);
 - ``interrupted``: a run folder that is none of these (killed, stopped, its node lost): it resumes
@@ -22,6 +23,7 @@ LOG = "train.log"  # every attempt's command and output, and the follow-ups', ap
 FAILED = "failed.txt"
 STOP = "stop.requested"  # written by a campaign's driver on Ctrl-C: the cell's training stops with a checkpoint
 ABANDONED = "abandoned"  # run folders that died before their first checkpoint, kept, not resumed
+OWED = "follow-ups.yml"  # the follow-ups of a finished run not done yet, by name (never commands to run)
 
 
 @dataclass(frozen=True)
@@ -60,12 +62,30 @@ def standing(cell: Cell, runs_dir: Path) -> Standing:
         latest = (f"success {float(row['success_rate']):.2f}" if row.get("success_rate")
                   else f"return {float(row['mean_return']):.1f}")
     if status.get("status") == "finished":
-        return Standing(cell, "done", run, steps, planned, latest, 0.0)
+        owed = follow_ups_owed(cell, runs_dir)
+        note = (f"{', '.join(owed)} owed{': ' + _first_line(failed) if failed.is_file() else ''} "
+                "(run the campaign again)") if owed else ""
+        return Standing(cell, "done", run, steps, planned, latest, 0.0, note)
     if lock.held(run):
         return Standing(cell, "running", run, steps, planned, latest, _eta(rows, planned))
     if failed.is_file():
         return Standing(cell, "failed", run, steps, planned, latest, None, _first_line(failed))
     return Standing(cell, "interrupted", run, steps, planned, latest, None, str(status.get("status") or "killed"))
+
+
+def follow_ups_owed(cell: Cell, runs_dir: Path) -> list[str] | None:
+    """The names (``benchmarks.learn``, ``benchmarks.ship``) of the cell's follow-ups not done yet,
+    ``[]`` when all are, None when they never started. Only names the campaign file's own cell asks
+    for count: the file picks among the cell's commands, it never says what to run."""
+    path = cell.root(runs_dir) / OWED
+    if not path.is_file():
+        return None
+    named = read_yaml(path)
+    return [name for name in named if isinstance(name, str)] if isinstance(named, list) else []
+
+
+def owe(cell: Cell, runs_dir: Path, names: list[str]) -> None:
+    layout.write_yaml(cell.root(runs_dir) / OWED, names)
 
 
 def _planned(run: Path) -> int | None:

@@ -11,6 +11,7 @@ stops it at the end. A restarted campaign skips the cells that are done and resu
 from __future__ import annotations
 
 import os
+import signal
 import socket
 import subprocess
 import sys
@@ -30,15 +31,30 @@ STOP_WAIT_S = 300  # Ctrl-C: how long the cells get to save their checkpoints
 LOCAL_OBJECT_STORE = 128 * 2**20  # cells pass a few paths and a dict: Ray's default would reserve 30 % of memory
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM to the driver (Slurm's time limit, ``scancel``, a Kubernetes pod's end, ``kill``): the
+    same stop as Ctrl-C. Ray's own handler would exit at once, through ``ray.shutdown()``, killing
+    the cells without their checkpoints and a follow-up halfway, without a word."""
+
+    seen = False  # Ray's wait re-raises what a handler raised as a plain KeyboardInterrupt
+
+
+def _terminate(signum: int, frame: object) -> None:
+    Terminated.seen = True
+    raise Terminated
+
+
+def _terminated(stop: BaseException) -> bool:
+    return isinstance(stop, Terminated) or Terminated.seen
+
+
 def _driver_file(campaign: Campaign) -> Path:
     return campaign.runs_dir / f".driver-{campaign.path.stem}.yml"
 
 
 def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> int:
-    """Run every cell not done yet; 0 when all are done, 1 when any failed or was stopped, 130 when
-    interrupted."""
-    import ray
-
+    """Run every cell not done yet, and the follow-ups a stop cut short; 0 when all are done, 1 when
+    any failed or was stopped, 130 when interrupted (143: by SIGTERM)."""
     campaign.runs_dir.mkdir(parents=True, exist_ok=True)
     before = [cells.standing(cell, campaign.runs_dir) for cell in campaign.cells]
     todo = [s.cell for s in before if s.state != "done"]
@@ -47,10 +63,27 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
         raise ZooError(f"{', '.join(busy)} {'is' if len(busy) == 1 else 'are'} training now (another campaign "
                        f"or zoo train holds the run folder): stop it, or wait for it, then run the campaign again")
     say = (lambda line: None) if quiet else (lambda line: print(line, flush=True))
+    owed = [s for s in before if s.state == "done" and cells.follow_ups_owed(s.cell, campaign.runs_dir)]
     say(f"{campaign.path.name}: {len(campaign.cells)} cells, {len(campaign.cells) - len(todo)} done, "
-        f"{len(todo)} to run")
-    if not todo:
-        return 0
+        f"{len(todo)} to run" + (f", {len(owed)} with follow-ups to finish" if owed else ""))
+    previous = signal.signal(signal.SIGTERM, _terminate)
+    Terminated.seen = False
+    try:
+        failed = sum(not _follow_up(s.cell, s.run, campaign.runs_dir, say) for s in owed if s.run is not None)
+        return _run_cells(campaign, todo, address, say, failed) if todo else int(failed > 0)
+    except KeyboardInterrupt as stop:  # during a follow-up: it runs again with the campaign
+        terminated = _terminated(stop)
+        print(f"{'terminated (SIGTERM)' if terminated else 'interrupted'}: the follow-up cut short runs again "
+              "when the campaign runs again", file=sys.stderr, flush=True)
+        return 143 if terminated else 130
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _run_cells(campaign: Campaign, todo: list[Cell], address: str | None, say: Callable[[str], None],
+               failed: int) -> int:
+    import ray
+
     for cell in todo:  # a stop asked of an earlier run of the campaign
         (cell.root(campaign.runs_dir) / cells.STOP).unlink(missing_ok=True)
     local = address is None
@@ -61,6 +94,7 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
     context = ray.init(address=address or "local", num_cpus=cpus if local else None, log_to_driver=False,
                        configure_logging=False, object_store_memory=LOCAL_OBJECT_STORE if local else None,
                        _system_config={"worker_niceness": 0} if local else None)
+    signal.signal(signal.SIGTERM, _terminate)  # in place of the handler ray.init set
     dashboard = getattr(context, "dashboard_url", None) or None
     layout.write_yaml(_driver_file(campaign), {
         "host": socket.gethostname(), "pid": os.getpid(), "started": time.strftime("%Y-%m-%d %H:%M:%S"),
@@ -72,7 +106,7 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
                       max_retries=campaign.retries, retry_exceptions=False)(run_cell)
     pending = {task.options(name=cell.label).remote(cell, campaign.runs_dir, campaign.cpus_per_run): cell
                for cell in todo}
-    failed = stopped = 0
+    stopped = 0
     try:
         while pending:
             finished, _ = ray.wait(list(pending), num_returns=1)
@@ -90,8 +124,9 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
                     f"{', ' + str(outcome['run']) if outcome.get('run') not in (None, 'None') else ''}")
                 if outcome["state"] == "done" and outcome.get("note") != "already done":
                     failed += not _follow_up(cell, Path(str(outcome["run"])), campaign.runs_dir, say)
-    except KeyboardInterrupt:
-        print("interrupted: stopping the running cells at their next step, with a checkpoint "
+    except KeyboardInterrupt as stop:
+        why = "terminated (SIGTERM)" if _terminated(stop) else "interrupted"
+        print(f"{why}: stopping the running cells at their next step, with a checkpoint "
               "(run the campaign again to resume them)", file=sys.stderr, flush=True)
         for cell in pending.values():  # each cell's worker passes it on to its training (worker._follow)
             root = cell.root(campaign.runs_dir)
@@ -100,7 +135,7 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
         for ref in pending:  # the cells not started yet end at once; a running one stops with a checkpoint
             ray.cancel(ref)
         ray.wait(list(pending), num_returns=len(pending), timeout=STOP_WAIT_S)
-        return 130
+        return 143 if _terminated(stop) else 130
     finally:
         ray.shutdown()
         _driver_file(campaign).unlink(missing_ok=True)
@@ -112,9 +147,18 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
 
 def _follow_up(cell: Cell, run: Path, runs_dir: Path, say: Callable[[str], None]) -> bool:
     """The cell's ``record`` and ``ship`` commands, in the source checkout, their output in its
-    train.log; False (the cell counts as failed) when one fails."""
+    train.log; False (the cell counts as failed) when one fails. Those not yet done are named in
+    the cell's folder first (``cells.OWED``), so a follow-up that a stop or a failure cut short
+    runs again with the campaign, and one that finished does not (``--add`` twice would fail)."""
     root = checkout()
-    for command in cell.follow_ups(run):
+    commands = cell.follow_ups(run)
+    if (owed := cells.follow_ups_owed(cell, runs_dir)) is not None:
+        commands = [command for command in commands if command[0] in owed]
+    if not commands:
+        return True
+    cells.owe(cell, runs_dir, [command[0] for command in commands])
+    while commands:
+        command = commands[0]
         with (cell.root(runs_dir) / cells.LOG).open("a") as log:
             log.write(f"# python -m {' '.join(command)}\n")
             log.flush()
@@ -126,7 +170,10 @@ def _follow_up(cell: Cell, run: Path, runs_dir: Path, say: Callable[[str], None]
             (cell.root(runs_dir) / cells.FAILED).write_text(f"{command[0]}: {last}\n")
             say(f"{cell.label}: {command[0]} failed ({last})")
             return False
+        commands.pop(0)
+        cells.owe(cell, runs_dir, [command[0] for command in commands])
         say(f"{cell.label}: {command[0]} done")
+    (cell.root(runs_dir) / cells.FAILED).unlink(missing_ok=True)
     return True
 
 
@@ -160,7 +207,7 @@ def status(campaign: Campaign) -> int:
         counts[s.state] = counts.get(s.state, 0) + 1
         steps = f"{s.steps:,d}" + (f" / {s.planned:,d}" if s.planned else "") if s.run else ""
         eta = "" if s.eta_s is None or s.state == "done" else f"{s.eta_s / 60:.0f} min"
-        where = s.note if s.state == "failed" else s.run.name if s.run else ""
+        where = s.note if s.state == "failed" else "; ".join(filter(None, [s.run.name if s.run else "", s.note]))
         table.add_row(cell.label, s.state, steps, s.latest, eta, where)
     console = Console(width=max(Console().width, 120))
     console.print(table)

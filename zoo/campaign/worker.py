@@ -151,6 +151,8 @@ def run_cell(cell: Cell, runs_dir: Path, cpus: int) -> dict[str, object]:
             proc.wait()
             raise
     after = cells.standing(cell, runs_dir)
+    if after.state == "done" and after.run is not None and (names := [c[0] for c in cell.follow_ups(after.run)]):
+        cells.owe(cell, runs_dir, names)  # here, before the driver hears of it: a driver lost now owes them still
     if proc.returncode not in (0, 130):
         with (root / cells.LOG).open() as log:
             log.seek(start)
