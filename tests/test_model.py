@@ -67,15 +67,19 @@ def test_torch_settings_hold_for_the_run_and_are_put_back() -> None:
 
 def test_a_run_takes_as_many_torch_threads_as_cores_it_may_use(monkeypatch: pytest.MonkeyPatch) -> None:
     """A run pinned to one core (taskset, a campaign cell, a test worker) gets one torch thread, not
-    the machine's two on one core, nor more than OMP_NUM_THREADS; on-policy MLPs one thread wherever they run."""
+    the machine's two on one core, nor more than OMP_NUM_THREADS; on-policy MLPs and SBX runs (JAX computes,
+    torch only copies batches) one thread wherever they run."""
     from zoo.core import bounds
     from zoo.learners.sb3 import learner
 
-    sac, ppo = loading.load("half-cheetah", "sac"), loading.load("cartpole", "ppo")
+    sac, ppo, sbx = loading.load("fetch-reach", "sac"), loading.load("cartpole", "ppo"), loading.load(
+        "half-cheetah", "sac")
+    assert sac.backend == "sb3" and sbx.backend == "sbx"
     monkeypatch.delenv("OMP_NUM_THREADS", raising=False)  # make test's workers set it
     for cores, off_policy in ((1, 1), (2, 2), (8, 2)):
         monkeypatch.setattr(bounds, "usable_cpus", lambda n=cores: n)
         assert learner.default_threads(get_algo("sac"), sac) == off_policy
         assert learner.default_threads(get_algo("ppo"), ppo) == 1
+        assert learner.default_threads(get_algo("sac"), sbx) == 1
     monkeypatch.setenv("OMP_NUM_THREADS", "1")  # a user's, or a campaign cell's, limit holds
     assert learner.default_threads(get_algo("sac"), sac) == 1

@@ -52,8 +52,11 @@ def eval_envs(hp: Hyperparams) -> int:
 def default_threads(algo: Algo, hp: Hyperparams) -> int:
     """Measured on 2 cores: small on-policy MLPs run fastest on one thread, SAC-style updates and
     CNNs on two (of the cores the process may use, and no more than ``OMP_NUM_THREADS``: a run
-    pinned to one core gets one thread)."""
-    if not algo.off_policy and hp.policy != "CnnPolicy":
+    pinned to one core gets one thread). An SBX run computes in JAX, on XLA's threads: torch only
+    copies each replay batch into tensors, and with two threads its OpenMP workers wait for cores
+    that XLA and the env workers hold (a hand-manipulate HER batch's copy, on a busy 2-core
+    machine: 790 us with two threads, 44 us with one), so it gets one."""
+    if hp.backend == "sbx" or (not algo.off_policy and hp.policy != "CnnPolicy"):
         return 1
     return max(1, min(2, thread_budget()))
 
