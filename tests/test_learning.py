@@ -104,6 +104,43 @@ def test_a_time_limit_ends_a_run_with_an_evaluation_at_the_limit(tmp_path: Path)
     assert "# resumed at step " in (result.run / layout.COMMAND).read_text()
 
 
+def test_a_larger_budget_continues_a_run_that_reached_its_own(tmp_path: Path) -> None:
+    """``zoo train --resume RUN --steps N``: a run that reached its budget is refused a plain resume,
+    in one line naming the larger budget that continues it; under that budget it trains on from its
+    newest checkpoint to N steps, keeps the evaluations it had, and its config says N. A budget no
+    larger, and a config with a schedule over ``n_timesteps`` (which a longer budget would change),
+    are refused in one line, the folder untouched."""
+    import dataclasses
+
+    import pytest
+
+    from zoo import train as training
+    from zoo.core.errors import ZooError
+
+    result = train("cartpole", steps=4096, runs_dir=tmp_path, quiet=True,
+                   overrides=["stop_when=null", "eval_freq=2048", "checkpoint_freq=2048"])
+    assert result.steps == 4096 and result.timed_out is None and result.solved is None
+    config = (result.run / layout.CONFIG).read_text()
+    assert_one_line_error(run_zoo("train", "--resume", str(result.run)),
+                          f"already finished (4096 steps); to continue it, give a larger budget: zoo train "
+                          f"--resume {result.run} --steps N (N above 4,096)")
+    assert_one_line_error(run_zoo("train", "--resume", str(result.run), "--steps", "4096"),
+                          f"--steps 4,096: {result.run} already plans 4,096 steps")
+    spec = layout.load_run(result.run)
+    scheduled = dataclasses.replace(spec, hyperparams=spec.hyperparams.model_copy(update={"learning_rate": "lin_1e-3"}))
+    with pytest.raises(ZooError, match=r"learning_rate change over its 4,096 steps, so a longer budget would change"):
+        training._with_budget(scheduled, 8192)
+    assert (result.run / layout.CONFIG).read_text() == config
+    longer = run_zoo("train", "--resume", str(result.run), "--steps", "8192", "--quiet")
+    assert longer.returncode == 0, longer.stderr
+    status = layout.read_status(result.run)
+    assert status["status"] == "finished" and status["steps"] >= 8192, status
+    assert layout.load_run(result.run).hyperparams.n_timesteps == 8192
+    steps = [int(row["timesteps"]) for row in csv.DictReader((result.run / layout.EVALUATIONS).open())]
+    assert steps[0] == 2048 and steps == sorted(steps) and steps[-1] >= 8192, steps  # the first evaluations kept
+    assert "# resumed at step 4096: zoo train --resume" in (result.run / layout.COMMAND).read_text()
+
+
 def test_a_step_limit_ends_a_run_early_with_its_schedules_over_the_whole_budget(tmp_path: Path, capsys) -> None:
     """``stop_when.steps``: PPO's linear learning rate (``lin_0.001`` here) still runs over the
     config's 100k steps, so a run stopped at 16k is the first 16k of the config's

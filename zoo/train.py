@@ -147,21 +147,25 @@ def _said_if_solved(result: TrainResult, budget: int, quiet: bool) -> TrainResul
 
 
 def resume(run: Path, quiet: bool = False, command: Sequence[str] | None = None,
-           minutes: float | None = None, started: float | None = None) -> TrainResult:
+           minutes: float | None = None, started: float | None = None, steps: int | None = None) -> TrainResult:
     """Continue an interrupted run to its planned step count from its newest complete checkpoint (or
     from the start, when it stopped before it had anything to lose). ``minutes`` sets a new time limit
-    (``stop_when.minutes``, the run's total training wall-clock), written to its ``config.yml``: the
-    one way to continue a run that its time limit finished. ``started``: when the request began on
-    the ``time.monotonic`` clock, for status.yml's start-up (default: now)."""
+    (``stop_when.minutes``, the run's total training wall-clock) and ``steps`` a larger step budget
+    (``n_timesteps``), each written to its ``config.yml``: the ways to continue a run that its time
+    limit or its budget finished. ``started``: when the request began on the ``time.monotonic``
+    clock, for status.yml's start-up (default: now)."""
     started = time.monotonic() if started is None else started
     spec = layout.load_run(run)
     was = spec.hyperparams.stop_when.minutes if spec.hyperparams.stop_when is not None else None
+    planned = spec.hyperparams.n_timesteps
     if minutes is not None:
         spec = _with_time_limit(spec, minutes)
-    _check_resumable(spec, was)  # read-only first: a refused resume leaves the folder untouched
+    if steps is not None:
+        spec = _with_budget(spec, steps)
+    _check_resumable(spec, was, planned)  # read-only first: a refused resume leaves the folder untouched
     with lock.writing(run):
-        _check_resumable(spec, was)  # again: another writer may have finished it in between
-        if minutes is not None:
+        _check_resumable(spec, was, planned)  # again: another writer may have finished it in between
+        if minutes is not None or steps is not None:
             layout.write_config(spec)
         with learner(get_algo(spec.algo)).resume(spec) as job:
             how = shlex.join(command if command is not None else ["zoo", "train", "--resume", str(run)])
@@ -181,22 +185,44 @@ def _with_time_limit(spec: layout.RunSpec, minutes: float) -> layout.RunSpec:
     return dataclasses.replace(spec, hyperparams=hp.model_copy(update={"stop_when": stop}))
 
 
-def _check_resumable(spec: layout.RunSpec, was_minutes: float | None = None) -> None:
+def _with_budget(spec: layout.RunSpec, steps: int) -> layout.RunSpec:
+    """The run with ``n_timesteps`` raised to ``steps``: only where nothing in its config changes over
+    ``n_timesteps`` (a ``lin_`` schedule, an exploration decay), so that the longer run is what a run
+    planned for ``steps`` from the start would have been."""
+    hp = spec.hyperparams
+    if steps <= hp.n_timesteps:
+        raise ZooError(f"--steps {steps:,d}: {spec.path} already plans {hp.n_timesteps:,d} steps; give more, or "
+                       "leave --steps out to continue to its plan")
+    if changing := records.scheduled(layout.resolved(hp)):
+        raise ZooError(f"--steps: {spec.path}'s {', '.join(changing)} change over its {hp.n_timesteps:,d} steps, so "
+                       f"a longer budget would change the training it had; train anew with --steps {steps}")
+    return dataclasses.replace(spec, hyperparams=hp.model_copy(update={"n_timesteps": steps}))
+
+
+def _check_resumable(spec: layout.RunSpec, was_minutes: float | None = None, planned: int | None = None) -> None:
     """Refuse, in one line, a resume that would start over or continue a run that is done. A run its
-    time limit finished continues only under a longer limit than the one that stopped it."""
+    time limit finished continues only under a longer limit than the one that stopped it; a run that
+    reached its budget, under a larger budget."""
     status = layout.read_status(spec.path)
     stop = spec.hyperparams.stop_when
     now = stop.minutes if stop is not None else None
     limited = str(status.get("timed_out") or "").startswith("time limit")
+    at_budget = not status.get("solved") and not status.get("timed_out")  # neither stop_when nor a limit ended it
+    budget = planned is not None and spec.hyperparams.n_timesteps > planned and at_budget
     if status.get("status") == "finished" and limited and now is not None and was_minutes is not None \
             and now > was_minutes:
         pass  # a longer time limit: continue toward n_timesteps
+    elif status.get("status") == "finished" and budget:
+        pass  # a larger budget: continue toward it
     elif status.get("status") == "finished":
         how = (f"solved ({status['solved']}) at {status.get('steps')} steps" if status.get("solved") else
                f"stopped by its {status['timed_out']} at {status.get('steps')} steps" if status.get("timed_out")
                else f"{status.get('steps')} steps")
         then = (f"to continue it, give a longer time limit: zoo train --resume {spec.path} "
                 f"--set stop_when.minutes=M (M above {was_minutes:g})" if limited and was_minutes else
+                f"to continue it, give a larger budget: zoo train --resume {spec.path} --steps N (N above "
+                f"{spec.hyperparams.n_timesteps:,d})" if at_budget and not get_algo(spec.algo).tabular
+                and not records.scheduled(layout.resolved(spec.hyperparams)) else
                 f"nothing to resume. Start a new run with: zoo train {spec.task} --algo {spec.algo}")
         raise ZooError(f"{spec.path} already finished ({how}); {then}")
     if get_algo(spec.algo).tabular:

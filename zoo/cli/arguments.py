@@ -85,7 +85,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("task", nargs="?", help="task name (see `zoo tasks`)")
     p.add_argument("--resume", type=Path, metavar="RUN",
                    help="continue an interrupted run to its planned steps from its latest checkpoint; a run its "
-                        "time limit ended continues with a longer one: --set stop_when.minutes=M")
+                        "time limit ended continues with a longer one (--set stop_when.minutes=M), a run that "
+                        "reached its budget with a larger one (--steps N)")
     p.add_argument("--algo", help="algorithm (default: the task's default, see `zoo tasks`)")
     p.add_argument("--steps", type=positive_int, help="total environment steps (default: n_timesteps)")
     p.add_argument("--seed", type=non_negative_int, default=0, help="random seed (default 0)")

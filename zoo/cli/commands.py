@@ -36,15 +36,16 @@ def _train(args: argparse.Namespace) -> int:
     from zoo.train import resume, train
 
     if args.resume is not None:
-        extra = [f for f in ("task", "algo", "steps", "config", "record_every", "device", "backend", "init_from",
+        extra = [f for f in ("task", "algo", "config", "record_every", "device", "backend", "init_from",
                              "init_from_pretrained") if getattr(args, f)]
         others = [o for o in args.overrides if not o.startswith("stop_when.minutes=")]
         if extra or others or len(args.overrides) > 1:
-            raise ZooError(f"--resume continues a run as it was configured (only --set stop_when.minutes=M, a "
-                           f"longer time limit, may change); drop {', '.join(extra) or ' '.join(others) or '--set'}")
+            raise ZooError(f"--resume continues a run as it was configured (only a larger budget, --steps N, and "
+                           f"a longer time limit, --set stop_when.minutes=M, may change); drop "
+                           f"{', '.join(extra) or ' '.join(others) or '--set'}")
         minutes = _minutes(args.overrides[0].partition("=")[2]) if args.overrides else None
         return _report(resume(args.resume, quiet=args.quiet, command=["zoo", *args.argv], minutes=minutes,
-                              started=process_started()))
+                              started=process_started(), steps=args.steps))
     if not args.task:
         raise ZooError("give a TASK to train (see zoo tasks), or --resume RUN")
     overrides = args.overrides + ([f"record_every={args.record_every}"] if args.record_every is not None else [])
