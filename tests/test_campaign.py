@@ -146,32 +146,33 @@ def test_a_cell_holds_a_lock_on_each_of_its_cores_even_when_it_takes_them_all(tm
 
 
 def test_a_campaign_runs_on_its_own_local_cluster_records_its_seeds_and_a_restart_skips_them(tmp_path: Path) -> None:
-    """No --address: the campaign starts a Ray cluster of its own (tabular cells keep it cheap; the
-    two-node test below trains SB3 cells). ``record`` adds each finished seed to the record (a copy,
+    """No --address: the campaign starts a Ray cluster of its own and runs a file of two tasks and two
+    algorithms (tabular cells keep it cheap; the two-node test below trains SB3 cells). ``record`` adds each finished seed to the record (a copy,
     RECORDS_DIR); ``ship`` ships a run only when its seed is the record's median, which these are not."""
     pytest.importorskip("ray", reason="the campaign extra is part of make install")
     records_dir = tmp_path / "records"
     shutil.copytree(RECORDS, records_dir)
     path = _file(tmp_path, "runs_dir: out\nruns:\n  - {task: chain, algo: q-learning, seeds: [3, 4], record: true, "
-                           "ship: true}\n")
+                           "ship: true}\n  - {task: grid-2x2, algo: sarsa, seeds: 1}\n")
     result = run_zoo("campaign", "run", str(path), cwd=tmp_path, timeout=300, env={"RECORDS_DIR": str(records_dir)})
     assert result.returncode == 0, result.stderr + result.stdout
-    assert "2 cells, 0 done, 2 to run" in result.stdout and "2 of 2 cells done" in result.stdout
+    assert "3 cells, 0 done, 3 to run" in result.stdout and "3 of 3 cells done" in result.stdout
     assert result.stdout.count("benchmarks.learn done") == 2 and result.stdout.count("benchmarks.ship done") == 2
     campaign = plan.read(path)
     for cell in campaign.cells:
         standing = cells.standing(cell, campaign.runs_dir)
         assert standing.state == "done" and standing.steps > 0 and standing.latest.startswith("return"), standing
+    for cell in campaign.cells[:2]:
         # the median of seeds 0-3 (the first to finish) is seed 1, of seeds 0-4 seed 2
         assert "is not the median seed of its record" in (cell.root(campaign.runs_dir) / cells.LOG).read_text()
     record = yaml.safe_load((records_dir / "chain.q-learning.yml").read_text())
     assert sorted(record["seeds"]) == [0, 1, 2, 3, 4] and len(record["fresh_evaluation"]["return"]["per_seed"]) == 5
     assert (RECORDS / "chain.q-learning.yml").read_text() != (records_dir / "chain.q-learning.yml").read_text()
     status = run_zoo("campaign", "status", str(path), cwd=tmp_path)
-    assert status.returncode == 0 and "2 done" in status.stdout, status.stdout
+    assert status.returncode == 0 and "3 done" in status.stdout, status.stdout
     again = run_zoo("campaign", "run", str(path), cwd=tmp_path)
-    assert again.returncode == 0 and "2 done, 0 to run" in again.stdout, again.stdout
-    assert [cells.follow_ups_owed(cell, campaign.runs_dir) for cell in campaign.cells] == [[], []]
+    assert again.returncode == 0 and "3 done, 0 to run" in again.stdout, again.stdout
+    assert [cells.follow_ups_owed(cell, campaign.runs_dir) for cell in campaign.cells] == [[], [], None]
 
     # a stop that cut seed 3's ship short, after its record took the seed: the next run ships it, and only that
     # (a second --add of the seed would fail)
@@ -179,7 +180,7 @@ def test_a_campaign_runs_on_its_own_local_cluster_records_its_seeds_and_a_restar
     cells.owe(cut, campaign.runs_dir, ["benchmarks.ship"])
     assert cells.standing(cut, campaign.runs_dir).note.startswith("benchmarks.ship owed")
     owed = run_zoo("campaign", "run", str(path), cwd=tmp_path, env={"RECORDS_DIR": str(records_dir)})
-    assert owed.returncode == 0 and "2 done, 0 to run, 1 with follow-ups to finish" in owed.stdout, owed.stdout
+    assert owed.returncode == 0 and "3 done, 0 to run, 1 with follow-ups to finish" in owed.stdout, owed.stdout
     assert "benchmarks.ship done" in owed.stdout and "benchmarks.learn" not in owed.stdout, owed.stdout
     assert cells.follow_ups_owed(cut, campaign.runs_dir) == [] and cells.standing(cut, campaign.runs_dir).note == ""
 
