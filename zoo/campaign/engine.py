@@ -31,21 +31,26 @@ STOP_WAIT_S = 300  # Ctrl-C: how long the cells get to save their checkpoints
 LOCAL_OBJECT_STORE = 128 * 2**20  # cells pass a few paths and a dict: Ray's default would reserve 30 % of memory
 
 
-class Terminated(KeyboardInterrupt):
-    """SIGTERM to the driver (Slurm's time limit, ``scancel``, a Kubernetes pod's end, ``kill``): the
-    same stop as Ctrl-C. Ray's own handler would exit at once, through ``ray.shutdown()``, killing
-    the cells without their checkpoints and a follow-up halfway, without a word."""
+class _Stop:
+    """The driver's SIGTERM handler (Slurm's time limit, ``scancel``, a Kubernetes pod's end, ``kill``):
+    the same stop as Ctrl-C, remembered so the exit status says which. Ray's own handler would exit
+    at once, through ``ray.shutdown()``, killing the cells without their checkpoints and a follow-up
+    halfway, without a word. One per ``run``, so nothing outlives the campaign that set it."""
 
-    seen = False  # Ray's wait re-raises what a handler raised as a plain KeyboardInterrupt
+    def __init__(self) -> None:
+        self.terminated = False
 
+    def __call__(self, signum: int, frame: object) -> None:
+        self.terminated = True
+        raise KeyboardInterrupt  # Ray's wait re-raises what a handler raises as this anyway
 
-def _terminate(signum: int, frame: object) -> None:
-    Terminated.seen = True
-    raise Terminated
+    @property
+    def why(self) -> str:
+        return "terminated (SIGTERM)" if self.terminated else "interrupted"
 
-
-def _terminated(stop: BaseException) -> bool:
-    return isinstance(stop, Terminated) or Terminated.seen
+    @property
+    def status(self) -> int:
+        return 143 if self.terminated else 130
 
 
 def _driver_file(campaign: Campaign) -> Path:
@@ -66,22 +71,21 @@ def run(campaign: Campaign, address: str | None = None, quiet: bool = False) -> 
     owed = [s for s in before if s.state == "done" and cells.follow_ups_owed(s.cell, campaign.runs_dir)]
     say(f"{campaign.path.name}: {len(campaign.cells)} cells, {len(campaign.cells) - len(todo)} done, "
         f"{len(todo)} to run" + (f", {len(owed)} with follow-ups to finish" if owed else ""))
-    previous = signal.signal(signal.SIGTERM, _terminate)
-    Terminated.seen = False
+    stop = _Stop()
+    previous = signal.signal(signal.SIGTERM, stop)
     try:
         failed = sum(not _follow_up(s.cell, s.run, campaign.runs_dir, say) for s in owed if s.run is not None)
-        return _run_cells(campaign, todo, address, say, failed) if todo else int(failed > 0)
-    except KeyboardInterrupt as stop:  # during a follow-up: it runs again with the campaign
-        terminated = _terminated(stop)
-        print(f"{'terminated (SIGTERM)' if terminated else 'interrupted'}: the follow-up cut short runs again "
-              "when the campaign runs again", file=sys.stderr, flush=True)
-        return 143 if terminated else 130
+        return _run_cells(campaign, todo, address, say, failed, stop) if todo else int(failed > 0)
+    except KeyboardInterrupt:  # during a follow-up: it runs again with the campaign
+        print(f"{stop.why}: the follow-up cut short runs again when the campaign runs again", file=sys.stderr,
+              flush=True)
+        return stop.status
     finally:
         signal.signal(signal.SIGTERM, previous)
 
 
 def _run_cells(campaign: Campaign, todo: list[Cell], address: str | None, say: Callable[[str], None],
-               failed: int) -> int:
+               failed: int, stop: _Stop) -> int:
     import ray
 
     for cell in todo:  # a stop asked of an earlier run of the campaign
@@ -94,7 +98,7 @@ def _run_cells(campaign: Campaign, todo: list[Cell], address: str | None, say: C
     context = ray.init(address=address or "local", num_cpus=cpus if local else None, log_to_driver=False,
                        configure_logging=False, object_store_memory=LOCAL_OBJECT_STORE if local else None,
                        _system_config={"worker_niceness": 0} if local else None)
-    signal.signal(signal.SIGTERM, _terminate)  # in place of the handler ray.init set
+    signal.signal(signal.SIGTERM, stop)  # in place of the handler ray.init set
     dashboard = getattr(context, "dashboard_url", None) or None
     layout.write_yaml(_driver_file(campaign), {
         "host": socket.gethostname(), "pid": os.getpid(), "started": time.strftime("%Y-%m-%d %H:%M:%S"),
@@ -124,9 +128,8 @@ def _run_cells(campaign: Campaign, todo: list[Cell], address: str | None, say: C
                     f"{', ' + str(outcome['run']) if outcome.get('run') not in (None, 'None') else ''}")
                 if outcome["state"] == "done" and outcome.get("note") != "already done":
                     failed += not _follow_up(cell, Path(str(outcome["run"])), campaign.runs_dir, say)
-    except KeyboardInterrupt as stop:
-        why = "terminated (SIGTERM)" if _terminated(stop) else "interrupted"
-        print(f"{why}: stopping the running cells at their next step, with a checkpoint "
+    except KeyboardInterrupt:
+        print(f"{stop.why}: stopping the running cells at their next step, with a checkpoint "
               "(run the campaign again to resume them)", file=sys.stderr, flush=True)
         for cell in pending.values():  # each cell's worker passes it on to its training (worker._follow)
             root = cell.root(campaign.runs_dir)
@@ -135,7 +138,7 @@ def _run_cells(campaign: Campaign, todo: list[Cell], address: str | None, say: C
         for ref in pending:  # the cells not started yet end at once; a running one stops with a checkpoint
             ray.cancel(ref)
         ray.wait(list(pending), num_returns=len(pending), timeout=STOP_WAIT_S)
-        return 143 if _terminated(stop) else 130
+        return stop.status
     finally:
         ray.shutdown()
         _driver_file(campaign).unlink(missing_ok=True)
