@@ -249,6 +249,12 @@ def main() -> None:
         timed_out = timed_out or old.get("time_limit")
         added = seeds[len(old['seeds']):]
         trained = f"{old['trained']}; then seed{'s' if len(added) > 1 else ''} {', '.join(map(str, added))} {trained}"
+        # in seed order, whatever order they finished in (a campaign adds each seed as it finishes)
+        order = sorted(range(len(seeds)), key=seeds.__getitem__)
+        seeds, walls, returns, successes, sampled, trained_steps = (
+            [values[i] for i in order] if values else values
+            for values in (seeds, walls, returns, successes, sampled, trained_steps))
+        machine = {key: [values[i] for i in order] for key, values in machine.items()}
     args.seeds = len(seeds)
     command = f"make bench-learn TASK={task.name} ALGO={args.algo} SEEDS={args.seeds}"
     if own := os.environ.get(loading.CONFIG_DIR_ENV):  # a config of a folder of its own (hyperparams/demos/...)

@@ -166,7 +166,8 @@ def test_a_campaign_runs_on_its_own_local_cluster_records_its_seeds_and_a_restar
         # the median of seeds 0-3 (the first to finish) is seed 1, of seeds 0-4 seed 2
         assert "is not the median seed of its record" in (cell.root(campaign.runs_dir) / cells.LOG).read_text()
     record = yaml.safe_load((records_dir / "chain.q-learning.yml").read_text())
-    assert sorted(record["seeds"]) == [0, 1, 2, 3, 4] and len(record["fresh_evaluation"]["return"]["per_seed"]) == 5
+    # in seed order, whichever cell finished first
+    assert record["seeds"] == [0, 1, 2, 3, 4] and len(record["fresh_evaluation"]["return"]["per_seed"]) == 5
     assert (RECORDS / "chain.q-learning.yml").read_text() != (records_dir / "chain.q-learning.yml").read_text()
     status = run_zoo("campaign", "status", str(path), cwd=tmp_path)
     assert status.returncode == 0 and "3 done" in status.stdout, status.stdout
