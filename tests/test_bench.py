@@ -166,3 +166,14 @@ def test_loop_against_the_simulator(tmp_path: Path) -> None:
     assert [r["variant"] for r in found][-2:] == ["dummy", "overlap"]
     assert found[0]["variant"].startswith("simulator, 1 core") and float(found[0]["env_steps_per_s"]) > 0
     assert all(int(r["steps"]) == 400 and float(r["env_steps_per_s"]) > 0 for r in found[-2:])
+
+
+def test_record_curves_draw_each_records_seeds_side_by_side(tmp_path: Path) -> None:
+    from benchmarks import record_curves
+
+    for name, figure in record_curves.FIGURES.items():
+        seeds = sum(len(record_curves.curves(folder / f"{task}.{figure.algo}.csv"))
+                    for task in figure.tasks for folder in figure.folders.values())
+        out = tmp_path / f"{name}.png"
+        assert record_curves.draw(figure, out) == seeds > 0
+        assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

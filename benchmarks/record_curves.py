@@ -1,0 +1,106 @@
+"""Records side by side: the fresh success of each periodic evaluation against environment steps
+and against wall-clock minutes, one row per task, one colour per record folder, from the records'
+curves (``<folder>/<task>.<algo>.csv``).
+
+    python -m benchmarks.record_curves adroit  # from scratch against expert and human demonstrations
+    python -m benchmarks.record_curves hand    # hand-manipulate's shipped loop against overlap_updates
+
+Each figure is written beside its records (``--out`` elsewhere).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from zoo.config.records import RECORDS_DIR
+from zoo.core import figures
+
+
+@dataclass(frozen=True)
+class Figure:
+    tasks: tuple[str, ...]
+    algo: str
+    folders: dict[str, Path]  # a label per record folder, in drawing order
+    out: Path
+    minutes: str  # the wall-clock axis' label: which machine, and whether the seeds had it alone
+    target: float
+
+
+FIGURES = {
+    "adroit": Figure(("adroit-door", "adroit-hammer", "adroit-pen", "adroit-relocate"), "sac",
+                     {"from scratch": RECORDS_DIR, "expert demonstrations": RECORDS_DIR / "demos" / "expert",
+                      "human demonstrations": RECORDS_DIR / "demos" / "human"},
+                     RECORDS_DIR / "adroit-demos.png",
+                     "wall-clock minutes (this machine; from-scratch seeds shared it)", 0.8),
+    "hand": Figure(("hand-manipulate",), "tqc",
+                   {"shipped: envs in the learner's process": RECORDS_DIR,
+                    "overlap_updates: envs in subprocesses": RECORDS_DIR / "overlap"},
+                   RECORDS_DIR / "overlap" / "hand-manipulate.tqc-against-shipped.png",
+                   "wall-clock minutes (2-core AMD EPYC)", 0.8),
+}
+COLOURS = ("grey", "tab:blue", "tab:orange")
+
+
+def curves(path: Path) -> dict[str, list[tuple[int, float, float]]]:
+    """Per seed: (steps, minutes, success) of each evaluation."""
+    found: dict[str, list[tuple[int, float, float]]] = {}
+    if not path.is_file():
+        return found
+    with path.open() as fh:
+        for row in csv.DictReader(fh):
+            if row.get("success_rate", "") != "":
+                found.setdefault(row["seed"], []).append(
+                    (int(row["timesteps"]), float(row["wall_s"] or "nan") / 60, float(row["success_rate"])))
+    return found
+
+
+def draw(figure: Figure, out: Path) -> int:
+    """The figure's curves into ``out``; how many seeds' curves it drew."""
+    plt = figures.pyplot()
+    fig, axes = plt.subplots(len(figure.tasks), 2, figsize=(10, 2.6 * len(figure.tasks) + 0.4), sharey=True,
+                             squeeze=False)
+    drawn = 0
+    for row, task in zip(axes, figure.tasks):
+        for (label, folder), colour in zip(figure.folders.items(), COLOURS):
+            seeds = curves(folder / f"{task}.{figure.algo}.csv")
+            for i, points in enumerate(seeds.values()):
+                steps, minutes, success = map(np.array, zip(*sorted(points)))
+                name = f"{label} ({len(seeds)} seed{'s' if len(seeds) > 1 else ''})" if i == 0 else None
+                row[0].plot(steps, success, color=colour, marker=".", label=name)
+                row[1].plot(minutes, success, color=colour, marker=".")
+                drawn += 1
+        row[0].set(ylabel=f"{task}\nfresh success", xlabel="environment steps")
+        row[1].set(xlabel=figure.minutes)
+        row[0].legend(fontsize=7, loc="upper left")
+        for ax in row:
+            ax.axhline(figure.target, color="black", lw=0.6, ls=":")
+            ax.grid(alpha=0.3)
+    if drawn:
+        fig.tight_layout()
+        figures.save_png(fig, out, dpi=100)
+    plt.close(fig)
+    return drawn
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("figure", choices=sorted(FIGURES))
+    parser.add_argument("--out", type=Path, help="where to write the PNG (default: beside its records)")
+    args = parser.parse_args(argv)
+    figure = FIGURES[args.figure]
+    out = args.out or figure.out
+    if not draw(figure, out):
+        print(f"no record of {', '.join(figure.tasks)} has a curve", file=sys.stderr)
+        return 1
+    print(out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
