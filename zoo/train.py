@@ -218,12 +218,14 @@ def _check_resumable(spec: layout.RunSpec, was_minutes: float | None = None, pla
         how = (f"solved ({status['solved']}) at {status.get('steps')} steps" if status.get("solved") else
                f"stopped by its {status['timed_out']} at {status.get('steps')} steps" if status.get("timed_out")
                else f"{status.get('steps')} steps")
-        then = (f"to continue it, give a longer time limit: zoo train --resume {spec.path} "
-                f"--set stop_when.minutes=M (M above {was_minutes:g})" if limited and was_minutes else
-                f"to continue it, give a larger budget: zoo train --resume {spec.path} --steps N (N above "
-                f"{spec.hyperparams.n_timesteps:,d})" if at_budget and not get_algo(spec.algo).tabular
-                and not records.scheduled(layout.resolved(spec.hyperparams)) else
-                f"nothing to resume. Start a new run with: zoo train {spec.task} --algo {spec.algo}")
+        if limited and was_minutes:
+            then = (f"to continue it, give a longer time limit: zoo train --resume {spec.path} "
+                    f"--set stop_when.minutes=M (M above {was_minutes:g})")
+        elif at_budget and not get_algo(spec.algo).tabular and not records.scheduled(layout.resolved(spec.hyperparams)):
+            then = (f"to continue it, give a larger budget: zoo train --resume {spec.path} --steps N (N above "
+                    f"{spec.hyperparams.n_timesteps:,d})")
+        else:
+            then = f"nothing to resume. Start a new run with: zoo train {spec.task} --algo {spec.algo}"
         raise ZooError(f"{spec.path} already finished ({how}); {then}")
     if get_algo(spec.algo).tabular:
         from zoo.learners.tabular.learner import not_resumable
