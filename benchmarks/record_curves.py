@@ -5,7 +5,7 @@ curves (``<folder>/<task>.<algo>.csv``).
     python -m benchmarks.record_curves adroit  # from scratch against expert and human demonstrations
     python -m benchmarks.record_curves hand    # hand-manipulate's shipped loop against overlap_updates
 
-Each figure is written beside its records (``--out`` elsewhere).
+Each figure is written into ``hyperparams/records/`` (``--out`` elsewhere), where the docs find it.
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ FIGURES = {
     "hand": Figure(("hand-manipulate",), "tqc",
                    {"shipped: envs in the learner's process": RECORDS_DIR,
                     "overlap_updates: envs in subprocesses": RECORDS_DIR / "overlap"},
-                   RECORDS_DIR / "overlap" / "hand-manipulate.tqc-against-shipped.png",
+                   RECORDS_DIR / "hand-manipulate.tqc.overlap-compare.png",
                    "wall-clock minutes (2-core AMD EPYC)", 0.8),
 }
 COLOURS = ("grey", "tab:blue", "tab:orange")
