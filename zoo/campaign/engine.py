@@ -159,9 +159,9 @@ def _follow_up(cell: Cell, run: Path, runs_dir: Path, say: Callable[[str], None]
         commands = [command for command in commands if command[0] in owed]
     if not commands:
         return True
-    cells.owe(cell, runs_dir, [command[0] for command in commands])
-    while commands:
-        command = commands[0]
+    names = [command[0] for command in commands]
+    cells.owe(cell, runs_dir, names)
+    for ran, command in enumerate(commands, start=1):
         with (cell.root(runs_dir) / cells.LOG).open("a") as log:
             log.write(f"# python -m {' '.join(command)}\n")
             log.flush()
@@ -173,8 +173,7 @@ def _follow_up(cell: Cell, run: Path, runs_dir: Path, say: Callable[[str], None]
             (cell.root(runs_dir) / cells.FAILED).write_text(f"{command[0]}: {last}\n")
             say(f"{cell.label}: {command[0]} failed ({last})")
             return False
-        commands.pop(0)
-        cells.owe(cell, runs_dir, [command[0] for command in commands])
+        cells.owe(cell, runs_dir, names[ran:])  # those after this one
         say(f"{cell.label}: {command[0]} done")
     (cell.root(runs_dir) / cells.FAILED).unlink(missing_ok=True)
     return True
