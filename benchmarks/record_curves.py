@@ -1,9 +1,9 @@
 """Records side by side: the fresh success of each periodic evaluation against environment steps
-and against wall-clock minutes, one row per task, one colour per record folder, from the records'
-curves (``<folder>/<task>.<algo>.csv``).
+and against wall-clock minutes, one row per task, one colour per record, from the records' curves
+(``<task>.<algo>.csv`` in a record folder, or a record kept beside the benchmarks).
 
     python -m benchmarks.record_curves adroit  # from scratch against expert and human demonstrations
-    python -m benchmarks.record_curves hand    # hand-manipulate's shipped loop against overlap_updates
+    python -m benchmarks.record_curves hand    # hand-manipulate's overlapped loop against the one it replaced
 
 Each figure is written into ``hyperparams/records/`` (``--out`` elsewhere), where the docs find it.
 """
@@ -26,21 +26,27 @@ from zoo.core import figures
 class Figure:
     tasks: tuple[str, ...]
     algo: str
-    folders: dict[str, Path]  # a label per record folder, in drawing order
+    sources: dict[str, str]  # a label per record, in drawing order: its curve's path, {task} and {algo} filled in
     out: Path
     minutes: str  # the wall-clock axis' label: which machine, and whether the seeds had it alone
     target: float
 
+    def curve(self, label: str, task: str) -> Path:
+        return Path(self.sources[label].format(task=task, algo=self.algo))
 
+
+CURVE = "{task}.{algo}.csv"
+RESULTS = Path(__file__).resolve().parent / "results"
 FIGURES = {
     "adroit": Figure(("adroit-door", "adroit-hammer", "adroit-pen", "adroit-relocate"), "sac",
-                     {"from scratch": RECORDS_DIR, "expert demonstrations": RECORDS_DIR / "demos" / "expert",
-                      "human demonstrations": RECORDS_DIR / "demos" / "human"},
+                     {"from scratch": f"{RECORDS_DIR}/{CURVE}",
+                      "expert demonstrations": f"{RECORDS_DIR}/demos/expert/{CURVE}",
+                      "human demonstrations": f"{RECORDS_DIR}/demos/human/{CURVE}"},
                      RECORDS_DIR / "adroit-demos.png",
                      "wall-clock minutes (this machine; from-scratch seeds shared it)", 0.8),
     "hand": Figure(("hand-manipulate",), "tqc",
-                   {"shipped: envs in the learner's process": RECORDS_DIR,
-                    "overlap_updates: envs in subprocesses": RECORDS_DIR / "overlap"},
+                   {"before: envs in the learner's process, 1M steps": f"{RESULTS}/{{task}}-inprocess.{{algo}}.csv",
+                    "shipped: envs in subprocesses, overlap_updates, 85 min": f"{RECORDS_DIR}/{CURVE}"},
                    RECORDS_DIR / "hand-manipulate.tqc.overlap-compare.png",
                    "wall-clock minutes (2-core AMD EPYC)", 0.8),
 }
@@ -67,8 +73,8 @@ def draw(figure: Figure, out: Path) -> int:
                              squeeze=False)
     drawn = 0
     for row, task in zip(axes, figure.tasks):
-        for (label, folder), colour in zip(figure.folders.items(), COLOURS):
-            seeds = curves(folder / f"{task}.{figure.algo}.csv")
+        for label, colour in zip(figure.sources, COLOURS):
+            seeds = curves(figure.curve(label, task))
             for i, points in enumerate(seeds.values()):
                 steps, minutes, success = map(np.array, zip(*sorted(points)))
                 name = f"{label} ({len(seeds)} seed{'s' if len(seeds) > 1 else ''})" if i == 0 else None

@@ -70,8 +70,10 @@ def rows(records: Path = RECORDS, only: tuple[str, ...] | None = None, short: bo
         published = "; ".join(f"{x['value']} ({x['source']})" for x in ref) or "—"
         returns = _spread(fresh["return"]) + (f"; actions sampled: {_spread(fresh['stochastic_return'])}"
                                               if "stochastic_return" in fresh else "")
-        if short:
-            out.append(f"| {r['task']} | {r['algo']} | {_steps(r['budget_steps'])} | {len(r['seeds'])} | "
+        if short:  # a time-limited recipe's: what its seeds trained, not the budget they stop short of
+            limit = (r["config"].get("stop_when") or {}).get("minutes")
+            steps = f"{span} in {limit:g} min" if limit and r.get("time_limit") else _steps(r["budget_steps"])
+            out.append(f"| {r['task']} | {r['algo']} | {steps} | {len(r['seeds'])} | "
                        f"{_spread(fresh['return'])} | {success} |")
             continue
         out.append(f"| {r['task']} | {r['algo']} | {budget} | {len(r['seeds'])} | {_wall(r)} | "

@@ -6,10 +6,16 @@
 # here; this one makes one update of 1,024 samples per 20 env steps (updates_per_step 0.05, as
 # OpenAI's HER baseline makes few large updates: about 0.01-0.02 per env step of about 4,900 samples)
 # on 3x256 nets, with 4 envs to collect. HER future strategy (k = 4), lr 1e-3, tau 0.05, gamma 0.95.
+# The envs step in subprocesses while the updates run (vec_env: subproc, overlap_updates), so one run
+# uses both cores; it trains for 85 min of wall-clock (stop_when.minutes: the 3M-step budget is not
+# reached on a 2-core CPU, where the record's seeds made 1.35M-1.54M steps).
 hand-manipulate:
-  n_timesteps: 1000000
+  n_timesteps: 3000000
+  stop_when: {minutes: 85}
   policy: MultiInputPolicy
   n_envs: 4
+  vec_env: subproc
+  overlap_updates: true
   normalize: {norm_obs: true, norm_reward: false}
   buffer_size: 1000000
   batch_size: 1024

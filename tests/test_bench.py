@@ -172,8 +172,8 @@ def test_record_curves_draw_each_records_seeds_side_by_side(tmp_path: Path) -> N
     from benchmarks import record_curves
 
     for name, figure in record_curves.FIGURES.items():
-        seeds = sum(len(record_curves.curves(folder / f"{task}.{figure.algo}.csv"))
-                    for task in figure.tasks for folder in figure.folders.values())
+        seeds = sum(len(record_curves.curves(figure.curve(label, task)))
+                    for task in figure.tasks for label in figure.sources)
         out = tmp_path / f"{name}.png"
         assert record_curves.draw(figure, out) == seeds > 0
         assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -1,69 +1,79 @@
 task: hand-manipulate
 algo: tqc
-command: make bench-learn TASK=hand-manipulate ALGO=tqc SEEDS=2 STEPS=1000000
+command: make bench-learn TASK=hand-manipulate ALGO=tqc SEEDS=3
 seeds:
 - 0
 - 1
-budget_steps: 1000000
+- 2
+budget_steps: 3000000
 full_budget: true
 steps_trained:
-  mean: 982432.0
-  std: 17568.0
-  min: 964864
-  max: 1000000
+  mean: 1447425.3333
+  std: 77443.3612
+  min: 1349484
+  max: 1538844
   per_seed:
-  - 1000000
-  - 964864
-time_limit: 'time limit: 135 min of wall-clock (stop_when.minutes)'
+  - 1453948
+  - 1349484
+  - 1538844
+time_limit: 'time limit: 85 min of wall-clock (stop_when.minutes)'
 wall_s:
-  mean: 7631.25
-  std: 472.95
-  min: 7158.3
-  max: 8104.2
+  mean: 5101.9333
+  std: 0.2867
+  min: 5101.6
+  max: 5102.3
   per_seed:
-  - 7158.3
-  - 8104.2
+  - 5101.9
+  - 5102.3
+  - 5101.6
 machine_share:
   others_busy_cpus:
-  - 1.1
-  - 0.06
-  seeds: seed 0 sharing it with other jobs; seed 1 with the machine to itself
+  - 0.0
+  - 0.0
+  - 0.01
+  seeds: seeds 0, 1, 2 with the machine to itself
   core_gflops:
-  - null
-  - 82.3
+  - 85.2
+  - 85.3
+  - 80.6
   cpu:
-  - null
-  - null
-trained: from finished runs (20261215-064735-s0); wall-clock from each run's start
-  to its end; then seed 1 from finished runs (20261217-160720-s1); wall-clock from
-  each run's start to its end
+  - AMD EPYC (family 26, model 2; avx512f)
+  - AMD EPYC (family 26, model 2; avx512f)
+  - AMD EPYC (family 26, model 2; avx512f)
+trained: 'from finished runs (20261224-115304-s0, 20261224-131815-s1, 20261224-142317-s2);
+  wall-clock from each run''s start to its end; 20261224-115304-s0 resumed: its training
+  clock, carried by its checkpoints; 20261224-131815-s1 resumed: its training clock,
+  carried by its checkpoints; 20261224-142317-s2 resumed: its training clock, carried
+  by its checkpoints'
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -103.85
-    std: 16.2479
-    min: -120.0979
-    max: -87.6022
+    mean: -81.6068
+    std: 24.8174
+    min: -114.2845
+    max: -54.1783
     per_seed:
-    - -120.0979
-    - -87.6022
+    - -114.2845
+    - -76.3577
+    - -54.1783
   success_rate:
-    mean: 0.8
-    std: 0.05
-    min: 0.75
-    max: 0.85
+    mean: 0.8833
+    std: 0.0624
+    min: 0.8
+    max: 0.95
     per_seed:
-    - 0.75
-    - 0.85
+    - 0.8
+    - 0.95
+    - 0.9
 machine:
   cpus: 2
-  platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36
+  platform: Linux-7.3.0-fc-v793-x86_64-with-glibc2.36
   python: 3.11.7
   gpu: none used
   packages:
-    robot-zoo: 0.1.0
+    robot-zoo: 0.2.0
     stable-baselines3: 2.9.2
     sb3-contrib: 2.9.2
     torch: 2.13.0+cpu
@@ -76,10 +86,10 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-17'
-config_sha: 1c7569d59d176836
+date: '2026-12-24'
+config_sha: 6351996ae093e139
 config:
-  n_timesteps: 1000000
+  n_timesteps: 3000000
   policy: MultiInputPolicy
   n_envs: 4
   normalize:
@@ -96,7 +106,8 @@ config:
   env_kwargs:
     distance_reward: 1.0
   noise_std: 0.1
-  vec_env: dummy
+  vec_env: subproc
+  overlap_updates: true
   eval_freq: 25000
   eval_episodes: 20
   checkpoint_freq: 50000
@@ -105,6 +116,9 @@ config:
   device: auto
   backend: sbx
   updates_per_step: 0.05
+  stop_when:
+    evaluations: 3
+    minutes: 85.0
   learning_rate: 0.001
   batch_size: 1024
   gamma: 0.95

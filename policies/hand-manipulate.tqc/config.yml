@@ -1,8 +1,8 @@
 task: hand-manipulate
 algo: tqc
-seed: 0
+seed: 2
 hyperparams:
-  n_timesteps: 1000000
+  n_timesteps: 3000000
   policy: MultiInputPolicy
   n_envs: 4
   normalize:
@@ -19,7 +19,8 @@ hyperparams:
   env_kwargs:
     distance_reward: 1.0
   noise_std: 0.1
-  vec_env: dummy
+  vec_env: subproc
+  overlap_updates: true
   eval_freq: 25000
   eval_episodes: 20
   checkpoint_freq: 50000
@@ -30,7 +31,7 @@ hyperparams:
   updates_per_step: 0.05
   stop_when:
     evaluations: 3
-    minutes: 215.0
+    minutes: 85.0
   learning_rate: 0.001
   batch_size: 1024
   gamma: 0.95

@@ -1,56 +1,56 @@
 task: hand-manipulate
 algo: tqc
-seed: 0
-steps: 1000004
+seed: 2
+steps: 1538844
 status: finished
+timed_out: 'time limit: 85 min of wall-clock (stop_when.minutes)'
 record: hyperparams/records/hand-manipulate.tqc.yml
-config_sha: 1c7569d59d176836
-record_median_seed: 0
+config_sha: 6351996ae093e139
+record_median_seed: 2
 fresh_evaluation:
   episodes: 50
   seeds: 200000 + seed, one env, episodes in turn
   deterministic: true
-  mean_return: -75.4582
-  std_return: 89.4652
-  success_rate: 0.86
+  mean_return: -73.8103
+  std_return: 68.0266
+  success_rate: 0.84
 trained_on:
-  cpu: AMD EPYC (family 25, model 1; avx2)
+  cpu: AMD EPYC (family 26, model 2; avx512f)
   cpus: 2
-  others_busy_cpus: 1.2
-  seconds: 11890.9
+  others_busy_cpus: 0.01
+  seconds: 5101.61
   resumed_at_steps:
-  - 706964
+  - 1000000
 model_zip: data without policy, actor, qf (pickled copies of the msgpack weights);
   load it with zoo (api.load), not SBX's own load
 train_states: 'networks and critics without optimiser states or target networks: fine-tuning
   starts Adam afresh with targets equal to the critics'
-shipped: '2026-12-22'
-rebuilt: '2026-12-22'
+shipped: '2026-12-24'
 files:
   config.yml:
-    bytes: 813
-    sha256: 05dabaf5855d8f346e9a7804f690ca8313ce6259fecd40618eb7278195dd1bb6
+    bytes: 838
+    sha256: 23ce7e6f965006693f6879e9befebbd30b2dabf7beaa662842044f68dc49a940
   meta.yml:
-    bytes: 398
-    sha256: 06c228824be297fd2bb974ecc220ed1bad785a052adbb1cd53bac27d15ffa208
+    bytes: 395
+    sha256: 63784694d6d00157916a7d0ef01b790294ccb99bc5dc84961ebda55a3bd6a1f6
   command.txt:
-    bytes: 243
-    sha256: 7d00efa6a5cc5f7fb82b5995bab178f4acdcb8acb0832ea050ddae57700c17ca
+    bytes: 275
+    sha256: 5a2c59f9ce663bff8245bd2349bf3a03acbbff13dfbca94896547c6fce04b175
   status.yml:
-    bytes: 302
-    sha256: f667226c6dbd3808953e4958f7f9d05887018f02ec91d71ca120919bbe4cfe89
+    bytes: 373
+    sha256: 28f8b1c9d556ff82a07f1c927a259c120c0cec03ce80fb4f24c1ee4216a4f154
   evaluations.csv:
-    bytes: 2492
-    sha256: 4d1045fb8409148e7c926013c10b69a7408b809126552a0c34622bb9d9b6f4f3
+    bytes: 3770
+    sha256: 39873f4331b3303ac7655d74c54efa68640dc15d4d24e4399be5c5e864a7c7c7
   model.zip:
-    bytes: 1835839
-    sha256: 56b0f38a4adb04a31992d29fbae811bf83ecd33003e81b9e0e7e6b0a9c868a0f
+    bytes: 1835709
+    sha256: 8cdbe072bcfc9bc8ba3308953f66cd5a18cb08d40098affa5bceb8c6d557ed64
   vecnormalize.npz:
-    bytes: 5700
-    sha256: 40612fbe0c9b5a30124df54823efb23adb196a1cff87fd0534ea5c262f3369a6
+    bytes: 5792
+    sha256: 79a98256a9bb49f0e5bbca0f486dfc4c25fad76007af4115de263596d711ca73
   policy.onnx:
     bytes: 629571
-    sha256: 87c8186dea98ab6e84172862dc58b7214f84a42c465aaecbb683e6dc72e2a392
+    sha256: 65e4c91d410bfd1b0f1859c896133d29bb9e9974007358a97d228cf66897c378
   policy.json:
-    bytes: 1547
-    sha256: ad7cd86a3ae53e5333ec04100bbc50e0ccb4793fd6d044eba75c9b98093871de
+    bytes: 1548
+    sha256: cfa7564ac70554ab988a719d58842039cb5b679ad7362cd33cfa9e2b990299b7

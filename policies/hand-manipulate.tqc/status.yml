@@ -1,16 +1,17 @@
 status: finished
-steps: 1000004
+steps: 1538844
+timed_out: 'time limit: 85 min of wall-clock (stop_when.minutes)'
 seconds:
-  start_up: 9.004
-  training: 3175.65
-  evaluation: 45.439
-  checkpoints: 18.64
-  model_saves: 4.088
-  tensorboard: 1.288
-  total: 3254.109
+  start_up: 24.492
+  training: 2175.628
+  evaluation: 47.271
+  checkpoints: 37.915
+  model_saves: 3.426
+  tensorboard: 1.42
+  total: 2290.152
 machine:
   cpus: 2
-  others_busy_cpus: 1.2
-  alone: false
-  core_gflops: 89.4
-  cpu: AMD EPYC (family 25, model 1; avx2)
+  others_busy_cpus: 0.01
+  alone: true
+  core_gflops: 80.6
+  cpu: AMD EPYC (family 26, model 2; avx512f)

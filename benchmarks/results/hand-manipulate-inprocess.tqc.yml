@@ -1,77 +1,69 @@
 task: hand-manipulate
 algo: tqc
-command: ZOO_CONFIG_DIR=hyperparams/overlap RECORDS_DIR=hyperparams/records/overlap
-  make bench-learn TASK=hand-manipulate ALGO=tqc SEEDS=3
+command: make bench-learn TASK=hand-manipulate ALGO=tqc SEEDS=2 STEPS=1000000
 seeds:
 - 0
 - 1
-- 2
 budget_steps: 1000000
 full_budget: true
 steps_trained:
-  mean: 1000001.3333
-  std: 1.8856
-  min: 1000000
-  max: 1000004
+  mean: 982432.0
+  std: 17568.0
+  min: 964864
+  max: 1000000
   per_seed:
-  - 1000004
   - 1000000
-  - 1000000
+  - 964864
+time_limit: 'time limit: 135 min of wall-clock (stop_when.minutes)'
 wall_s:
-  mean: 3499.6
-  std: 469.794
-  min: 2838.9
-  max: 3890.5
+  mean: 7631.25
+  std: 472.95
+  min: 7158.3
+  max: 8104.2
   per_seed:
-  - 3769.4
-  - 3890.5
-  - 2838.9
+  - 7158.3
+  - 8104.2
 machine_share:
   others_busy_cpus:
-  - 0.11
-  - 0.09
-  - 0.02
-  seeds: seeds 0, 1, 2 with the machine to itself
+  - 1.1
+  - 0.06
+  seeds: seed 0 sharing it with other jobs; seed 1 with the machine to itself
   core_gflops:
-  - 96.4
-  - 88.7
-  - 112.6
+  - null
+  - 82.3
   cpu:
-  - AMD EPYC (family 26, model 2; avx512f)
-  - AMD EPYC (family 26, model 2; avx512f)
-  - AMD EPYC (family 26, model 2; avx512f)
-trained: 'from finished runs (20261224-115304-s0, 20261224-131815-s1, 20261224-142317-s2);
-  wall-clock from each run''s start to its end; 20261224-115304-s0 resumed: its training
-  clock, carried by its checkpoints'
+  - null
+  - null
+trained: from finished runs (20261215-064735-s0); wall-clock from each run's start
+  to its end; then seed 1 from finished runs (20261217-160720-s1); wall-clock from
+  each run's start to its end
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -112.9068
-    std: 45.9729
-    min: -173.4065
-    max: -62.039
+    mean: -103.85
+    std: 16.2479
+    min: -120.0979
+    max: -87.6022
     per_seed:
-    - -173.4065
-    - -103.2748
-    - -62.039
+    - -120.0979
+    - -87.6022
   success_rate:
-    mean: 0.6833
-    std: 0.17
-    min: 0.45
+    mean: 0.8
+    std: 0.05
+    min: 0.75
     max: 0.85
     per_seed:
-    - 0.45
     - 0.75
     - 0.85
 machine:
   cpus: 2
-  platform: Linux-7.3.0-fc-v793-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v2836-x86_64-with-glibc2.36
   python: 3.11.7
   gpu: none used
   packages:
-    robot-zoo: 0.2.0
+    robot-zoo: 0.1.0
     stable-baselines3: 2.9.2
     sb3-contrib: 2.9.2
     torch: 2.13.0+cpu
@@ -84,8 +76,8 @@ machine:
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-24'
-config_sha: 411ca3dd3d277910
+date: '2026-12-17'
+config_sha: 1c7569d59d176836
 config:
   n_timesteps: 1000000
   policy: MultiInputPolicy
@@ -104,8 +96,7 @@ config:
   env_kwargs:
     distance_reward: 1.0
   noise_std: 0.1
-  vec_env: subproc
-  overlap_updates: true
+  vec_env: dummy
   eval_freq: 25000
   eval_episodes: 20
   checkpoint_freq: 50000
