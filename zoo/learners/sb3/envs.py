@@ -84,9 +84,20 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
     builders = [factory(i) for i in range(n)]
     if not subproc and n > 1:
         builders[1] = bounds.measured(builders[1], n)
-    venv: VecEnv = (SubprocVecEnv if subproc else DummyVecEnv)(builders)
+    # subprocess envs: one built here first, so that an option its builder refuses (a negative
+    # distance_reward) fails in this process with its one-line error, not as a worker's traceback;
+    # overlap_updates keeps it as its local copy (never stepped), anything else closes it
+    local = factory(n, worker=False)() if subproc else None
+    try:
+        venv: VecEnv = (SubprocVecEnv if subproc else DummyVecEnv)(builders)
+    except BaseException:
+        if local is not None:
+            local.close()
+        raise
     if hp.overlap_updates:  # evaluation envs wrapped alike (SB3 copies the statistics wrapper by wrapper)
-        venv = Overlap(venv, factory(n, worker=False) if training and subproc else None)  # local: never stepped
+        venv = Overlap(venv, (lambda: local) if training and local is not None else None)
+    if local is not None and not (hp.overlap_updates and training):
+        local.close()
     venv.seed(seed)
     if task.frame_stack:
         venv = VecFrameStack(venv, task.frame_stack)
