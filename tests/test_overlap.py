@@ -43,7 +43,7 @@ class Model:
 
 def test_updates_run_while_the_step_is_in_flight_and_rewards_come_from_the_local_env() -> None:
     log: list[str] = []
-    env = overlap.Overlap(Calls(log), lambda: tasks.get("fetch-reach").make())
+    env = overlap.Overlap(Calls(log), tasks.get("fetch-reach").make())
     model = Model(log, env)
     overlap.attach(model, env)  # type: ignore[arg-type]
     env.reset()

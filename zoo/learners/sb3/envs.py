@@ -86,7 +86,7 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
         builders[1] = bounds.measured(builders[1], n)
     # subprocess envs: one built here first, so that an option its builder refuses (a negative
     # distance_reward) fails in this process with its one-line error, not as a worker's traceback;
-    # overlap_updates keeps it as its local copy (never stepped), anything else closes it
+    # a training run with overlap_updates keeps it as its local copy, anything else closes it
     local = factory(n, worker=False)() if subproc else None
     try:
         venv: VecEnv = (SubprocVecEnv if subproc else DummyVecEnv)(builders)
@@ -94,10 +94,11 @@ def make_vec_env(task: Task, hp: Hyperparams, seed: int, n_envs: int | None = No
         if local is not None:
             local.close()
         raise
-    if hp.overlap_updates:  # evaluation envs wrapped alike (SB3 copies the statistics wrapper by wrapper)
-        venv = Overlap(venv, (lambda: local) if training and local is not None else None)
-    if local is not None and not (hp.overlap_updates and training):
+    keep = hp.overlap_updates and training
+    if local is not None and not keep:
         local.close()
+    if hp.overlap_updates:  # evaluation envs wrapped alike (SB3 copies the statistics wrapper by wrapper)
+        venv = Overlap(venv, local if keep else None)
     venv.seed(seed)
     if task.frame_stack:
         venv = VecFrameStack(venv, task.frame_stack)

@@ -28,13 +28,14 @@ LOCAL_METHODS = ("compute_reward",)  # answered by the local env: pure functions
 
 
 class Overlap(VecEnvWrapper):
-    """Subprocess envs whose ``step_wait`` first runs the learner's queued updates; ``local`` builds
-    the env that answers ``LOCAL_METHODS`` (None: an evaluation env, which nothing trains on but is
-    wrapped as the training env is, so that SB3 finds the normalisation statistics to copy)."""
+    """Subprocess envs whose ``step_wait`` first runs the learner's queued updates; ``local`` is the
+    env in this process that answers ``LOCAL_METHODS``, never stepped (None: an evaluation env, which
+    nothing trains on but is wrapped as the training env is, so that SB3 finds the normalisation
+    statistics to copy)."""
 
-    def __init__(self, venv: VecEnv, local: Callable[[], gym.Env] | None) -> None:
+    def __init__(self, venv: VecEnv, local: gym.Env | None) -> None:
         super().__init__(venv)
-        self.local = local() if local is not None else None
+        self.local = local
         self.pending: Callable[[], None] | None = None
 
     def flush(self) -> None:
