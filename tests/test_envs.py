@@ -67,6 +67,22 @@ def test_evaluation_envs_use_saved_statistics_frozen_and_never_normalise_reward(
         env.close()
 
 
+def test_reward_only_normalisation_saves_and_loads_its_statistics(tmp_path) -> None:
+    """normalize: {norm_obs: false}: VecNormalize keeps no observation statistics, and the saved
+    file (the best model's, a checkpoint's) holds the return statistics alone."""
+    task = tasks.get("inverted-pendulum")
+    hp = loading.load(task.name, "sac", ["normalize={norm_obs: false, norm_reward: true}"])
+    train_env = make_vec_env(task, hp, seed=0)
+    obs, _ = _rollout(train_env, 50)
+    assert np.array_equal(obs[-1], train_env.get_original_obs())  # observations pass through
+    weights.save_stats(train_env, tmp_path / "stats.npz")
+    frozen = make_vec_env(task, hp, seed=1, training=False, stats=tmp_path / "stats.npz")
+    assert not frozen.norm_obs and not hasattr(frozen, "obs_rms")
+    assert np.allclose(frozen.ret_rms.var, train_env.ret_rms.var) and frozen.ret_rms.count == train_env.ret_rms.count
+    for env in (train_env, frozen):
+        env.close()
+
+
 def test_the_same_seed_gives_the_same_episodes_and_envs_differ_within_a_run() -> None:
     task = tasks.get("cartpole")
     hp = loading.load(task.name, "ppo", ["n_envs=2"])
