@@ -129,8 +129,10 @@ def test_a_variant_folders_policy_is_named_by_its_variant_after_the_shipped_conf
     expert = pretrained.find("adroit-door/sac/demos-expert")
     assert expert.variant == "demos/expert" and expert.folder.name == "adroit-door.sac.demos-expert"
     assert pretrained.find("adroit-hammer").name == "adroit-hammer/sac/demos-expert"
-    with pytest.raises(ZooError, match="adroit-door has: adroit-door/sac, adroit-door/sac/demos-expert"):
-        pretrained.find("adroit-door/sac/demos-human")
+    assert pretrained.find("adroit-door/sac/demos-human").variant == "demos/human"
+    with pytest.raises(ZooError, match="adroit-door has: adroit-door/sac, adroit-door/sac/demos-expert, "
+                                       "adroit-door/sac/demos-human"):
+        pretrained.find("adroit-door/sac/demos-mine")
     result = run_zoo("eval", "--pretrained", "adroit-hammer/sac/demos-expert", "--episodes", "2")
     assert result.returncode == 0, result.stderr[-2000:]
     assert "success" in result.stdout
