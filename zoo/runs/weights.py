@@ -165,7 +165,7 @@ def save_stats(venv: VecNormalize, path: Path, step: int | None = None) -> None:
     """VecNormalize's running statistics and settings as ``.npz`` arrays plus JSON, no pickle;
     ``step``: that of the model saved with them (``check_pair``)."""
     arrays: dict[str, Any] = {}  # Any: numpy's stubs would match a dict of arrays to savez's allow_pickle
-    held = getattr(venv, "obs_rms", None)  # VecNormalize keeps none with norm_obs: false (rewards alone)
+    held = venv.obs_rms if venv.norm_obs else None  # VecNormalize keeps none with norm_obs: false (rewards alone)
     obs = held if isinstance(held, dict) else {} if held is None else {"": held}
     for key, rms in obs.items():
         for field in ("mean", "var", "count"):
@@ -174,7 +174,6 @@ def save_stats(venv: VecNormalize, path: Path, step: int | None = None) -> None:
         arrays[f"ret/{field}"] = np.asarray(getattr(venv.ret_rms, field), dtype=np.float64)
     settings = {k: getattr(venv, k) for k in STATS_SETTINGS}
     settings["obs_keys"] = sorted(obs) if isinstance(held, dict) else None
-    settings["obs_stats"] = held is not None
     if step is not None:
         settings["model_step"] = int(step)
     with path.open("wb") as fh:
@@ -200,7 +199,7 @@ def load_stats(path: Path, venv: VecEnv, run: Path | str) -> VecNormalize:
         return r
 
     keys = settings["obs_keys"]
-    if settings.get("obs_stats", True):  # files written before obs_stats always held them
+    if settings["norm_obs"]:  # VecNormalize keeps observation statistics only then
         out.obs_rms = {k: rms(f"obs/{k}") for k in keys} if keys is not None else rms("obs/")  # type: ignore[assignment]  # SB3 types it as the dict case alone
     out.ret_rms = rms("ret")
     return out
