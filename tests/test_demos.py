@@ -317,12 +317,15 @@ def test_the_q_filter_clones_only_the_demonstrations_the_critics_value_above_the
 def test_awac_weights_favour_the_better_actions_and_average_one() -> None:
     import jax.numpy as jnp
 
-    from zoo.learners.sb3.awac import weights
+    from zoo.learners.sb3.awac import effective_share, weights
 
     w = np.asarray(weights(jnp.array([-1.0, 0.0, 1.0, 2.0]), 1.0))
     assert w.mean() == pytest.approx(1.0) and list(np.argsort(w)) == [0, 1, 2, 3]
     sharp, soft = np.asarray(weights(jnp.array([0.0, 1.0]), 0.1)), np.asarray(weights(jnp.array([0.0, 1.0]), 10.0))
     assert sharp[1] > 1.99 and abs(soft[1] - 1.0) < 0.1  # a small lambda clones the better action alone
+    # the effective share of the batch: about one transition of the two when sharp, both when soft
+    assert float(effective_share(sharp)) == pytest.approx(0.5, abs=0.01)
+    assert float(effective_share(soft)) == pytest.approx(1.0, abs=0.01)
 
 
 @pytest.mark.parametrize("sign", [1.0, -1.0])
@@ -359,6 +362,7 @@ def test_the_awac_actor_moves_toward_the_actions_its_critics_value(sign: float) 
     awac.use(model, 0.1)
     model.train(gradient_steps=200, batch_size=64)
     moved = mean_action()
+    assert 1 / 64 <= model.logger.name_to_value["train/awac_effective_share"] <= 1.0
     if sign > 0:
         assert -0.25 < moved < 0.1, (start, moved)  # plain SAC here: 0.48
     else:

@@ -11,6 +11,11 @@ own action is cloned more, a worse one less; ``lambda`` (``demos.awac_lambda``) 
 The critics, their targets and the entropy coefficient learn as in SAC (the coefficient from the
 entropy of the actor's sampled actions).
 
+``lambda`` is in the advantages' units, so in the reward's: a dense reward's critics disagree by tens
+where a sparse one's differ by fractions, and a ``lambda`` far below the spread puts a batch's whole
+weight on one transition. ``train/awac_effective_share`` (TensorBoard) logs the batch's effective
+sample size as a share of it; near ``1/batch_size``, raise ``lambda``.
+
 It replaces the model's jitted update loop (``_train``) for the run only, as an attribute of the
 instance, which ``weights.save_model`` leaves out: the saved model is an SBX SAC like any other, and
 evaluations, exports and resumes load it as one.
@@ -31,6 +36,13 @@ def weights(advantages: Any, lam: float) -> Any:
     import jax
 
     return jax.nn.softmax(advantages / lam) * advantages.shape[0]
+
+
+def effective_share(w: Any) -> Any:
+    """The batch's effective sample size as a share of it, ``1 / mean(w**2)`` for weights of mean 1:
+    1.0 when every transition counts alike, ``1/n`` when one transition takes all the weight (a
+    ``lambda`` far below the advantages' spread)."""
+    return 1.0 / (w**2).mean()
 
 
 @functools.cache
@@ -58,7 +70,7 @@ def _update_loop(lam: float) -> Any:
         (value, entropy), grads = jax.value_and_grad(loss, has_aux=True)(actor_state.params)
         actor_state = actor_state.apply_gradients(grads=grads)
         ent_coef_state, ent_coef_loss = SAC.update_temperature(target_entropy, ent_coef_state, jax.lax.stop_gradient(entropy))
-        return actor_state, ent_coef_state, value, ent_coef_loss, key
+        return actor_state, ent_coef_state, value, ent_coef_loss, effective_share(w), key
 
     @functools.partial(jax.jit, static_argnames=["gradient_steps", "policy_delay", "policy_delay_offset"])
     def loop(tau: float, target_entropy: Any, gradient_steps: int, data: Any, policy_delay: int,
@@ -72,15 +84,15 @@ def _update_loop(lam: float) -> Any:
             qf_state, (qf_loss, ent_coef_value), key = SAC.update_critic(
                 actor_state, qf_state, ent_coef_state, obs, actions, next_obs, rewards, dones, discounts, key)
             qf_state = SAC.soft_update(tau, qf_state)
-            actor_state, ent_coef_state, actor_loss, ent_coef_loss, key = jax.lax.cond(
+            actor_state, ent_coef_state, actor_loss, ent_coef_loss, share, key = jax.lax.cond(
                 (policy_delay_offset + i) % policy_delay == 0, actor_step,
-                lambda *_: (actor_state, ent_coef_state, info[0], info[2], key),
+                lambda *_: (actor_state, ent_coef_state, info[0], info[2], info[4], key),
                 actor_state, qf_state, ent_coef_state, obs, actions, target_entropy, key)
-            return qf_state, actor_state, ent_coef_state, key, (actor_loss, qf_loss, ent_coef_loss, ent_coef_value)
+            return qf_state, actor_state, ent_coef_state, key, (actor_loss, qf_loss, ent_coef_loss, ent_coef_value, share)
 
         zero = jnp.array(0.0)
         qf_state, actor_state, ent_coef_state, key, info = jax.lax.fori_loop(
-            0, gradient_steps, one, (qf_state, actor_state, ent_coef_state, key, (zero, zero, zero, zero)))
+            0, gradient_steps, one, (qf_state, actor_state, ent_coef_state, key, (zero,) * 5))
         return qf_state, actor_state, ent_coef_state, key, info
 
     return loop
@@ -92,4 +104,11 @@ def use(model: Any, lam: float) -> None:
         raise ZooError(f"demos.actor_loss: awac is written for SBX's SAC (backend: sbx), not "
                        f"{type(model).__module__.split('.')[0]}'s {type(model).__name__}; set backend: sbx "
                        f"with sac, or drop demos.actor_loss")
-    model._train = _update_loop(float(lam))
+    loop = _update_loop(float(lam))
+
+    def train(*args: Any) -> tuple[Any, ...]:  # SBX's SAC.train logs the first four of the losses
+        *states, key, (*info, share) = loop(*args)
+        model.logger.record("train/awac_effective_share", share.item())
+        return (*states, key, tuple(info))
+
+    model._train = train
