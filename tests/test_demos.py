@@ -326,6 +326,12 @@ def test_awac_weights_favour_the_better_actions_and_average_one() -> None:
     # the effective share of the batch: about one transition of the two when sharp, both when soft
     assert float(effective_share(sharp)) == pytest.approx(0.5, abs=0.01)
     assert float(effective_share(soft)) == pytest.approx(1.0, abs=0.01)
+    # standardised, the weights are those of the advantages in standard deviations: the same at any scale
+    spread = jnp.array(np.random.default_rng(0).normal(size=4096), dtype=jnp.float32)
+    for scale in (0.01, 1000.0):
+        assert np.allclose(weights(scale * spread, 1.0, standardise=True), weights(spread / spread.std(), 1.0),
+                           rtol=1e-3, atol=1e-3)
+    assert float(effective_share(weights(spread, 1.0))) == pytest.approx(np.exp(-1.0), abs=0.05)  # e^-sigma^2
 
 
 @pytest.mark.parametrize("sign", [1.0, -1.0])
@@ -383,7 +389,10 @@ def test_awac_is_refused_off_sbx_sac_and_its_run_saves_and_loads_as_sac(tmp_path
                       tmp_path, capfd).returncode == 0
     bad = in_process(["train", "inverted-pendulum", "--algo", "sac", "--set", "demos.dataset=ip",
                       "--set", "demos.awac_lambda=2", "--steps", "200"], tmp_path, capfd)
-    assert_one_line_error(bad, "awac_lambda is the temperature of actor_loss: awac")
+    assert_one_line_error(bad, "awac_lambda shapes the weights of actor_loss: awac")
+    bad = in_process(["train", "inverted-pendulum", "--algo", "sac", "--set", "demos.dataset=ip",
+                      "--set", "demos.awac_advantage=standardised", "--steps", "200"], tmp_path, capfd)
+    assert_one_line_error(bad, "awac_advantage shapes the weights of actor_loss: awac")
     result = api.train("inverted-pendulum", "sac", steps=300, runs_dir=tmp_path / "runs",
                        overrides=["backend=sbx", "demos.dataset=ip", "demos.actor_loss=awac", "learning_starts=100",
                                   "eval_freq=300", "eval_episodes=1"])

@@ -200,14 +200,19 @@ class DemosConfig(Strict):
     # whose weights exp(A / awac_lambda) are normalised over each batch (awac_lambda: 1.0 unless set)
     actor_loss: Literal["sac", "awac"] | None = None
     awac_lambda: Annotated[float, Field(gt=0.0)] | None = None
+    # "standardised": each batch's advantages divided by their standard deviation before the weights,
+    # so awac_lambda is in standard deviations and means the same whatever the reward's scale and
+    # however the critics' values grow (None: as they are, AWAC's own; lambda in the reward's units)
+    awac_advantage: Literal["raw", "standardised"] | None = None
 
     @model_validator(mode="after")
     def _filter_needs_cloning(self) -> DemosConfig:
         if self.q_filter and not self.bc_steps_per_update:
             raise ValueError("q_filter filters the cloning steps of bc_steps_per_update: set that too, "
                              "or drop q_filter")
-        if self.awac_lambda is not None and self.actor_loss != "awac":
-            raise ValueError("awac_lambda is the temperature of actor_loss: awac; set that too, or drop awac_lambda")
+        for key in ("awac_lambda", "awac_advantage"):
+            if getattr(self, key) is not None and self.actor_loss != "awac":
+                raise ValueError(f"{key} shapes the weights of actor_loss: awac; set that too, or drop {key}")
         return self
 
 

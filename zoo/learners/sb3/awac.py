@@ -14,7 +14,11 @@ entropy of the actor's sampled actions).
 ``lambda`` is in the advantages' units, so in the reward's: a dense reward's critics disagree by tens
 where a sparse one's differ by fractions, and a ``lambda`` far below the spread puts a batch's whole
 weight on one transition. ``train/awac_effective_share`` (TensorBoard) logs the batch's effective
-sample size as a share of it; near ``1/batch_size``, raise ``lambda``.
+sample size as a share of it; near ``1/batch_size``, raise ``lambda``. As the critics' values grow
+the same ``lambda`` grows sharper (the pen's: 0.86 of the batch at 10k steps with lambda 100, 0.04
+at 60k); ``demos.awac_advantage: standardised`` divides each batch's advantages by their standard
+deviation first, so ``lambda`` counts standard deviations and the share holds (about 0.37 at
+``lambda`` 1 for normally spread advantages).
 
 It replaces the model's jitted update loop (``_train``) for the run only, as an attribute of the
 instance, which ``weights.save_model`` leaves out: the saved model is an SBX SAC like any other, and
@@ -31,10 +35,13 @@ from zoo.learners.sb3.demos import EDGE  # actions at the bounds pulled inside, 
 from zoo.runs.weights import is_jax
 
 
-def weights(advantages: Any, lam: float) -> Any:
-    """AWAC's batch-normalised weights: ``n * softmax(A / lambda)``, mean 1 over the batch."""
+def weights(advantages: Any, lam: float, standardise: bool = False) -> Any:
+    """AWAC's batch-normalised weights: ``n * softmax(A / lambda)``, mean 1 over the batch; with
+    ``standardise``, the advantages divided by their standard deviation over the batch first."""
     import jax
 
+    if standardise:
+        advantages = advantages / (advantages.std() + 1e-6)
     return jax.nn.softmax(advantages / lam) * advantages.shape[0]
 
 
@@ -46,7 +53,7 @@ def effective_share(w: Any) -> Any:
 
 
 @functools.cache
-def _update_loop(lam: float) -> Any:
+def _update_loop(lam: float, standardise: bool) -> Any:
     """SBX SAC's update loop (one critic step and soft update per gradient step, the actor and the
     entropy coefficient every ``policy_delay``), with the AWAC actor step; compiled once per lambda."""
     import jax
@@ -59,7 +66,7 @@ def _update_loop(lam: float) -> Any:
         own = actor_state.apply_fn(actor_state.params, observations).sample(seed=noise_key)
         q = functools.partial(qf_state.apply_fn, qf_state.params, observations, rngs={"dropout": dropout_key})
         advantages = (jnp.min(q(actions), axis=0) - jnp.min(q(own), axis=0)).reshape(-1)
-        w = jax.lax.stop_gradient(weights(advantages, lam))
+        w = jax.lax.stop_gradient(weights(advantages, lam, standardise))
         clipped = jnp.clip(actions, -1 + EDGE, 1 - EDGE)
 
         def loss(params: Any) -> tuple[Any, Any]:
@@ -98,13 +105,13 @@ def _update_loop(lam: float) -> Any:
     return loop
 
 
-def use(model: Any, lam: float) -> None:
+def use(model: Any, lam: float, standardise: bool = False) -> None:
     """Give an SBX SAC ``model`` the AWAC actor update for this run."""
     if not (is_jax(model) and type(model).__name__ == "SAC"):
         raise ZooError(f"demos.actor_loss: awac is written for SBX's SAC (backend: sbx), not "
                        f"{type(model).__module__.split('.')[0]}'s {type(model).__name__}; set backend: sbx "
                        f"with sac, or drop demos.actor_loss")
-    loop = _update_loop(float(lam))
+    loop = _update_loop(float(lam), standardise)
 
     def train(*args: Any) -> tuple[Any, ...]:  # SBX's SAC.train logs the first four of the losses
         *states, key, (*info, share) = loop(*args)
