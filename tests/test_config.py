@@ -197,3 +197,13 @@ def test_stop_when_counts_evaluations_in_a_row_as_the_csv_holds_them() -> None:
     assert not stop.reached(rows) and stop.reached([*rows, {"success_rate": 1.0}])
     assert not stop.reached([{"success_rate": ""}, {"success_rate": ""}])  # a task without the signal
     assert not StopWhen(mean_return=0, evaluations=3).reached([{"mean_return": 1}] * 2)  # too few yet
+
+
+@pytest.mark.parametrize("task", ["hand-egg", "hand-pen", "hand-block"])
+def test_the_sparse_in_hand_recipes_differ_from_the_shipped_in_the_dense_term_alone(task: str, monkeypatch) -> None:
+    """hyperparams/sparse/: each task's sparse recipe is its shipped one with ``distance_reward: 0``."""
+    shipped = loading.load(task, "tqc").model_dump()
+    monkeypatch.setenv(loading.CONFIG_DIR_ENV, str(loading.HYPERPARAMS_DIR / "sparse"))
+    sparse = loading.load(task, "tqc").model_dump()
+    assert shipped.pop("env_kwargs") == {"distance_reward": 1.0} and sparse.pop("env_kwargs") == {"distance_reward": 0.0}
+    assert sparse == shipped
