@@ -332,6 +332,11 @@ def test_awac_weights_favour_the_better_actions_and_average_one() -> None:
         assert np.allclose(weights(scale * spread, 1.0, standardise=True), weights(spread / spread.std(), 1.0),
                            rtol=1e-3, atol=1e-3)
     assert float(effective_share(weights(spread, 1.0))) == pytest.approx(np.exp(-1.0), abs=0.05)  # e^-sigma^2
+    # one outlier 40 deviations out takes a batch's weight unless each exp(A / lambda) is capped
+    outlier = spread.at[0].set(40.0)
+    assert float(effective_share(weights(outlier, 1.0, standardise=True))) < 0.01
+    capped = np.asarray(weights(outlier, 1.0, standardise=True, max_weight=20.0))
+    assert float(effective_share(capped)) > 0.3 and capped[0] == pytest.approx(capped.max())
 
 
 @pytest.mark.parametrize("sign", [1.0, -1.0])

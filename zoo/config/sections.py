@@ -204,13 +204,16 @@ class DemosConfig(Strict):
     # so awac_lambda is in standard deviations and means the same whatever the reward's scale and
     # however the critics' values grow (None: as they are, AWAC's own; lambda in the reward's units)
     awac_advantage: Literal["raw", "standardised"] | None = None
+    # each transition's exp(A / awac_lambda) capped at this before the batch's normalisation (AWR and
+    # CRR cap theirs at 20), so one outlying critic value cannot take a batch's weight (None: no cap)
+    awac_max_weight: Annotated[float, Field(gt=1.0)] | None = None
 
     @model_validator(mode="after")
     def _filter_needs_cloning(self) -> DemosConfig:
         if self.q_filter and not self.bc_steps_per_update:
             raise ValueError("q_filter filters the cloning steps of bc_steps_per_update: set that too, "
                              "or drop q_filter")
-        for key in ("awac_lambda", "awac_advantage"):
+        for key in ("awac_lambda", "awac_advantage", "awac_max_weight"):
             if getattr(self, key) is not None and self.actor_loss != "awac":
                 raise ValueError(f"{key} shapes the weights of actor_loss: awac; set that too, or drop {key}")
         return self

@@ -18,7 +18,9 @@ sample size as a share of it; near ``1/batch_size``, raise ``lambda``. As the cr
 the same ``lambda`` grows sharper (the pen's: 0.86 of the batch at 10k steps with lambda 100, 0.04
 at 60k); ``demos.awac_advantage: standardised`` divides each batch's advantages by their standard
 deviation first, so ``lambda`` counts standard deviations and the share holds (about 0.37 at
-``lambda`` 1 for normally spread advantages).
+``lambda`` 1 for normally spread advantages). The critics' errors are not normally spread: on
+relocate a few transitions lay many deviations out and took each batch's weight even so (share
+about 1/256); ``demos.awac_max_weight`` caps each ``exp(A / lambda)`` before the normalisation.
 
 It replaces the model's jitted update loop (``_train``) for the run only, as an attribute of the
 instance, which ``weights.save_model`` leaves out: the saved model is an SBX SAC like any other, and
@@ -35,14 +37,20 @@ from zoo.learners.sb3.demos import EDGE  # actions at the bounds pulled inside, 
 from zoo.runs.weights import is_jax
 
 
-def weights(advantages: Any, lam: float, standardise: bool = False) -> Any:
+def weights(advantages: Any, lam: float, standardise: bool = False, max_weight: float | None = None) -> Any:
     """AWAC's batch-normalised weights: ``n * softmax(A / lambda)``, mean 1 over the batch; with
-    ``standardise``, the advantages divided by their standard deviation over the batch first."""
+    ``standardise``, the advantages divided by their standard deviation over the batch first; with
+    ``max_weight``, each ``exp(A / lambda)`` capped there before the batch's normalisation (as AWR
+    and CRR cap theirs at 20), so one outlying critic value cannot take the whole batch's weight."""
     import jax
+    import jax.numpy as jnp
 
     if standardise:
         advantages = advantages / (advantages.std() + 1e-6)
-    return jax.nn.softmax(advantages / lam) * advantages.shape[0]
+    scores = advantages / lam
+    if max_weight is not None:
+        scores = jnp.minimum(scores, jnp.log(max_weight))
+    return jax.nn.softmax(scores) * advantages.shape[0]
 
 
 def effective_share(w: Any) -> Any:
@@ -53,7 +61,7 @@ def effective_share(w: Any) -> Any:
 
 
 @functools.cache
-def _update_loop(lam: float, standardise: bool) -> Any:
+def _update_loop(lam: float, standardise: bool, max_weight: float | None) -> Any:
     """SBX SAC's update loop (one critic step and soft update per gradient step, the actor and the
     entropy coefficient every ``policy_delay``), with the AWAC actor step; compiled once per lambda."""
     import jax
@@ -66,7 +74,7 @@ def _update_loop(lam: float, standardise: bool) -> Any:
         own = actor_state.apply_fn(actor_state.params, observations).sample(seed=noise_key)
         q = functools.partial(qf_state.apply_fn, qf_state.params, observations, rngs={"dropout": dropout_key})
         advantages = (jnp.min(q(actions), axis=0) - jnp.min(q(own), axis=0)).reshape(-1)
-        w = jax.lax.stop_gradient(weights(advantages, lam, standardise))
+        w = jax.lax.stop_gradient(weights(advantages, lam, standardise, max_weight))
         clipped = jnp.clip(actions, -1 + EDGE, 1 - EDGE)
 
         def loss(params: Any) -> tuple[Any, Any]:
@@ -105,13 +113,13 @@ def _update_loop(lam: float, standardise: bool) -> Any:
     return loop
 
 
-def use(model: Any, lam: float, standardise: bool = False) -> None:
+def use(model: Any, lam: float, standardise: bool = False, max_weight: float | None = None) -> None:
     """Give an SBX SAC ``model`` the AWAC actor update for this run."""
     if not (is_jax(model) and type(model).__name__ == "SAC"):
         raise ZooError(f"demos.actor_loss: awac is written for SBX's SAC (backend: sbx), not "
                        f"{type(model).__module__.split('.')[0]}'s {type(model).__name__}; set backend: sbx "
                        f"with sac, or drop demos.actor_loss")
-    loop = _update_loop(float(lam), standardise)
+    loop = _update_loop(float(lam), standardise, max_weight)
 
     def train(*args: Any) -> tuple[Any, ...]:  # SBX's SAC.train logs the first four of the losses
         *states, key, (*info, share) = loop(*args)

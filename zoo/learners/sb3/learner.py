@@ -220,7 +220,8 @@ def _with_demos(model: BaseAlgorithm, algo: Algo, hp: Hyperparams, env: VecEnv, 
     if hp.demos.actor_loss == "awac":
         from zoo.learners.sb3 import awac
 
-        awac.use(model, hp.demos.awac_lambda or 1.0, standardise=hp.demos.awac_advantage == "standardised")
+        awac.use(model, hp.demos.awac_lambda or 1.0, standardise=hp.demos.awac_advantage == "standardised",
+                 max_weight=hp.demos.awac_max_weight)
     return model
 
 
