@@ -40,8 +40,9 @@ hand-manipulate:
 # The Shadow hand rotating an egg about all three axes (HandManipulateEggRotate-v1): the flagship's
 # recipe above unchanged, with a budget for the harder target. It trains for 140 min of wall-clock
 # or 1.5M steps, whichever comes first (stop_when.minutes: a seed pinned to one core beside another
-# run made about 1.4M steps in 140 min; the machine to itself, 1.5M steps end it sooner).
-hand-egg:
+# run made about 1.4M steps in 140 min; the machine to itself, 1.5M steps end it sooner). The pen
+# (HandManipulatePenRotate-v1) takes the same recipe and budget.
+hand-egg: &in-hand
   n_timesteps: !!float 1.5e6
   stop_when: {minutes: 140}
   policy: MultiInputPolicy
@@ -64,3 +65,4 @@ hand-egg:
   eval_episodes: 20
   checkpoint_freq: 50000
   backend: sbx
+hand-pen: *in-hand

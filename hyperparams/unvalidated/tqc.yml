@@ -49,9 +49,9 @@ adroit-hammer: *adroit
 adroit-pen: *adroit
 adroit-relocate: *adroit
 
-# The other in-hand objects, rotated about all three axes (hand-block, hand-pen): the flagship's
-# recipe (hyperparams/tqc.yml, hand-manipulate) with its dense term, not yet run here; hand-egg's,
-# the same with 1.5M steps and 140 minutes, has its record in hyperparams/tqc.yml. Plappert et al.
+# The block rotated about all three axes (hand-block): the flagship's recipe (hyperparams/tqc.yml,
+# hand-manipulate) with its dense term, not yet run here; hand-egg's and hand-pen's, the same with
+# 1.5M steps and 140 minutes, have their records in hyperparams/tqc.yml. Plappert et al.
 # 2018 trained these on 19 workers x 2 MPI threads; the target here is success >= 0.5 within 150
 # minutes on 2 cores (issue 46).
 hand-block: &in-hand
@@ -77,4 +77,3 @@ hand-block: &in-hand
   eval_episodes: 20
   checkpoint_freq: 50000
   backend: sbx
-hand-pen: *in-hand
