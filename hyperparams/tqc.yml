@@ -9,7 +9,7 @@
 # The envs step in subprocesses while the updates run (vec_env: subproc, overlap_updates), so one run
 # uses both cores; it trains for 85 min of wall-clock (stop_when.minutes: the 3M-step budget is not
 # reached on a 2-core CPU, where the record's seeds made 1.35M-1.54M steps).
-hand-manipulate:
+hand-manipulate: &flagship
   n_timesteps: 3000000
   stop_when: {minutes: 85}
   policy: MultiInputPolicy
@@ -38,31 +38,12 @@ hand-manipulate:
   backend: sbx
 
 # The Shadow hand rotating an egg about all three axes (HandManipulateEggRotate-v1): the flagship's
-# recipe above unchanged, with a budget for the harder target. It trains for 140 min of wall-clock
-# or 1.5M steps, whichever comes first (stop_when.minutes: a seed pinned to one core beside another
-# run made about 1.4M steps in 140 min; the machine to itself, 1.5M steps end it sooner). The pen
-# (HandManipulatePenRotate-v1) takes the same recipe and budget.
+# recipe above unchanged (merged from it), with a budget for the harder target. It trains for 140 min
+# of wall-clock or 1.5M steps, whichever comes first (stop_when.minutes: a seed pinned to one core
+# beside another run made about 1.4M steps in 140 min; the machine to itself, 1.5M steps end it
+# sooner). The pen (HandManipulatePenRotate-v1) takes the same recipe and budget.
 hand-egg: &in-hand
+  <<: *flagship
   n_timesteps: !!float 1.5e6
   stop_when: {minutes: 140}
-  policy: MultiInputPolicy
-  n_envs: 4
-  vec_env: subproc
-  overlap_updates: true
-  normalize: {norm_obs: true, norm_reward: false}
-  buffer_size: 1000000
-  batch_size: 1024
-  updates_per_step: 0.05
-  gamma: 0.95
-  learning_rate: !!float 1e-3
-  learning_starts: 1000
-  tau: 0.05
-  replay_buffer_class: HerReplayBuffer
-  replay_buffer_kwargs: {n_sampled_goal: 4, goal_selection_strategy: future}
-  policy_kwargs: {net_arch: [256, 256, 256], n_critics: 2}
-  env_kwargs: {distance_reward: 1.0}
-  eval_freq: 25000
-  eval_episodes: 20
-  checkpoint_freq: 50000
-  backend: sbx
 hand-pen: *in-hand

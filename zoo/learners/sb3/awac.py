@@ -63,7 +63,7 @@ def effective_share(w: Any) -> Any:
 @functools.cache
 def _update_loop(lam: float, standardise: bool, max_weight: float | None) -> Any:
     """SBX SAC's update loop (one critic step and soft update per gradient step, the actor and the
-    entropy coefficient every ``policy_delay``), with the AWAC actor step; compiled once per lambda."""
+    entropy coefficient every ``policy_delay``), with the AWAC actor step; compiled once per weighting."""
     import jax
     import jax.numpy as jnp
     from sbx import SAC
@@ -122,8 +122,8 @@ def use(model: Any, lam: float, standardise: bool = False, max_weight: float | N
     loop = _update_loop(float(lam), standardise, max_weight)
 
     def train(*args: Any) -> tuple[Any, ...]:  # SBX's SAC.train logs the first four of the losses
-        *states, key, (*info, share) = loop(*args)
+        *states, (*info, share) = loop(*args)
         model.logger.record("train/awac_effective_share", share.item())
-        return (*states, key, tuple(info))
+        return (*states, tuple(info))
 
     model._train = train
