@@ -51,7 +51,7 @@ FIGURES = {
                    RECORDS_DIR / "hand-manipulate.tqc.overlap-compare.png",
                    "wall-clock minutes (2-core AMD EPYC)", 0.8),
     "in-hand": Figure(("hand-egg", "hand-pen", "hand-block"), "tqc",
-                      {"sparse reward (distance_reward: 0)": f"{RESULTS}/{{task}}-sparse.{{algo}}.csv",
+                      {"sparse reward (distance_reward: 0; hyperparams/sparse/)": f"{RECORDS_DIR}/sparse/{CURVE}",
                        "shipped: sparse + dense term (distance_reward: 1)": f"{RECORDS_DIR}/{CURVE}"},
                       RECORDS_DIR / "in-hand.tqc.png",
                       "wall-clock minutes (AMD EPYC, one core a seed)", 0.5),

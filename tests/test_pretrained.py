@@ -19,7 +19,10 @@ from tests.conftest import ZooCli, assert_one_line_error
 from tests.test_safe_loading import Payload
 from zoo.config import records
 from zoo.core.errors import ZooError
-from zoo.deploy import pretrained
+from zoo.deploy import export, pretrained
+from zoo.deploy.runtime import OnnxPolicy, evaluate_onnx
+from zoo.learners.sb3.envs import make_vec_env
+from zoo.learners.sb3.evaluate import load_model
 from zoo.runs import layout
 from zoo.train import evaluate_run
 
@@ -27,6 +30,10 @@ SHIPPED = pretrained.available()
 EPISODES = 20  # per re-evaluation; fewer where episodes are 1,000 steps or more (pixel tasks: thousands),
 LONG_EPISODES = 5  # so that each policy's check stays within about 5,000 steps; the noise allowed grows to match
 LONG = {"pixels", "locomotion", "cartpole-swingup"}  # families, and the one 1,000-step cart-pole task
+# the pixel policies are re-evaluated through the policy.onnx they ship: SB3's predict of the CNN at
+# batch 1 took 5-8 ms a step here, onnxruntime 0.8-1.1 ms, the emulator about 2 (2-core AMD EPYC, busy);
+# their model.zip is held to acting as that file does on real observations (the test after)
+PIXELS = [p for p in SHIPPED if tasks.get(p.manifest["task"]).family == "pixels"]
 
 
 def test_policies_ship_within_the_size_budget_with_records_of_their_configs() -> None:
@@ -52,11 +59,29 @@ def test_shipped_policy_reaches_its_manifest_on_other_fresh_episodes(policy: pre
     pretrained.verify(policy.folder, policy.manifest)
     task = tasks.get(policy.manifest["task"])
     episodes = LONG_EPISODES if {task.family, task.name} & LONG else EPISODES
-    result = evaluate_run(policy.folder, episodes, seed=policy.manifest["seed"] + pretrained.CHECK_SEED)
+    seed = policy.manifest["seed"] + pretrained.CHECK_SEED
+    result = evaluate_onnx(policy.folder, policy.folder / "policy.onnx", episodes, seed) if policy in PIXELS \
+        else evaluate_run(policy.folder, episodes, seed=seed)
     fresh, noise = policy.fresh, pretrained.noise(policy.manifest, episodes)
     assert result.mean >= fresh["mean_return"] - noise["mean_return"], (result.line(), fresh, noise)
     if fresh.get("success_rate") is not None:
         assert result.success_rate >= fresh["success_rate"] - noise["success_rate"], (result.line(), fresh, noise)
+
+
+@pytest.mark.parametrize("policy", PIXELS, ids=lambda p: p.name)
+def test_a_pixel_policys_model_acts_as_its_onnx_file_on_real_observations(policy: pretrained.Policy) -> None:
+    spec = layout.load_run(policy.folder)
+    env = make_vec_env(tasks.get(spec.task), spec.deep, policy.manifest["seed"] + pretrained.CHECK_SEED, n_envs=1,
+                       training=False)
+    onnx, seen = OnnxPolicy(policy.folder / "policy.onnx"), []
+    try:
+        model, obs = load_model(spec, env), env.reset()
+        for _ in range(200):  # about a rally of Pong, several lives of Breakout
+            seen.append(obs)
+            obs, *_ = env.step(onnx.predict(obs)[0])
+    finally:
+        env.close()
+    assert export.parity(model, policy.folder / "policy.onnx", seen) == 0.0
 
 
 def _copy(tmp_path: Path, name: str = "cartpole.ppo") -> tuple[Path, Path]:

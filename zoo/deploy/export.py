@@ -237,6 +237,17 @@ def _export(run: Path, out: Path | None, best: bool, steps: int, float16: bool) 
     return Exported(out, meta, max_diff, len(expected))
 
 
+def parity(model: BaseAlgorithm, path: Path, observations: list[Any]) -> float:
+    """An exported file against the model it came from, on observations of an env without
+    normalisation (pixel tasks, where the model's input is the raw observation): checked as
+    ``zoo export`` checks a new file (a ZooError where they act otherwise), the largest difference."""
+    expected = np.concatenate([model.predict(obs, deterministic=True)[0] for obs in observations])
+    margins = np.concatenate([_margin(model, obs) for obs in observations]) \
+        if isinstance(model.action_space, spaces.Discrete) else None
+    got = OnnxPolicy(path).session.run(["action"], _feeds(observations, None))[0]
+    return _check_parity(got, expected, model.action_space, path, margins)
+
+
 def _check_parity(got: np.ndarray, expected: np.ndarray, space: spaces.Space, out: Path,
                   margins: np.ndarray | None = None) -> float:
     if isinstance(space, spaces.Discrete):
