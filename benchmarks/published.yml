@@ -61,6 +61,7 @@ references:
   hand-manipulate.tqc: [{value: "no public curve for HandManipulateBlockRotateZ", source: "searched: RL Zoo, Plappert et al. 2018, mrl"}]
   hand-egg.tqc: [{value: "none for EggRotate: their figure plots HandManipulateEggFull (target position and rotation too), 50 epochs of 1,900 episodes (9.5M steps) on 19 workers x 2 MPI threads", source: "Plappert et al. 2018"}]
   hand-pen.tqc: [{value: "their figure plots HandManipulatePenRotate over 50 epochs of 1,900 episodes (9.5M steps) on 19 workers x 2 MPI threads; no value in the text (figure only) to compare at 1M steps", source: "Plappert et al. 2018"}]
+  hand-block.tqc: [{value: "their figure plots HandManipulateBlockRotateXYZ over 50 epochs of 1,900 episodes (9.5M steps) on 19 workers x 2 MPI threads; no value in the text (figure only) to compare at 0.9M steps", source: "Plappert et al. 2018"}]
   hand-reach.sac: [{value: "none at 300k steps", source: "RL Zoo has no Shadow-hand config; Plappert et al. 2018 plot 19-worker epochs"}]
   fetch-push.sac:
     - {value: "success ≥ 0.8 after ≈ 0.22-0.25M steps (DDPG + HER, 512x3, one update of 2,000 per 2 steps)", source: *mrl}

@@ -41,9 +41,11 @@ hand-manipulate: &flagship
 # recipe above unchanged (merged from it), with a budget for the harder target. It trains for 140 min
 # of wall-clock or 1.5M steps, whichever comes first (stop_when.minutes: a seed pinned to one core
 # beside another run made about 1.4M steps in 140 min; the machine to itself, 1.5M steps end it
-# sooner). The pen (HandManipulatePenRotate-v1) takes the same recipe and budget.
+# sooner). The pen (HandManipulatePenRotate-v1) and the block (HandManipulateBlockRotateXYZ-v1) take
+# the same recipe and budget.
 hand-egg: &in-hand
   <<: *flagship
   n_timesteps: !!float 1.5e6
   stop_when: {minutes: 140}
 hand-pen: *in-hand
+hand-block: *in-hand

@@ -1,53 +1,62 @@
 task: hand-pen
 algo: tqc
-command: make bench-learn TASK=hand-pen ALGO=tqc SEEDS=1
+command: make bench-learn TASK=hand-pen ALGO=tqc SEEDS=2
 seeds:
 - 0
+- 1
 budget_steps: 1500000
 full_budget: true
 steps_trained:
-  mean: 982044.0
-  std: 0.0
-  min: 982044
+  mean: 902624.0
+  std: 79420.0
+  min: 823204
   max: 982044
   per_seed:
   - 982044
+  - 823204
 time_limit: 'time limit: 140 min of wall-clock (stop_when.minutes)'
 wall_s:
-  mean: 8403.4
-  std: 0.0
+  mean: 8404.5
+  std: 1.1
   min: 8403.4
-  max: 8403.4
+  max: 8405.6
   per_seed:
   - 8403.4
+  - 8405.6
 machine_share:
   others_busy_cpus:
   - 1.13
-  seeds: seed 0 sharing it with other jobs
+  - 1.23
+  seeds: seeds 0, 1 sharing it with other jobs
   core_gflops:
   - 66.4
+  - 52.4
   cpu:
   - AMD EPYC (family 26, model 2; avx512f)
+  - AMD EPYC (family 26, model 2; avx512f)
 trained: from finished runs (20261225-041901-s0); wall-clock from each run's start
-  to its end
+  to its end; then seed 1 from finished runs (20261225-072050-s1); wall-clock from
+  each run's start to its end
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -120.4477
-    std: 0.0
-    min: -120.4477
+    mean: -124.4014
+    std: 3.9537
+    min: -128.3551
     max: -120.4477
     per_seed:
     - -120.4477
+    - -128.3551
   success_rate:
-    mean: 0.25
-    std: 0.0
+    mean: 0.275
+    std: 0.025
     min: 0.25
-    max: 0.25
+    max: 0.3
     per_seed:
     - 0.25
+    - 0.3
 machine:
   cpus: 2
   platform: Linux-7.3.0-fc-v793-x86_64-with-glibc2.36

@@ -48,32 +48,3 @@ adroit-door: &adroit
 adroit-hammer: *adroit
 adroit-pen: *adroit
 adroit-relocate: *adroit
-
-# The block rotated about all three axes (hand-block): the flagship's recipe (hyperparams/tqc.yml,
-# hand-manipulate) with its dense term, not yet run here; hand-egg's and hand-pen's, the same with
-# 1.5M steps and 140 minutes, have their records in hyperparams/tqc.yml. Plappert et al.
-# 2018 trained these on 19 workers x 2 MPI threads; the target here is success >= 0.5 within 150
-# minutes on 2 cores (issue 46).
-hand-block: &in-hand
-  n_timesteps: !!float 1.5e6
-  stop_when: {minutes: 140}
-  policy: MultiInputPolicy
-  n_envs: 4
-  vec_env: subproc
-  overlap_updates: true
-  normalize: {norm_obs: true, norm_reward: false}
-  buffer_size: 1000000
-  batch_size: 1024
-  updates_per_step: 0.05
-  gamma: 0.95
-  learning_rate: !!float 1e-3
-  learning_starts: 1000
-  tau: 0.05
-  replay_buffer_class: HerReplayBuffer
-  replay_buffer_kwargs: {n_sampled_goal: 4, goal_selection_strategy: future}
-  policy_kwargs: {net_arch: [256, 256, 256], n_critics: 2}
-  env_kwargs: {distance_reward: 1.0}
-  eval_freq: 25000
-  eval_episodes: 20
-  checkpoint_freq: 50000
-  backend: sbx

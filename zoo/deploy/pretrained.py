@@ -45,8 +45,9 @@ WORKING_COPIES = Path("runs") / "pretrained"
 MANIFEST_SEED = 200_000
 CHECK_SEED = 300_000  # and those tests/test_pretrained.py re-evaluates each policy on
 # what all the shipped policies together may take (the wheel carries them): 40 MB, made 48 MB for the
-# demonstrations recipes' policies (1.3 MB each); PyPI's default limit for one file is 100 MB
-BUDGET_BYTES = 48_000_000
+# demonstrations recipes' policies (1.3 MB each), 56 MB for the in-hand tasks' (2.5 MB each: TQC's
+# critics ship for fine-tuning); PyPI's default limit for one file is 100 MB
+BUDGET_BYTES = 56_000_000
 FILES = (layout.CONFIG, layout.META, layout.COMMAND, layout.STATUS, layout.EVALUATIONS, layout.MODEL, layout.VECNORMALIZE,
          "policy.onnx", "policy.json")
 

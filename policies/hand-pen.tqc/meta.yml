@@ -1,0 +1,20 @@
+seed: 0
+backend: sbx
+device: cpu
+python: 3.11.7
+platform: Linux-7.3.0-fc-v793-x86_64-with-glibc2.36
+started: 2026-12-25T04:19:01+0000
+packages:
+  robot-zoo: 0.2.0
+  stable-baselines3: 2.9.2
+  sb3-contrib: 2.9.2
+  torch: 2.13.0+cpu
+  gymnasium: 1.4.0
+  gymnasium-robotics: 1.4.2
+  mujoco: 3.11.0
+  dm-control: 1.0.44
+  shimmy: 2.1.0
+  ale-py: 0.12.1
+  numpy: 2.4.6
+  sbx-rl: 0.28.0
+  jax: 0.10.2
