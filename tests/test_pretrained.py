@@ -60,7 +60,7 @@ def test_shipped_policy_reaches_its_manifest_on_other_fresh_episodes(policy: pre
     task = tasks.get(policy.manifest["task"])
     episodes = LONG_EPISODES if {task.family, task.name} & LONG else EPISODES
     seed = policy.manifest["seed"] + pretrained.CHECK_SEED
-    result = evaluate_onnx(policy.folder, policy.folder / "policy.onnx", episodes, seed) if policy in PIXELS \
+    result = evaluate_onnx(policy.folder, policy.folder / "policy.onnx", episodes, seed) if task.family == "pixels" \
         else evaluate_run(policy.folder, episodes, seed=seed)
     fresh, noise = policy.fresh, pretrained.noise(policy.manifest, episodes)
     assert result.mean >= fresh["mean_return"] - noise["mean_return"], (result.line(), fresh, noise)

@@ -1,7 +1,7 @@
 # The in-hand rotations about all three axes with the sparse reward alone: the shipped recipe of
-# hyperparams/tqc.yml (hand-egg, hand-pen, hand-block) with
-# its dense term off (distance_reward: 0), every other setting and the budget the same, so each
-# task's record can be set beside the same task's sparse recipe (issue 46). Use with
+# hyperparams/tqc.yml (hand-egg, hand-pen, hand-block) with its dense term off (distance_reward: 0),
+# every other setting and the budget the same, so each task's record can be set beside the same
+# task's sparse recipe (issue 46). Use with
 #   zoo train hand-egg --algo tqc --config-dir hyperparams/sparse
 # and make its record with
 #   ZOO_CONFIG_DIR=hyperparams/sparse RECORDS_DIR=hyperparams/records/sparse python -m benchmarks.learn hand-egg tqc --from-runs RUN...
