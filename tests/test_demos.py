@@ -15,6 +15,9 @@ from tests.conftest import assert_one_line_error, in_process
 from zoo.demos import dapg
 
 DOOR_POLICY = Path(__file__).parent.parent / "data" / "dapg" / "door-v0.pickle"
+# the learners of the tests that only compare one SAC run with another: 64x64 networks on batches of
+# 64 show the same effects as SAC's 256x256 on 256 at a third of the CPU time
+SMALL = ("batch_size=64", "policy_kwargs.net_arch=[64,64]")
 
 
 @pytest.fixture
@@ -157,11 +160,13 @@ def test_the_replay_buffer_mixes_the_share_asked_and_a_run_trains_with_it(tmp_pa
 
     # behaviour cloning alone (no learner update before learning_starts, 10k) learns to open the door
     # from 10 episodes of DAPG's policy, with SB3's torch actor and with SBX's JAX one
+    # (batches of 64 clone as well as 256 here at two thirds of the CPU time; one evaluation, the final)
     assert in_process(["demos", "--import-dapg", str(DOOR_POLICY), "--task", "adroit-door", "--episodes", "10",
                        "--out", "door10"], tmp_path, capfd).returncode == 0
     for backend in ("sb3", "sbx"):
         trained = in_process(["train", "adroit-door", "--steps", "200", "--backend", backend, "--set", "demos.dataset=door10",
-                              "--set", "demos.bc_steps=2000", "--set", "eval_freq=200", "--set", "eval_episodes=5",
+                              "--set", "demos.bc_steps=2000", "--set", "batch_size=64",
+                              "--set", "eval_freq=1000", "--set", "eval_episodes=5",
                               "--runs-dir", str(tmp_path / "runs")], tmp_path, capfd)
         assert trained.returncode == 0, trained.stderr
         success = float(trained.stdout.split("final: ")[1].split("success ")[1].split(" ")[0])
@@ -213,7 +218,7 @@ def test_the_critic_warmup_holds_the_cloned_actor_while_the_critics_learn(tmp_pa
 
     assert in_process(["demos", "--pretrained", "inverted-pendulum/ppo", "--episodes", "1", "--out", "ip"],
                       tmp_path, capfd).returncode == 0
-    common = ["demos.dataset=ip", "demos.bc_steps=300", "eval_freq=400", "eval_episodes=1", "backend=sb3"]
+    common = ["demos.dataset=ip", "demos.bc_steps=300", "eval_freq=400", "eval_episodes=1", "backend=sb3", *SMALL]
 
     def networks(*extra: str) -> tuple[dict[str, torch.Tensor], dict[str, torch.Tensor]]:
         result = api.train("inverted-pendulum", "sac", steps=400, runs_dir=tmp_path / "runs", overrides=[*common, *extra])
@@ -239,7 +244,7 @@ def test_the_bc_term_keeps_the_actor_on_the_demonstrations_while_it_learns(tmp_p
     assert in_process(["demos", "--pretrained", "inverted-pendulum/ppo", "--episodes", "1", "--out", "ip"],
                       tmp_path, capfd).returncode == 0
     common = ["demos.dataset=ip", "demos.bc_steps=300", "eval_freq=400", "eval_episodes=1", "backend=sb3",
-              "learning_starts=100"]
+              "learning_starts=100", *SMALL]
 
     def likelihood(*extra: str) -> float:
         result = api.train("inverted-pendulum", "sac", steps=400, runs_dir=tmp_path / "runs", overrides=[*common, *extra])
@@ -253,7 +258,7 @@ def test_the_bc_term_keeps_the_actor_on_the_demonstrations_while_it_learns(tmp_p
             return float(dist.log_prob(torch.as_tensor(actions, dtype=torch.float32)).mean())
 
     alone, regularised = likelihood(), likelihood("demos.bc_steps_per_update=1")
-    assert regularised > alone + 1.0, (alone, regularised)  # measured: -0.80 and 2.93
+    assert regularised > alone + 1.0, (alone, regularised)  # measured: -0.75 and 3.33 (-0.80 and 2.93 at SAC's 256x256, batch 256)
 
 
 @pytest.mark.parametrize("backend", ["sb3", "sbx"])
