@@ -59,9 +59,9 @@ def test_web_viewer_draws_a_fetch_recording_in_headless_chromium(tmp_path: Path)
     run = trained.stdout.strip().splitlines()[-1]
     recorded = run_zoo("record", run, "--episodes", "2")
     assert recorded.returncode == 0, recorded.stderr[-2000:]
-    port, grpc = free_port(), free_port()
+    port, data = free_port(), free_port()
     viewer = subprocess.Popen([sys.executable, "-m", "zoo.cli", "replay", run, "--web", "--port", str(port),
-                               "--grpc-port", str(grpc)], cwd=ROOT, stdout=subprocess.PIPE, text=True)
+                               "--data-port", str(data)], cwd=ROOT, stdout=subprocess.PIPE, text=True)
     shot = tmp_path / "viewer.png"
     try:
         printed = [viewer.stdout.readline() for _ in range(2)]

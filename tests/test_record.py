@@ -62,6 +62,8 @@ def test_record_holds_one_row_per_step(cartpole_run: Path) -> None:
     assert scalars(found, "/episode/return").tolist() == pytest.approx(printed)
     assert sum(printed) == pytest.approx(scalars(found, "/reward/true").sum())
     assert not list(path.parent.glob(".*tmp*")), "temporary files left behind"
+    # compacted (zoo/see/rrd.py): one chunk holds every step of an entity, not a chunk a step
+    assert len(found["/reward/true"]) == 1 and len(found["/camera/rgb"]) < steps / 4
 
 
 def test_recording_during_training_is_tagged_with_the_training_step(cartpole_run: Path) -> None:
@@ -118,16 +120,16 @@ def test_fetch_arm_meshes_have_their_colours_and_normals() -> None:
 def test_web_viewer_serves_on_loopback_and_stops_however_replay_ends(cartpole_run: Path, sig: signal.Signals) -> None:
     """Ctrl-C, SIGTERM (timeout, a service manager), SIGHUP (a closed ssh session) and even SIGKILL of
     zoo replay leave no viewer process behind and both ports free."""
-    port, grpc = free_port(), free_port()
+    port, data = free_port(), free_port()
     proc = subprocess.Popen([sys.executable, "-m", "zoo.cli", "replay", str(cartpole_run), "--web",
-                             "--port", str(port), "--grpc-port", str(grpc)], cwd=ROOT,
+                             "--port", str(port), "--data-port", str(data)], cwd=ROOT,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         assert wait_http(f"http://127.0.0.1:{port}/") == 200
         children = psutil.Process(proc.pid).children(recursive=True)
         assert children, "the viewer runs as a child process"
         local = listening_addresses()
-        assert {f"127.0.0.1:{port}", f"127.0.0.1:{grpc}"} <= local
+        assert {f"127.0.0.1:{port}", f"127.0.0.1:{data}"} <= local
         assert not {f"0.0.0.0:{port}", f"[::]:{port}", f"*:{port}"} & local
     finally:
         proc.send_signal(sig)
@@ -135,7 +137,7 @@ def test_web_viewer_serves_on_loopback_and_stops_however_replay_ends(cartpole_ru
     assert f"http://127.0.0.1:{port}/" in out
     gone, alive = psutil.wait_procs(children, timeout=10)
     assert not alive, f"left running after {sig.name}: {alive}"
-    assert not {f"127.0.0.1:{port}", f"127.0.0.1:{grpc}"} & listening_addresses()
+    assert not {f"127.0.0.1:{port}", f"127.0.0.1:{data}"} & listening_addresses()
 
 
 def test_atari_records_the_screen_and_the_agents_stacked_frames(tmp_path: Path) -> None:
@@ -154,9 +156,12 @@ def test_every_viewer_binds_the_host_asked_and_warns_beyond_loopback(capsys: pyt
     from zoo.core.network import exposed
     from zoo.see.replay import viewer_command
 
-    for web in (False, True):  # the native viewer's data server too, not only the web viewer's
-        cmd = viewer_command([Path("a.rrd")], web, "127.0.0.1", 9090, 9876)
-        assert cmd[cmd.index("--bind") + 1] == "127.0.0.1" and cmd[cmd.index("--port") + 1] == "9876"
+    native = viewer_command(["a.rrd"], False, "127.0.0.1", 9090, 9876)  # its data server too
+    assert native[native.index("--bind") + 1] == "127.0.0.1" and native[native.index("--port") + 1] == "9876"
+    # the web viewer is given URLs (so rerun starts no gRPC server, whose file loop never sleeps)
+    web = viewer_command(["http://127.0.0.1:9876/0/a.rrd"], True, "127.0.0.1", 9090, 9876)
+    assert web[web.index("--bind") + 1] == "127.0.0.1" and web[web.index("--web-viewer-port") + 1] == "9090"
+    assert "--port" not in web and not [a for a in web if a.endswith(".rrd") and not a.startswith("http://")]
     exposed("127.0.0.1", "the Rerun viewer")
     assert capsys.readouterr().err == ""
     exposed("0.0.0.0", "the Rerun viewer")

@@ -146,7 +146,9 @@ def build_parser() -> argparse.ArgumentParser:
     view.add_argument("--native", dest="web", action="store_false", help="open the native viewer")
     p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
     p.add_argument("--port", type=port, default=9090, help="web viewer HTTP port (default 9090)")
-    p.add_argument("--grpc-port", type=port, default=9876, help="data port (default 9876)")
+    # --grpc-port: its name before the web viewer's files were served over HTTP
+    p.add_argument("--data-port", "--grpc-port", dest="data_port", type=port, default=9876,
+                   help="port the recordings are served on (the native viewer: its data server; default 9876)")
 
     p = sub.add_parser("show", help="save a PNG of a run: learning curve, and value + policy on grid worlds")
     p.add_argument("run", type=Path, nargs="?", help="run folder printed by `zoo train`")

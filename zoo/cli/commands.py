@@ -142,7 +142,7 @@ def _replay(args: argparse.Namespace) -> int:
             record_run(run, 3)
         args.run = run
     files = [args.file] if args.file else recordings_of(args.run)
-    return replay(files, args.web, args.host, args.port, args.grpc_port)
+    return replay(files, args.web, args.host, args.port, args.data_port)
 
 
 def _show(args: argparse.Namespace) -> int:

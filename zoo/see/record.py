@@ -28,6 +28,7 @@ from zoo.core.errors import ZooError
 from zoo.learners.sb3.envs import first_env, make_vec_env
 from zoo.learners.sb3.evaluate import load_for_rollout
 from zoo.runs import layout
+from zoo.see.rrd import compact
 from zoo.see.scene import log_poses, log_static, mujoco_handles
 
 APP_ID = "robot-zoo"
@@ -142,6 +143,7 @@ def record_episodes(model, task_name: str, hp, path: Path, episodes: int, seed: 
                 steps += 1
         rec.flush()
         rec.disconnect()
+        compact(tmp)  # a chunk per entity per step merged: the web viewer shows it in seconds
     env.close()
     return Rollout(path=path, returns=returns, successes=successes, steps=steps, log_seconds=log_seconds)
 

@@ -1,20 +1,23 @@
 """``zoo replay``: open recordings in the Rerun viewer: native where there is a display, else the
-web viewer served on 127.0.0.1 only, until Ctrl-C, SIGTERM or SIGHUP stops it and every child
-process with it. A viewer whose ``zoo replay`` was killed outright (SIGKILL) exits by itself."""
+web viewer, with the recordings served beside it (``zoo.see.file_server``), on 127.0.0.1 only,
+until Ctrl-C, SIGTERM or SIGHUP stops it and every child process with it. A viewer whose
+``zoo replay`` was killed outright (SIGKILL) exits by itself, and the file server with it."""
 
 from __future__ import annotations
 
 import os
 import signal
 import subprocess
-import sys
 import warnings
 from pathlib import Path
+from urllib.parse import quote
 
 from zoo.core.errors import ZooError
 from zoo.core.lifetime import die_with
 from zoo.core.network import exposed, port_free
 from zoo.runs import layout
+from zoo.see import file_server
+from zoo.see.rrd import rerun_binary
 
 # WebGPU under a software rasteriser (SwiftShader, headless Chromium) crashes the viewer
 # ("createBuffer failed ... too large"); its WebGL renderer draws every panel there
@@ -55,43 +58,41 @@ def has_display() -> bool:
     return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
 
-def _viewer_binary() -> list[str]:
-    """The Rerun viewer itself, not ``python -m rerun`` (a wrapper that would run it as a
-    grandchild, out of reach of the parent-death signal below)."""
-    import rerun_cli
-
-    binary = Path(rerun_cli.__file__).with_name("rerun")
-    return [str(binary)] if binary.is_file() else [sys.executable, "-m", "rerun"]
-
-
-def viewer_command(files: list[Path], web: bool, host: str, port: int, grpc_port: int) -> list[str]:
-    # --bind for the native viewer too: its data server would otherwise listen on every interface
-    cmd = [*_viewer_binary(), *map(str, files), "--bind", host, "--port", str(grpc_port)]
+def viewer_command(sources: list[str], web: bool, host: str, port: int, data_port: int) -> list[str]:
+    """The native viewer opens the files itself (its data server on ``data_port``: ``--bind`` keeps
+    that on ``host`` too, not every interface); the web viewer is given the files' URLs
+    (``zoo.see.file_server``) and rerun hosts the viewer alone, on ``port``."""
     if web:
-        cmd += ["--web-viewer", "--web-viewer-port", str(port)]
-    return cmd
+        return [*rerun_binary(), *sources, "--bind", host, "--web-viewer", "--web-viewer-port", str(port)]
+    return [*rerun_binary(), *sources, "--bind", host, "--port", str(data_port)]
+
+
+def viewer_url(host: str, port: int, urls: list[str]) -> str:
+    return f"http://{host}:{port}/?" + "&".join(f"url={quote(url, safe='')}" for url in urls)
 
 
 def replay(files: list[Path], web: bool | None = None, host: str = "127.0.0.1", port: int = 9090,
-           grpc_port: int = 9876) -> int:
+           data_port: int = 9876) -> int:
     """Open ``files`` in a viewer and wait; on Ctrl-C stop the viewer's whole process group."""
     for path in files:
         check_rrd(path)
     web = (not has_display()) if web is None else web
     exposed(host, "the Rerun viewer")
+    sources, server = [str(path) for path in files], None
     if web:
-        for p in (port, grpc_port):
+        for p in (port, data_port):
             if not port_free(host, p):
-                raise ZooError(f"port {p} on {host} is in use; pick others with --port/--grpc-port")
-        url = f"http://{host}:{port}/?url=rerun%2Bhttp://{host}:{grpc_port}/proxy"
+                raise ZooError(f"port {p} on {host} is in use; pick others with --port/--data-port")
+        server, sources = file_server.serve(files, host, data_port, port)
+        url = viewer_url(host, port, sources)
         print(f"Rerun web viewer: {url}", flush=True)
         print(f"in a browser without a GPU (software rendering): {url}{SOFTWARE_RENDERER}", flush=True)
         if host == "127.0.0.1":
-            print(f"from a laptop: ssh -L {port}:127.0.0.1:{port} -L {grpc_port}:127.0.0.1:{grpc_port} "
+            print(f"from a laptop: ssh -L {port}:127.0.0.1:{port} -L {data_port}:127.0.0.1:{data_port} "
                   f"<this server>, then open the same URL; Ctrl-C stops it", flush=True)
     parent = os.getpid()
     # its own session, so that stop() can end the viewer's whole process group
-    proc = subprocess.Popen(viewer_command(files, web, host, port, grpc_port), start_new_session=True,
+    proc = subprocess.Popen(viewer_command(sources, web, host, port, data_port), start_new_session=True,
                             preexec_fn=lambda: die_with(parent))
     # SIGTERM (timeout, a service manager) and SIGHUP (a closed ssh session) stop like Ctrl-C
     previous = {sig: signal.signal(sig, signal.default_int_handler) for sig in (signal.SIGTERM, signal.SIGHUP)}
@@ -103,6 +104,9 @@ def replay(files: list[Path], web: bool | None = None, host: str = "127.0.0.1", 
         for sig, handler in previous.items():
             signal.signal(sig, handler)
         stop(proc)
+        if server is not None:
+            server.shutdown()
+            server.server_close()
 
 
 def stop(proc: subprocess.Popen) -> None:
