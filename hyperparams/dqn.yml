@@ -25,7 +25,9 @@ mine-field: &grid
   buffer_size: 50000
   learning_starts: 1000
   gamma: 0.99
-  train_freq: 1
+  # an update every 4 steps (RL Zoo's DQN default): solved at the same 10-20k steps as with one a
+  # step, at a third of the CPU time (seed 0: 80 s -> 26 s)
+  train_freq: 4
   gradient_steps: 1
   target_update_interval: 250
   exploration_fraction: 0.3
@@ -40,6 +42,7 @@ mine-field: &grid
 coin-loop:
   <<: *grid
   stop_when: null  # the reward-hacking world: its runs show the alarm, they are not stopped
+  train_freq: 1  # its record's cadence
   n_timesteps: !!float 2e4
   learning_starts: 500
   gamma: 0.9

@@ -77,7 +77,7 @@ def test_recording_during_training_is_tagged_with_the_training_step(cartpole_run
 
 
 def test_mujoco_scene_and_reward_terms(tmp_path: Path) -> None:
-    run = _train(tmp_path, "half-cheetah", "--steps", "200", "--set", "learning_starts=1000")
+    run = _train(tmp_path, "half-cheetah", "--steps", "200", "--set", "learning_starts=1000", "--set", "eval_episodes=1")
     result = run_zoo("record", str(run), "--episodes", "1", "--size", "64x48")
     assert result.returncode == 0, result.stderr
     found = contents(Path(result.stdout.strip().splitlines()[-1]))

@@ -8,24 +8,38 @@ seeds:
 budget_steps: 50000
 full_budget: true
 steps_trained:
-  mean: 16666.6667
-  std: 4714.0452
-  min: 10000
-  max: 20000
+  mean: 25000.0
+  std: 10801.2345
+  min: 15000
+  max: 40000
   per_seed:
   - 20000
-  - 10000
-  - 20000
+  - 15000
+  - 40000
 stopped_when: mean_return >= 93 in 2 evaluations in a row
 wall_s:
-  mean: 33.6
-  std: 10.7092
-  min: 18.7
-  max: 43.4
+  mean: 75.8
+  std: 32.8743
+  min: 40.4
+  max: 119.6
   per_seed:
-  - 43.4
-  - 18.7
-  - 38.7
+  - 67.4
+  - 40.4
+  - 119.6
+machine_share:
+  others_busy_cpus:
+  - 1.6
+  - 1.61
+  - 1.61
+  seeds: seeds 0, 1, 2 sharing it with other jobs
+  core_gflops:
+  - null
+  - null
+  - null
+  cpu:
+  - AMD EPYC (family 26, model 2; avx512f)
+  - AMD EPYC (family 26, model 2; avx512f)
+  - AMD EPYC (family 26, model 2; avx512f)
 trained: by this command, one seed after another
 fresh_evaluation:
   episodes: 20
@@ -42,11 +56,11 @@ fresh_evaluation:
     - 93.0
 machine:
   cpus: 2
-  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  platform: Linux-7.3.0-fc-v793-x86_64-with-glibc2.36
   python: 3.11.7
   gpu: none used
   packages:
-    robot-zoo: 0.1.0
+    robot-zoo: 0.2.0
     stable-baselines3: 2.9.2
     sb3-contrib: 2.9.2
     torch: 2.13.0+cpu
@@ -54,13 +68,13 @@ machine:
     gymnasium-robotics: 1.4.2
     mujoco: 3.11.0
     dm-control: 1.0.44
-    shimmy: 2.0.1
+    shimmy: 2.1.0
     ale-py: 0.12.1
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-14'
-config_sha: b4ba880a1e120c8f
+date: '2026-12-25'
+config_sha: eddf61cfe8c39737
 config:
   n_timesteps: 50000
   policy: MlpPolicy
@@ -89,7 +103,7 @@ config:
   gamma: 0.99
   buffer_size: 50000
   learning_starts: 1000
-  train_freq: 1
+  train_freq: 4
   gradient_steps: 1
   target_update_interval: 250
   exploration_fraction: 0.3

@@ -29,7 +29,7 @@ hyperparams:
   gamma: 0.99
   buffer_size: 50000
   learning_starts: 1000
-  train_freq: 1
+  train_freq: 4
   gradient_steps: 1
   target_update_interval: 250
   exploration_fraction: 0.3

@@ -1,10 +1,10 @@
 task: mine-field
 algo: dqn
 seed: 1
-steps: 20000
+steps: 15000
 status: finished
 record: hyperparams/records/mine-field.dqn.yml
-config_sha: b4ba880a1e120c8f
+config_sha: eddf61cfe8c39737
 record_median_seed: 1
 fresh_evaluation:
   episodes: 50
@@ -14,33 +14,33 @@ fresh_evaluation:
   std_return: 0.0
   success_rate: null
 trained_on:
-  cpu: AMD EPYC (family 25, model 1; avx2)
+  cpu: AMD EPYC (family 26, model 2; avx512f)
   cpus: 2
-  others_busy_cpus: 1.03
-  seconds: 41.237
-shipped: '2026-12-22'
+  others_busy_cpus: 1.61
+  seconds: 40.24
+shipped: '2026-12-25'
 files:
   config.yml:
     bytes: 656
-    sha256: 60fee9d76e8470ce34778662be850dafa351cdbeba9099937d71f24eccaebd80
+    sha256: 98c875fc633b1bfafbd2443c3bb7a8acbed8816c7641110b709015308ed98fa4
   meta.yml:
-    bytes: 398
-    sha256: 9449ed49b32066fc8bb6a46cefe4799fc640db98256c0d3bb0587d4d2245a332
+    bytes: 395
+    sha256: 8641639888ae2fc731e8f2bf00774509db7608f1c4774db7b2bf10d0b9886343
   command.txt:
-    bytes: 75
-    sha256: f8fa64211de869094cd26ce6abbc9c9b695ba30711f46811ae8db249d43db524
+    bytes: 80
+    sha256: 1d3893b2739fcdc90e0294b178e21f1b2c3dd5a2a4a0e3ce6dddf42c4c1f419b
   status.yml:
-    bytes: 327
-    sha256: a6685bba3108489abe05007f396931e34efb610a2507f5e9b711b72288354ca9
+    bytes: 329
+    sha256: 4f6500125099975fafb796ae99261fe25d10d8f812dad1def7ec267501bf37b2
   evaluations.csv:
-    bytes: 180
-    sha256: 7d68cf066224a40a5feabc9d2b1de66d9a747f4eb404bdbf47cc0cc4528abc25
+    bytes: 155
+    sha256: 596f7efd826b8e34e4d229ff30541fe2a0300ba988ea6b69874c2fb0f83bee8e
   model.zip:
-    bytes: 199614
-    sha256: 463506e3d131337af9c394bd90341f6b3e7e6c70e65654527492e896bc21b757
+    bytes: 144039
+    sha256: 867ecc0b7a28b90bcd901a92b39440ac97056a3c2c2ff34b67ba61d54ac7a531
   policy.onnx:
     bytes: 45866
-    sha256: f9dbbde02e0b515e9a958ba01492f62dde64836ae4932ef20b92160ea694b3f4
+    sha256: 02086f018b0cd991e29f1e2eb3bb76b5b19e6110ceb40f2357fca7dbe8c55e25
   policy.json:
     bytes: 627
-    sha256: 9e0f2683a3df95bd00ab353f33ec000a477e4dfba58029ddb2d563b2a6398dee
+    sha256: 2c53d71aaa67c01b80e4a180aef0473be067d8e85a09f95b68a83ccb3a87f830

@@ -1,16 +1,16 @@
 status: finished
-steps: 20000
+steps: 15000
 solved: mean_return >= 93 in 2 evaluations in a row
 seconds:
-  start_up: 1.718
-  training: 39.135
-  evaluation: 0.024
-  model_saves: 0.01
-  tensorboard: 0.349
-  total: 41.237
+  start_up: 0.096
+  training: 38.165
+  evaluation: 0.043
+  model_saves: 0.044
+  tensorboard: 2.0
+  total: 40.348
 machine:
   cpus: 2
-  others_busy_cpus: 1.03
+  others_busy_cpus: 1.61
   alone: false
   core_gflops: null
-  cpu: AMD EPYC (family 25, model 1; avx2)
+  cpu: AMD EPYC (family 26, model 2; avx512f)
