@@ -58,6 +58,9 @@ mine-field:
   torch_threads: 1
   eval_freq: 10000
   eval_episodes: 1
+  # 93 is the optimum; every seed of the record before this setting held it from its first two
+  # evaluations at it (140k-170k) to the end of its 200k; stopped there, its seeds took 120k-160k
+  stop_when: {mean_return: 93, evaluations: 2}
 
 # RL Zoo's Atari PPO on the protocol of its published curves (NoFrameskip-v4: single emulator
 # frames, SB3's max-pooled skip of 4, no sticky actions); `--set env_kwargs.protocol=v5` trains on

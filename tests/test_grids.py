@@ -119,8 +119,8 @@ def test_q_learning_through_the_cli_and_show(tmp_path: Path, zoo_cli: ZooCli) ->
     assert Path(shown.stdout.strip()).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-# the shipped DQN config stops once solved (20k of its 50k steps on seed 0); PPO not before its
-# full 200k (92 at 120k), so PPO trains its whole budget
+# the shipped DQN and PPO configs stop once solved (seed 0: DQN at 20k of its 50k steps, PPO at
+# 120k of its 200k)
 @pytest.mark.parametrize("algo", ["dqn", "ppo"])
 def test_sb3_reaches_the_optimal_true_return_on_mine_field(algo: str, tmp_path: Path, zoo_cli: ZooCli) -> None:
     """The shipped DQN and PPO configs, trained through the CLI, evaluated greedily afresh."""

@@ -7,15 +7,40 @@ seeds:
 - 2
 budget_steps: 200000
 full_budget: true
-wall_s:
-  mean: 35.2667
-  std: 1.1954
-  min: 33.7
-  max: 36.6
+steps_trained:
+  mean: 143333.3333
+  std: 16996.7317
+  min: 120000
+  max: 160000
   per_seed:
-  - 36.6
-  - 33.7
-  - 35.5
+  - 120000
+  - 150000
+  - 160000
+stopped_when: mean_return >= 93 in 2 evaluations in a row
+wall_s:
+  mean: 127.5
+  std: 13.6384
+  min: 111.0
+  max: 144.4
+  per_seed:
+  - 111.0
+  - 127.1
+  - 144.4
+machine_share:
+  others_busy_cpus:
+  - 1.61
+  - 1.61
+  - 1.61
+  seeds: seeds 0, 1, 2 sharing it with other jobs
+  core_gflops:
+  - null
+  - null
+  - null
+  cpu:
+  - AMD EPYC (family 26, model 2; avx512f)
+  - AMD EPYC (family 26, model 2; avx512f)
+  - AMD EPYC (family 26, model 2; avx512f)
+trained: by this command, one seed after another
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
@@ -31,11 +56,11 @@ fresh_evaluation:
     - 93.0
 machine:
   cpus: 2
-  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  platform: Linux-7.3.0-fc-v793-x86_64-with-glibc2.36
   python: 3.11.7
   gpu: none used
   packages:
-    robot-zoo: 0.1.0
+    robot-zoo: 0.2.0
     stable-baselines3: 2.9.2
     sb3-contrib: 2.9.2
     torch: 2.13.0+cpu
@@ -43,13 +68,13 @@ machine:
     gymnasium-robotics: 1.4.2
     mujoco: 3.11.0
     dm-control: 1.0.44
-    shimmy: 2.0.1
+    shimmy: 2.1.0
     ale-py: 0.12.1
     numpy: 2.4.6
     sbx-rl: 0.28.0
     jax: 0.10.2
-date: '2026-12-13'
-config_sha: 6142181da234ea18
+date: '2026-12-25'
+config_sha: e83f91edefccaf77
 config:
   n_timesteps: 200000
   policy: MlpPolicy
@@ -74,6 +99,9 @@ config:
   torch_threads: 1
   device: auto
   backend: sb3
+  stop_when:
+    mean_return: 93.0
+    evaluations: 2
   learning_rate: lin_1e-3
   n_steps: 128
   batch_size: 256

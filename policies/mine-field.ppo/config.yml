@@ -25,6 +25,9 @@ hyperparams:
   torch_threads: 1
   device: auto
   backend: sb3
+  stop_when:
+    mean_return: 93.0
+    evaluations: 2
   learning_rate: lin_1e-3
   n_steps: 128
   batch_size: 256

@@ -1,10 +1,10 @@
 task: mine-field
 algo: ppo
 seed: 1
-steps: 200704
+steps: 150000
 status: finished
 record: hyperparams/records/mine-field.ppo.yml
-config_sha: 6142181da234ea18
+config_sha: e83f91edefccaf77
 record_median_seed: 1
 fresh_evaluation:
   episodes: 50
@@ -14,33 +14,33 @@ fresh_evaluation:
   std_return: 0.0
   success_rate: null
 trained_on:
-  cpu: AMD EPYC (family 25, model 1; avx2)
+  cpu: AMD EPYC (family 26, model 2; avx512f)
   cpus: 2
-  others_busy_cpus: 1.04
-  seconds: 47.71
-shipped: '2026-12-22'
+  others_busy_cpus: 1.61
+  seconds: 126.89
+shipped: '2026-12-25'
 files:
   config.yml:
-    bytes: 548
-    sha256: 243987b3f684df72a195f92af60497347359cb8a64db4b3083a5703756facc30
+    bytes: 602
+    sha256: d013602d74a01617185cbace98049c3bec5bce08919cbaa13d2562637e3debbb
   meta.yml:
-    bytes: 398
-    sha256: 482749897be64413dd19f5b5ecb6aac7619a84f4c5025a2bb86b8433c6ce6f8d
+    bytes: 395
+    sha256: 310fbc3223dfc8b328da7fd5b5a9cddd744638f5e3598d70051ed1d7239cb0ae
   command.txt:
-    bytes: 75
-    sha256: 4929630b6ba2d1983a9fde0f041cbf8b8def5b1f50f43168c44e7794a9297be4
+    bytes: 82
+    sha256: 7332544997d1b8ea4c7e8d3085b7416875f3318976f5b2e346e9162c091b103c
   status.yml:
-    bytes: 297
-    sha256: 345edf768f7bdfb1e1e37243db67cc5a42fad7617ac36f391139318916a46fea
+    bytes: 353
+    sha256: 3c50c63230ba40000da17294ab82ed39dbebcde0119ddf0ea611969fad8aea55
   evaluations.csv:
-    bytes: 644
-    sha256: 4e61e2fccc410aeb8cbb5c8866f1d0be389f50fd617bf55553bedec9e42196a1
+    bytes: 488
+    sha256: 3f38cb212bd79a954038e536e227a41a9b59f54be53b68078c8077d4edeac81b
   model.zip:
-    bytes: 291526
-    sha256: dc191b777d97f76c873c7c48519b26a852da2258450ef40754af5faa7e31a3ed
+    bytes: 213599
+    sha256: d48159ac583933802ec3c4aa689aa6fd1f4bcfaec4e13212acebb6118602da8d
   policy.onnx:
     bytes: 45979
-    sha256: 06f64233cedc026ef3d3bac39331e9f5448558b0afee55d7f57a5a64a5bf7563
+    sha256: 71b04c78dab6549ff2cd1748bfa88f5a69bf2f4a0804622b1bb446bb81c78107
   policy.json:
     bytes: 628
-    sha256: 23f7c6c6df3ecfa58ae749eacc0cf3c9335ffedb96c2fbacd4e592d75facb984
+    sha256: c43640552b3118c1de43e0acc44c66f105d35c7766c928dd492f09ada0107d3b

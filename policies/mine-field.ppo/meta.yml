@@ -2,8 +2,8 @@ seed: 1
 backend: sb3
 device: cpu
 python: 3.11.7
-platform: Linux-6.18.44-fc-v4990-x86_64-with-glibc2.36
-started: 2026-12-22T03:05:57+0000
+platform: Linux-7.3.0-fc-v793-x86_64-with-glibc2.36
+started: 2026-12-25T11:36:13+0000
 packages:
   robot-zoo: 0.2.0
   stable-baselines3: 2.9.2

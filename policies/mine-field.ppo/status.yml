@@ -1,16 +1,17 @@
 status: finished
-steps: 200704
+steps: 150000
+solved: mean_return >= 93 in 2 evaluations in a row
 seconds:
-  start_up: 1.699
-  training: 45.466
-  evaluation: 0.303
-  checkpoints: 0.015
-  model_saves: 0.031
-  tensorboard: 0.196
-  total: 47.71
+  start_up: 0.146
+  training: 125.255
+  evaluation: 0.716
+  checkpoints: 0.026
+  model_saves: 0.1
+  tensorboard: 0.833
+  total: 127.077
 machine:
   cpus: 2
-  others_busy_cpus: 1.04
+  others_busy_cpus: 1.61
   alone: false
   core_gflops: null
-  cpu: AMD EPYC (family 25, model 1; avx2)
+  cpu: AMD EPYC (family 26, model 2; avx512f)
