@@ -10,6 +10,7 @@ URLs instead of files, rerun hosts the viewer alone and the viewer fetches the f
 from __future__ import annotations
 
 import shutil
+import socket
 import threading
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
@@ -59,12 +60,17 @@ class _Files(BaseHTTPRequestHandler):
         pass  # a request per file and viewer reload: nothing a user needs on the terminal
 
 
+class _IPv6Server(ThreadingHTTPServer):
+    address_family = socket.AF_INET6
+
+
 def serve(files: list[Path], host: str, port: int, viewer_port: int) -> tuple[ThreadingHTTPServer, list[str]]:
     """Serve ``files`` on ``host:port`` from a daemon thread of this process (so it ends with it,
     however it ends); returns the server (``shutdown()`` stops it) and each file's URL."""
     routes = {f"/{n}/{quote(path.name)}": path.resolve() for n, path in enumerate(files)}
     handler = type("Files", (_Files,), {"routes": routes, "viewer_port": viewer_port, "host": host})
-    server = ThreadingHTTPServer((host, port), handler)
+    server_class = _IPv6Server if ":" in host else ThreadingHTTPServer
+    server = server_class((host, port), handler)
     server.daemon_threads = True
     threading.Thread(target=server.serve_forever, name="zoo-replay-files", daemon=True).start()
     shown = f"[{host}]" if ":" in host else host
