@@ -1,52 +1,60 @@
 task: hand-block
 algo: tqc
-command: make bench-learn TASK=hand-block ALGO=tqc SEEDS=1
+command: make bench-learn TASK=hand-block ALGO=tqc SEEDS=2
 seeds:
 - 0
+- 1
 budget_steps: 1500000
 full_budget: true
 steps_trained:
-  mean: 859344.0
-  std: 0.0
+  mean: 908344.0
+  std: 49000.0
   min: 859344
-  max: 859344
+  max: 957344
   per_seed:
   - 859344
+  - 957344
 time_limit: 'time limit: 140 min of wall-clock (stop_when.minutes)'
 wall_s:
-  mean: 8406.4
-  std: 0.0
+  mean: 8406.85
+  std: 0.45
   min: 8406.4
-  max: 8406.4
+  max: 8407.3
   per_seed:
   - 8406.4
+  - 8407.3
 machine_share:
   others_busy_cpus:
   - 1.23
-  seeds: seed 0 sharing it with other jobs
+  - 1.16
+  seeds: seeds 0, 1 sharing it with other jobs
   core_gflops:
   - 52.6
+  - 67.0
   cpu:
   - AMD EPYC (family 26, model 2; avx512f)
-trained: from finished runs (20261225-072050-s0); wall-clock from each run's start
-  to its end
+  - AMD EPYC (family 26, model 2; avx512f)
+trained: from finished runs (20261225-072050-s0, 20261225-101549-s1); wall-clock from
+  each run's start to its end
 fresh_evaluation:
   episodes: 20
   seeds: 100000 + training seed
   deterministic: true
   return:
-    mean: -253.9185
-    std: 0.0
-    min: -253.9185
+    mean: -266.0854
+    std: 12.1669
+    min: -278.2523
     max: -253.9185
     per_seed:
     - -253.9185
+    - -278.2523
   success_rate:
     mean: 0.0
     std: 0.0
     min: 0.0
     max: 0.0
     per_seed:
+    - 0.0
     - 0.0
 machine:
   cpus: 2

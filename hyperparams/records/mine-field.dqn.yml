@@ -18,20 +18,20 @@ steps_trained:
   - 40000
 stopped_when: mean_return >= 93 in 2 evaluations in a row
 wall_s:
-  mean: 75.8
-  std: 32.8743
-  min: 40.4
-  max: 119.6
+  mean: 28.5333
+  std: 12.6365
+  min: 16.2
+  max: 45.9
   per_seed:
-  - 67.4
-  - 40.4
-  - 119.6
+  - 23.5
+  - 16.2
+  - 45.9
 machine_share:
   others_busy_cpus:
-  - 1.6
-  - 1.61
-  - 1.61
-  seeds: seeds 0, 1, 2 sharing it with other jobs
+  - 0.25
+  - 0.03
+  - 0.01
+  seeds: seed 0 sharing it with other jobs; seeds 1, 2 with the machine to itself
   core_gflops:
   - null
   - null

@@ -18,20 +18,20 @@ steps_trained:
   - 160000
 stopped_when: mean_return >= 93 in 2 evaluations in a row
 wall_s:
-  mean: 127.5
-  std: 13.6384
-  min: 111.0
-  max: 144.4
+  mean: 37.8333
+  std: 2.6512
+  min: 34.1
+  max: 40.0
   per_seed:
-  - 111.0
-  - 127.1
-  - 144.4
+  - 34.1
+  - 39.4
+  - 40.0
 machine_share:
   others_busy_cpus:
-  - 1.61
-  - 1.61
-  - 1.61
-  seeds: seeds 0, 1, 2 sharing it with other jobs
+  - 0.01
+  - 0.01
+  - 0.01
+  seeds: seeds 0, 1, 2 with the machine to itself
   core_gflops:
   - null
   - null

@@ -16,8 +16,8 @@ fresh_evaluation:
 trained_on:
   cpu: AMD EPYC (family 26, model 2; avx512f)
   cpus: 2
-  others_busy_cpus: 1.61
-  seconds: 40.24
+  others_busy_cpus: 0.03
+  seconds: 16.15
 shipped: '2026-12-25'
 files:
   config.yml:
@@ -25,22 +25,22 @@ files:
     sha256: 98c875fc633b1bfafbd2443c3bb7a8acbed8816c7641110b709015308ed98fa4
   meta.yml:
     bytes: 395
-    sha256: 8641639888ae2fc731e8f2bf00774509db7608f1c4774db7b2bf10d0b9886343
+    sha256: d2691814cde030f78611ed1fabfc079e0281af35fc147e24a47805c315da9178
   command.txt:
-    bytes: 80
-    sha256: 1d3893b2739fcdc90e0294b178e21f1b2c3dd5a2a4a0e3ce6dddf42c4c1f419b
+    bytes: 81
+    sha256: 64a3cdd98956bf4b243b025521d627e9f1ef4b98e99f76db48b2e93e12e25ebd
   status.yml:
-    bytes: 329
-    sha256: 4f6500125099975fafb796ae99261fe25d10d8f812dad1def7ec267501bf37b2
+    bytes: 330
+    sha256: 8830d4be562748e33760471a92f8c0d3efafde4123f8b529537b238a20958d1e
   evaluations.csv:
-    bytes: 155
-    sha256: 596f7efd826b8e34e4d229ff30541fe2a0300ba988ea6b69874c2fb0f83bee8e
+    bytes: 154
+    sha256: c9a948eeb398966e76edb60cb2f3d11f9bde78a2038eae893a8b2692a63cf3a8
   model.zip:
-    bytes: 144039
-    sha256: 867ecc0b7a28b90bcd901a92b39440ac97056a3c2c2ff34b67ba61d54ac7a531
+    bytes: 144052
+    sha256: 9a8f548384125c79600a7e7ac0b9ce40aff6c314d9fe2996cfcca2931e70ec4c
   policy.onnx:
     bytes: 45866
     sha256: 02086f018b0cd991e29f1e2eb3bb76b5b19e6110ceb40f2357fca7dbe8c55e25
   policy.json:
     bytes: 627
-    sha256: 2c53d71aaa67c01b80e4a180aef0473be067d8e85a09f95b68a83ccb3a87f830
+    sha256: 155aaab0fd0d0801dc9bb117ad3d7eaf64da20f7fcd92cb0c57881d5fdf64c78

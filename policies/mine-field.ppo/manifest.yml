@@ -16,8 +16,8 @@ fresh_evaluation:
 trained_on:
   cpu: AMD EPYC (family 26, model 2; avx512f)
   cpus: 2
-  others_busy_cpus: 1.61
-  seconds: 126.89
+  others_busy_cpus: 0.01
+  seconds: 39.32
 shipped: '2026-12-25'
 files:
   config.yml:
@@ -25,22 +25,22 @@ files:
     sha256: d013602d74a01617185cbace98049c3bec5bce08919cbaa13d2562637e3debbb
   meta.yml:
     bytes: 395
-    sha256: 310fbc3223dfc8b328da7fd5b5a9cddd744638f5e3598d70051ed1d7239cb0ae
+    sha256: 79ecc912f3e1a2924060d4ca0eb571ff12ab750bf0834e22183b1848e04df92b
   command.txt:
     bytes: 82
-    sha256: 7332544997d1b8ea4c7e8d3085b7416875f3318976f5b2e346e9162c091b103c
+    sha256: a2ab25f54df86dce88b0fb7a2cd6e9540e6652c9beb009f81ebe4f4e17848d14
   status.yml:
-    bytes: 353
-    sha256: 3c50c63230ba40000da17294ab82ed39dbebcde0119ddf0ea611969fad8aea55
+    bytes: 351
+    sha256: 4a252ff00e6986588fb0b53d2d270da2ea4b04834bfa6e26b31fc41ad69d8b2a
   evaluations.csv:
-    bytes: 488
-    sha256: 3f38cb212bd79a954038e536e227a41a9b59f54be53b68078c8077d4edeac81b
+    bytes: 478
+    sha256: 886bdddad55504f89207f6fbfb3f127eb538427ab1eec4f6509ad665dbb9aab1
   model.zip:
-    bytes: 213599
-    sha256: d48159ac583933802ec3c4aa689aa6fd1f4bcfaec4e13212acebb6118602da8d
+    bytes: 213576
+    sha256: c0cd3151111d2be9cb18f71b7a5c154366e416f90fa7ebaada9fc1afcfab2581
   policy.onnx:
     bytes: 45979
     sha256: 71b04c78dab6549ff2cd1748bfa88f5a69bf2f4a0804622b1bb446bb81c78107
   policy.json:
     bytes: 628
-    sha256: c43640552b3118c1de43e0acc44c66f105d35c7766c928dd492f09ada0107d3b
+    sha256: c8393a7838b959159d59e22fb7a13232189f41948addfd6d8111932ad74476c8

@@ -3,7 +3,7 @@ backend: sb3
 device: cpu
 python: 3.11.7
 platform: Linux-7.3.0-fc-v793-x86_64-with-glibc2.36
-started: 2026-12-25T11:36:13+0000
+started: 2026-12-25T12:41:02+0000
 packages:
   robot-zoo: 0.2.0
   stable-baselines3: 2.9.2
