@@ -180,13 +180,15 @@ def test_recording_workers_end_with_a_killed_training_run_and_leave_no_files(tmp
         workers: list[psutil.Process] = []
         while not workers:
             assert time.monotonic() < deadline and proc.poll() is None, "no recording worker started"
-            workers = [p for p in psutil.Process(proc.pid).children() if "zoo.see.record_worker" in " ".join(p.cmdline())]
+            found = {p: p.cmdline() for p in psutil.Process(proc.pid).children()}
+            workers = [p for p, cmd in found.items() if "zoo.see.record_worker" in " ".join(cmd)]
             time.sleep(0.05)
+        # their snapshots read now: a worker that has finished by the kill is a zombie, cmdline-less
+        theirs = [Path(part) for worker in workers for part in found[worker] if ".snapshot-" in part]
         time.sleep(3)  # inside its import of torch, MuJoCo and Rerun, or recording
     finally:
         proc.kill()
         proc.wait()
-    theirs = [Path(part) for worker in workers for part in worker.cmdline() if ".snapshot-" in part]
     gone, alive = psutil.wait_procs(workers, timeout=20)
     assert not alive, f"left running after training was killed: {alive}"
     rollouts = next(tmp_path.rglob("rollouts"))
