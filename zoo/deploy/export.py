@@ -147,19 +147,21 @@ def _observations(model: BaseAlgorithm, env: VecEnv, steps: int) -> tuple[list[A
     """Raw observations of real rollouts (the policy acting, with its own exploration noise so the
     states are varied) and the deterministic actions SB3's ``predict`` gives for each."""
     raw: list[Any] = []
-    actions: list[np.ndarray] = []
-    margins: list[np.ndarray] = []
-    discrete = isinstance(model.action_space, spaces.Discrete)
+    inputs: list[Any] = []  # what the model sees: the normalised observation where the run normalises
     obs: Any = env.reset()
     for _ in range(steps):
-        original = env.get_original_obs() if isinstance(env, VecNormalize) else obs
-        raw.append(original)
-        actions.append(model.predict(obs, deterministic=True)[0])
-        if discrete:
-            margins.append(_margin(model, obs))
-        step_action = model.predict(obs, deterministic=False)[0]
-        obs, *_ = env.step(step_action)
-    return raw, np.concatenate(actions), np.concatenate(margins) if margins else None
+        raw.append(env.get_original_obs() if isinstance(env, VecNormalize) else obs)
+        inputs.append(obs)
+        obs, *_ = env.step(model.predict(obs, deterministic=False)[0])
+    return raw, *_expected(model, inputs)
+
+
+def _expected(model: BaseAlgorithm, inputs: list[Any]) -> tuple[np.ndarray, np.ndarray | None]:
+    """SB3's deterministic action for each of the model's inputs, and a discrete policy's margin there."""
+    actions = np.concatenate([model.predict(obs, deterministic=True)[0] for obs in inputs])
+    if not isinstance(model.action_space, spaces.Discrete):
+        return actions, None
+    return actions, np.concatenate([_margin(model, obs) for obs in inputs])
 
 
 def _margin(model: BaseAlgorithm, obs: Any) -> np.ndarray:
@@ -241,9 +243,7 @@ def parity(model: BaseAlgorithm, path: Path, observations: list[Any]) -> float:
     """An exported file against the model it came from, on observations of an env without
     normalisation (pixel tasks, where the model's input is the raw observation): checked as
     ``zoo export`` checks a new file (a ZooError where they act otherwise), the largest difference."""
-    expected = np.concatenate([model.predict(obs, deterministic=True)[0] for obs in observations])
-    margins = np.concatenate([_margin(model, obs) for obs in observations]) \
-        if isinstance(model.action_space, spaces.Discrete) else None
+    expected, margins = _expected(model, observations)
     got = OnnxPolicy(path).session.run(["action"], _feeds(observations, None))[0]
     return _check_parity(got, expected, model.action_space, path, margins)
 
