@@ -28,10 +28,10 @@ class _Files(BaseHTTPRequestHandler):
         """The viewer's page, however the browser names this machine: the host bound, or loopback by
         any name (``localhost`` through an ssh tunnel); any host when bound to every interface."""
         origin = self.headers.get("Origin", "")
-        names = (self.host, *LOOPBACK) if self.host not in ("0.0.0.0", "::") else None
-        if names is None:
+        if self.host in ("0.0.0.0", "::"):
             return origin if origin.endswith(f":{self.viewer_port}") else None
-        return origin if origin in {f"http://{name}:{self.viewer_port}" for name in names} else None
+        pages = {f"http://{name}:{self.viewer_port}" for name in (url_host(self.host), *LOOPBACK)}
+        return origin if origin in pages else None
 
     def _head(self) -> Path | None:
         path = self.routes.get(self.path.split("?")[0])
@@ -60,6 +60,11 @@ class _Files(BaseHTTPRequestHandler):
         pass  # a request per file and viewer reload: nothing a user needs on the terminal
 
 
+def url_host(host: str) -> str:
+    """``host`` as a URL spells it: an IPv6 address in brackets."""
+    return f"[{host}]" if ":" in host else host
+
+
 class _IPv6Server(ThreadingHTTPServer):
     address_family = socket.AF_INET6
 
@@ -73,5 +78,4 @@ def serve(files: list[Path], host: str, port: int, viewer_port: int) -> tuple[Th
     server = server_class((host, port), handler)
     server.daemon_threads = True
     threading.Thread(target=server.serve_forever, name="zoo-replay-files", daemon=True).start()
-    shown = f"[{host}]" if ":" in host else host
-    return server, [f"http://{shown}:{port}{route}" for route in routes]
+    return server, [f"http://{url_host(host)}:{port}{route}" for route in routes]

@@ -68,7 +68,7 @@ def viewer_command(sources: list[str], web: bool, host: str, port: int, data_por
 
 
 def viewer_url(host: str, port: int, urls: list[str]) -> str:
-    return f"http://{host}:{port}/?" + "&".join(f"url={quote(url, safe='')}" for url in urls)
+    return f"http://{file_server.url_host(host)}:{port}/?" + "&".join(f"url={quote(url, safe='')}" for url in urls)
 
 
 def replay(files: list[Path], web: bool | None = None, host: str = "127.0.0.1", port: int = 9090,
